@@ -1,0 +1,121 @@
+# cfacs - build, test and benchmark.
+#
+# Layers build as static libraries so the linker enforces the dependency
+# direction: core (numerics, libc + LAPACK only) <- api (JSON, files) <- cli
+# and server. Every target that compiles first runs scripts/deps.sh, which
+# installs missing Debian packages and is a no-op otherwise.
+
+BUILD      ?= build
+CC         ?= cc
+CXX        ?= g++
+PKG_CONFIG ?= pkg-config
+
+# Warnings. Left out on purpose: -Wconversion and -Wdouble-promotion (index
+# and size arithmetic between int and size_t is checked by hand at the API
+# boundary; the warnings would bury real ones under casts).
+WARN := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes \
+        -Wmissing-prototypes -Wold-style-definition -Wwrite-strings \
+        -Wformat=2 -Wundef -Wvla -Wcast-qual -Werror
+OPT      ?= -O2 -g
+SANITIZE ?=
+CFLAGS_ALL := -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE $(WARN) $(OPT) $(SANITIZE) \
+              -MMD -MP -I. $(CFLAGS)
+CXXFLAGS_ALL := -std=c++17 -Wall -Wextra -Werror $(OPT) $(SANITIZE) -MMD -MP \
+                -I. $(CXXFLAGS)
+LDFLAGS_ALL := $(SANITIZE) $(LDFLAGS)
+
+LAPACK_LIBS = $(shell $(PKG_CONFIG) --libs lapack 2>/dev/null || echo -llapack -lblas)
+CJSON_CFLAGS = $(shell $(PKG_CONFIG) --cflags libcjson 2>/dev/null)
+CJSON_LIBS = $(shell $(PKG_CONFIG) --libs libcjson 2>/dev/null || echo -lcjson)
+DC_LIBS =
+
+CORE_SRC := $(wildcard core/*.c)
+CORE_OBJ := $(CORE_SRC:%.c=$(BUILD)/%.o)
+API_SRC  := $(wildcard api/*.c)
+API_CXX  := $(wildcard api/*.cc)
+API_OBJ  := $(API_SRC:%.c=$(BUILD)/%.o) $(API_CXX:%.cc=$(BUILD)/%.o)
+
+CORE_LIB := $(BUILD)/libcfcore.a
+API_LIB  := $(BUILD)/libcfapi.a
+
+CORE_LINK := $(CORE_LIB) $(LAPACK_LIBS) -lm
+API_LINK  := $(API_LIB) $(CORE_LINK) $(CJSON_LIBS) $(DC_LIBS)
+
+TEST_CORE_SRC := $(wildcard tests/core/test_*.c)
+TEST_API_SRC  := $(wildcard tests/api/test_*.c)
+TEST_CORE_BIN := $(TEST_CORE_SRC:%.c=$(BUILD)/%)
+TEST_API_BIN  := $(TEST_API_SRC:%.c=$(BUILD)/%)
+TEST_BIN      := $(TEST_CORE_BIN) $(TEST_API_BIN)
+
+CLI_BIN   := $(BUILD)/cfacs-check
+BENCH_BIN := $(BUILD)/bench-core
+
+.PHONY: all deps test bench asan clean check-layers format check-format
+.DEFAULT_GOAL := all
+
+all: deps
+	@$(MAKE) --no-print-directory build-all
+
+.PHONY: build-all
+build-all: $(CORE_LIB) $(API_LIB) $(CLI_BIN) $(TEST_BIN) $(BENCH_BIN)
+
+deps:
+	@bash scripts/deps.sh
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) $(CJSON_CFLAGS) -c $< -o $@
+
+$(BUILD)/%.o: %.cc
+	@mkdir -p $(dir $@)
+	$(CXX) $(CXXFLAGS_ALL) -c $< -o $@
+
+$(CORE_LIB): $(CORE_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@ && ar rcs $@ $^
+
+$(API_LIB): $(API_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@ && ar rcs $@ $^
+
+$(TEST_CORE_BIN): $(BUILD)/tests/core/%: $(BUILD)/tests/core/%.o $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(CORE_LINK) -o $@
+
+$(TEST_API_BIN): $(BUILD)/tests/api/%: $(BUILD)/tests/api/%.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
+
+$(BUILD)/cfacs-check: $(BUILD)/cli/cfacs_check.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
+
+$(BENCH_BIN): $(BUILD)/bench/bench_core.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
+
+# The test suite: every unit/property test program, then the reference
+# check on the shipped cases. Ends with the summed "N passed, N failed".
+test: all check-layers
+	@bash scripts/run-tests.sh $(BUILD)
+
+bench: all
+	@$(BENCH_BIN) tests/data/airfoils/sc20714.dat
+
+# AddressSanitizer + UndefinedBehaviorSanitizer build of everything, in its
+# own folder, running the same test suite.
+asan: deps
+	@$(MAKE) --no-print-directory BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" \
+	    SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=all" build-all
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	    bash scripts/run-tests.sh build-asan
+
+check-layers:
+	@bash scripts/check-layers.sh
+
+format:
+	clang-format -i $(CORE_SRC) $(wildcard core/*.h) $(API_SRC) $(wildcard api/*.h)
+
+check-format:
+	clang-format --dry-run --Werror $(CORE_SRC) $(wildcard core/*.h) $(API_SRC) $(wildcard api/*.h)
+
+clean:
+	rm -rf build build-asan
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,297 @@
+/*
+ * refcheck.c - the reference-case runner behind `cfacs check`.
+ *
+ * Reads each case with cJSON, maps its options onto core settings
+ * (normalize: false, the data are used exactly as given), runs the step
+ * and compares with the reference solution under the tolerance of
+ * refcheck.h. A case that cannot be run (bad fields, core error) fails
+ * with a note; it never aborts the whole file.
+ */
+#include "refcheck.h"
+
+#include "core/smoother.h"
+
+#include <cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define REFCHECK_NESTING 64
+
+/* Reads a numeric array member into a malloc'd buffer. */
+static double *
+read_array(const cJSON *obj, const char *key, int *n)
+{
+    const cJSON *arr = cJSON_GetObjectItemCaseSensitive(obj, key);
+    *n = 0;
+    if (!cJSON_IsArray(arr))
+        return NULL;
+    int len = cJSON_GetArraySize(arr);
+    if (len <= 0 || len > CF_MAX_POINTS)
+        return NULL;
+    double *v = malloc(sizeof(double) * (size_t)len);
+    if (!v)
+        return NULL;
+    int i = 0;
+    const cJSON *it;
+    cJSON_ArrayForEach(it, arr)
+    {
+        if (!cJSON_IsNumber(it) || !isfinite(it->valuedouble)) {
+            free(v);
+            return NULL;
+        }
+        v[i++] = it->valuedouble;
+    }
+    *n = len;
+    return v;
+}
+
+static double
+num_or(const cJSON *obj, const char *key, double dflt)
+{
+    const cJSON *it = cJSON_GetObjectItemCaseSensitive(obj, key);
+    return cJSON_IsNumber(it) ? it->valuedouble : dflt;
+}
+
+/* The reference n0 (0 for null). */
+static int
+ref_n0(const cJSON *c)
+{
+    const cJSON *it = cJSON_GetObjectItemCaseSensitive(c, "n0");
+    return cJSON_IsNumber(it) ? it->valueint : 0;
+}
+
+/* True when the reference history shows n0 - 1 or n0 + 1 within 1e-6
+ * relative of the target, so an adjacent choice is a rounding-level tie. */
+static bool
+n0_tie(const cJSON *c, int ours, double target)
+{
+    const cJSON *h = cJSON_GetObjectItemCaseSensitive(c, "n0_history");
+    const cJSON *it;
+    cJSON_ArrayForEach(it, h)
+    {
+        const cJSON *k = cJSON_GetArrayItem(it, 0), *e = cJSON_GetArrayItem(it, 1);
+        if (!cJSON_IsNumber(k) || !cJSON_IsNumber(e))
+            continue;
+        if ((k->valueint == ours || k->valueint == ours - 1 ||
+             k->valueint == ours + 1) &&
+            fabs(e->valuedouble - target) <= 1e-6 * target)
+            return true;
+    }
+    return false;
+}
+
+static void
+settings_from_options(const cJSON *opt, struct cf_surface_settings *s)
+{
+    cf_surface_settings_default(s);
+    s->epsilon = num_or(opt, "eps", 0.0);
+    s->x_start = num_or(opt, "xstart", 0.0);
+    s->x_end = num_or(opt, "xend", 1.0);
+    const cJSON *kr = cJSON_GetObjectItemCaseSensitive(opt, "knot_reduction");
+    if (cJSON_IsString(kr) && strcmp(kr->valuestring, "off") == 0)
+        s->knot_reduction = CF_KNOTS_OFF;
+    else if (cJSON_IsNumber(kr)) {
+        s->knot_reduction = CF_KNOTS_FIXED;
+        s->n0 = kr->valueint;
+    } else if (cJSON_IsFalse(kr) || cJSON_IsNull(kr))
+        s->knot_reduction = CF_KNOTS_OFF;
+    const cJSON *th = cJSON_GetObjectItemCaseSensitive(opt, "thickness_x");
+    const cJSON *it;
+    cJSON_ArrayForEach(it, th)
+    {
+        if (cJSON_IsNumber(it) && s->n_stations < CF_MAX_STATIONS)
+            s->stations[s->n_stations++] = it->valuedouble;
+    }
+    if (cJSON_IsNumber(th))
+        s->stations[s->n_stations++] = th->valuedouble;
+}
+
+/* max|v - ref| / max|y - ref| over n points. */
+static double
+deviation(const double *v, const double *y, const double *ref, int n)
+{
+    double num = 0.0, den = 0.0;
+    for (int i = 0; i < n; i++) {
+        num = fmax(num, fabs(v[i] - ref[i]));
+        den = fmax(den, fabs(y[i] - ref[i]));
+    }
+    return den > 0.0 ? num / den : (num > 0.0 ? HUGE_VAL : 0.0);
+}
+
+static void
+run_surface_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
+{
+    int n = 0, ny = 0, nr = 0;
+    double *x = read_array(c, "x", &n), *y = read_array(c, "y", &ny);
+    double *ref = read_array(c, "ybar", &nr);
+    double *v = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1));
+    const cJSON *surf = cJSON_GetObjectItemCaseSensitive(c, "surface");
+    const cJSON *opt = cJSON_GetObjectItemCaseSensitive(c, "options");
+    if (!x || !y || !ref || !v || n != ny || n != nr || !cJSON_IsObject(opt)) {
+        snprintf(r->note, sizeof r->note, "case lacks x, y, ybar or options");
+        goto done;
+    }
+    struct cf_surface_settings s;
+    settings_from_options(opt, &s);
+    bool lower = cJSON_IsString(surf) && strcmp(surf->valuestring, "lower") == 0;
+    s.surface = lower ? CF_LOWER : CF_UPPER;
+    struct cf_airfoil af = {0};
+    if (lower) {
+        af.n_lower = n, af.xl = x, af.yl = y;
+    } else {
+        af.n_upper = n, af.xu = x, af.yu = y;
+    }
+    struct cf_step_info info;
+    struct cf_error err;
+    cf_error_init(&err);
+    if (cf_smoother_surface(sm, &af, &s, v, &info, &err) != CF_OK) {
+        snprintf(r->note, sizeof r->note, "core error: %s", err.msg);
+        goto done;
+    }
+    r->max_dev_rel = deviation(v, y, ref, n);
+    r->n0 = info.n0;
+    r->n0_ref = ref_n0(c);
+    bool n0_ok = r->n0 == r->n0_ref ||
+                 (abs(r->n0 - r->n0_ref) == 1 &&
+                  n0_tie(c, r->n0, 0.05 * s.epsilon));
+    r->ok = r->max_dev_rel <= 1e-4 && n0_ok;
+    if (!r->ok)
+        snprintf(r->note, sizeof r->note, "%s%s",
+                 r->max_dev_rel > 1e-4 ? "deviation above 1e-4 " : "",
+                 n0_ok ? "" : "n0 differs");
+done:
+    free(x);
+    free(y);
+    free(ref);
+    free(v);
+}
+
+static void
+run_le_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
+{
+    int nu = 0, nl = 0, k1 = 0, k2 = 0, k3 = 0, k4 = 0, k5 = 0, k6 = 0;
+    double *xu = read_array(c, "xu", &nu), *yu = read_array(c, "yu", &k1);
+    double *xl = read_array(c, "xl", &nl), *yl = read_array(c, "yl", &k2);
+    double *xub = read_array(c, "xu_bar", &k3), *xlb = read_array(c, "xl_bar", &k4);
+    double *ou = malloc(sizeof(double) * (size_t)(nu > 0 ? nu : 1));
+    double *ol = malloc(sizeof(double) * (size_t)(nl > 0 ? nl : 1));
+    const cJSON *opt = cJSON_GetObjectItemCaseSensitive(c, "options");
+    r->n0 = r->n0_ref = -1;
+    (void)k5;
+    (void)k6;
+    if (!xu || !yu || !xl || !yl || !xub || !xlb || !ou || !ol || nu != k1 ||
+        nl != k2 || nu != k3 || nl != k4 || !cJSON_IsObject(opt)) {
+        snprintf(r->note, sizeof r->note, "case lacks LE section fields");
+        goto done;
+    }
+    struct cf_le_settings s;
+    cf_le_settings_default(&s);
+    s.epsilon = num_or(opt, "eps", 0.0);
+    s.beta = num_or(opt, "beta", s.beta);
+    s.delta = num_or(opt, "delta", s.delta);
+    struct cf_airfoil af = {nu, xu, yu, nl, xl, yl};
+    struct cf_step_info info;
+    struct cf_error err;
+    cf_error_init(&err);
+    if (cf_smoother_le(sm, &af, &s, ou, ol, &info, &err) != CF_OK) {
+        snprintf(r->note, sizeof r->note, "core error: %s", err.msg);
+        goto done;
+    }
+    double du = deviation(ou, xu, xub, nu), dl = deviation(ol, xl, xlb, nl);
+    double num = 0.0, den = 0.0;
+    for (int i = 0; i < nu; i++) {
+        num = fmax(num, fabs(ou[i] - xub[i]));
+        den = fmax(den, fabs(xu[i] - xub[i]));
+    }
+    for (int i = 0; i < nl; i++) {
+        num = fmax(num, fabs(ol[i] - xlb[i]));
+        den = fmax(den, fabs(xl[i] - xlb[i]));
+    }
+    (void)du;
+    (void)dl;
+    r->max_dev_rel = den > 0.0 ? num / den : (num > 0.0 ? HUGE_VAL : 0.0);
+    bool k_ok = info.k1_lower == (int)num_or(c, "k1L", -1) &&
+                info.k2_lower == (int)num_or(c, "k2L", -1) &&
+                info.k1_upper == (int)num_or(c, "k1U", -1) &&
+                info.k2_upper == (int)num_or(c, "k2U", -1);
+    r->ok = r->max_dev_rel <= 1e-4 && k_ok;
+    if (!r->ok)
+        snprintf(r->note, sizeof r->note, "%s%s",
+                 r->max_dev_rel > 1e-4 ? "deviation above 1e-4 " : "",
+                 k_ok ? "" : "section indices differ");
+done:
+    free(xu);
+    free(yu);
+    free(xl);
+    free(yl);
+    free(xub);
+    free(xlb);
+    free(ou);
+    free(ol);
+}
+
+static void
+run_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
+{
+    const cJSON *kind = cJSON_GetObjectItemCaseSensitive(c, "kind");
+    const cJSON *input = cJSON_GetObjectItemCaseSensitive(c, "input");
+    const cJSON *surf = cJSON_GetObjectItemCaseSensitive(c, "surface");
+    memset(r, 0, sizeof *r);
+    r->max_dev_rel = NAN;
+    snprintf(r->kind, sizeof r->kind, "%s",
+             cJSON_IsString(kind) ? kind->valuestring : "?");
+    snprintf(r->input, sizeof r->input, "%s%s%s",
+             cJSON_IsString(input) ? input->valuestring : "?",
+             cJSON_IsString(surf) ? ":" : "",
+             cJSON_IsString(surf) ? surf->valuestring : "");
+    if (strcmp(r->kind, "cfacs_surface") == 0)
+        run_surface_case(c, sm, r);
+    else if (strcmp(r->kind, "le_section") == 0)
+        run_le_case(c, sm, r);
+    else {
+        r->skipped = true;
+        r->n0 = r->n0_ref = -1;
+        snprintf(r->note, sizeof r->note, "method not implemented in core");
+    }
+}
+
+enum cf_status
+refcheck_run(const char *json, size_t len, struct refcheck_result **results,
+             int *count, struct cf_error *err)
+{
+    *results = NULL;
+    *count = 0;
+    cJSON *root = cJSON_ParseWithLengthOpts(json, len, NULL, 0);
+    if (!root)
+        return CF_ERROR(err, CF_EPARSE, "cases file is not valid JSON");
+    if (!cJSON_IsArray(root)) {
+        cJSON_Delete(root);
+        return CF_ERROR(err, CF_EPARSE, "cases file must be a JSON array");
+    }
+    int n = cJSON_GetArraySize(root);
+    struct refcheck_result *res = calloc((size_t)(n > 0 ? n : 1), sizeof *res);
+    cf_smoother *sm = cf_smoother_create(CF_MAX_POINTS, err);
+    if (!res || !sm) {
+        free(res);
+        cf_smoother_destroy(sm);
+        cJSON_Delete(root);
+        return err && err->code != CF_OK ? err->code
+                                         : CF_ERROR(err, CF_ENOMEM, "no memory");
+    }
+    int i = 0;
+    const cJSON *c;
+    cJSON_ArrayForEach(c, root) { run_case(c, sm, &res[i++]); }
+    cf_smoother_destroy(sm);
+    cJSON_Delete(root);
+    *results = res;
+    *count = n;
+    return CF_OK;
+}
+
+void
+refcheck_free(struct refcheck_result *results)
+{
+    free(results);
+}

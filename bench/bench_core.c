@@ -1,0 +1,160 @@
+/*
+ * bench_core.c - `make bench`: median time of one CFACS surface step.
+ *
+ * Cases: the sc20714 upper surface (n = 103, read from the shipped file)
+ * and synthetic noisy surfaces (NACA 0012-like thickness on a cosine
+ * grid, rounded to 4 decimals like the UIUC SC(2) files) at n = 250 ..
+ * 8000. Each case runs a full-chord step (epsilon 0.01, automatic knot
+ * reduction) and a 0.2-0.7 segment step; the median over repeated runs is
+ * printed with the QP solves and factorizations of one run, as a table
+ * and as machine-readable "bench step=... n=... median_ms=..." lines.
+ */
+#include "api/airfoil_io.h"
+#include "core/smoother.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define MAX_REPEAT 201
+
+static double
+now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+static int
+cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Synthetic upper surface: NACA 0012 thickness, cosine spacing, 4-decimal
+ * rounding. */
+static void
+synthetic(int n, double *x, double *y)
+{
+    for (int i = 0; i < n; i++) {
+        double xi = 0.5 * (1.0 - cos(M_PI * i / (n - 1)));
+        double yt = 0.6 * (0.2969 * sqrt(xi) - 0.1260 * xi - 0.3516 * xi * xi +
+                           0.2843 * xi * xi * xi - 0.1036 * pow(xi, 4));
+        x[i] = xi;
+        y[i] = round(yt * 1e4) / 1e4;
+    }
+    y[0] = 0.0;
+    x[0] = 0.0;
+}
+
+struct measure {
+    double median_ms; /* median over the repeats */
+    int qp_solves;    /* of one run */
+    int factorizations;
+    double eps;       /* achieved */
+    int ok;           /* step succeeded */
+};
+
+static struct measure
+run_case(cf_smoother *sm, const double *x, const double *y, int n, int segment)
+{
+    struct measure m = {0};
+    struct cf_surface_settings s;
+    cf_surface_settings_default(&s);
+    s.surface = CF_UPPER;
+    s.epsilon = 0.01;
+    if (segment) {
+        s.x_start = 0.2;
+        s.x_end = 0.7;
+    }
+    struct cf_airfoil af = {n, x, y, 0, NULL, NULL};
+    double *out = malloc(sizeof(double) * (size_t)n);
+    double times[MAX_REPEAT];
+    int reps = 0;
+    double total = 0.0;
+    while (out && reps < MAX_REPEAT && (reps < 5 || total < 400.0) &&
+           !(reps >= 1 && total > 2000.0)) {
+        struct cf_step_info info;
+        struct cf_error err;
+        cf_error_init(&err);
+        double t0 = now_ms();
+        if (cf_smoother_surface(sm, &af, &s, out, &info, &err) != CF_OK) {
+            fprintf(stderr, "bench: n=%d: %s\n", n, err.msg);
+            free(out);
+            return m;
+        }
+        times[reps] = now_ms() - t0;
+        total += times[reps++];
+        m.qp_solves = info.qp_solves;
+        m.factorizations = info.factorizations;
+        m.eps = info.epsilon_achieved;
+    }
+    free(out);
+    qsort(times, (size_t)reps, sizeof times[0], cmp_double);
+    m.median_ms = times[reps / 2];
+    m.ok = 1;
+    return m;
+}
+
+int
+main(int argc, char **argv)
+{
+    const char *path = argc > 1 ? argv[1] : "tests/data/airfoils/sc20714.dat";
+    setvbuf(stdout, NULL, _IOLBF, 0);
+    struct airfoil_io_data af;
+    struct cf_error err;
+    airfoil_io_init(&af);
+    cf_error_init(&err);
+    if (airfoil_io_load(path, AIRFOIL_IO_AUTO, &af, &err) != CF_OK) {
+        fprintf(stderr, "bench: %s\n", err.msg);
+        return 2;
+    }
+    static const int sizes[] = {0, 250, 500, 1000, 2000, 4000, 8000};
+    cf_smoother *sm = cf_smoother_create(8000, &err);
+    double *x = malloc(sizeof(double) * 8000), *y = malloc(sizeof(double) * 8000);
+    if (!sm || !x || !y) {
+        fprintf(stderr, "bench: out of memory\n");
+        return 3;
+    }
+    printf("%-8s %6s %12s %9s %15s\n", "step", "n", "median_ms", "qp_solves",
+           "factorizations");
+    double full[7] = {0};
+    for (int k = 0; k < 7; k++) {
+        int n = sizes[k];
+        if (n == 0) {
+            n = (int)af.upper.n;
+            memcpy(x, af.upper.x, sizeof(double) * (size_t)n);
+            memcpy(y, af.upper.y, sizeof(double) * (size_t)n);
+        } else {
+            synthetic(n, x, y);
+        }
+        for (int seg = 0; seg < 2; seg++) {
+            struct measure m = run_case(sm, x, y, n, seg);
+            if (!m.ok) {
+                printf("%-8s %6d failed (see stderr)\n", seg ? "segment" : "full", n);
+                continue;
+            }
+            if (!seg)
+                full[k] = m.median_ms;
+            printf("%-8s %6d %12.4f %9d %15d\n", seg ? "segment" : "full", n,
+                   m.median_ms, m.qp_solves, m.factorizations);
+            printf("bench step=%s n=%d median_ms=%.4f qp_solves=%d "
+                   "factorizations=%d\n",
+                   seg ? "segment" : "full", n, m.median_ms, m.qp_solves,
+                   m.factorizations);
+        }
+    }
+    printf("ratio time(8000)/time(1000) full: %.2f (target <= 10)\n",
+           full[6] / full[3]);
+    printf("sc20714 upper full-chord median: %.4f ms (target <= 1 ms)\n",
+           full[0]);
+    cf_smoother_destroy(sm);
+    free(x);
+    free(y);
+    airfoil_io_clear(&af);
+    return 0;
+}

@@ -1,0 +1,271 @@
+/*
+ * bspline.c - not-a-knot cubic splines in B-spline form.
+ *
+ * Basis values and derivatives come from the Cox-de Boor recurrence and
+ * the derivative formula d/dx N_{j,k} = k (N_{j,k-1}/(tau_{j+k} - tau_j)
+ * - N_{j+1,k-1}/(tau_{j+k+1} - tau_{j+1})) (de Boor, A Practical Guide to
+ * Splines, ch. IX-X), applied repeatedly down to degree 0 so that third
+ * derivatives, constant per knot interval, are exact to rounding. The
+ * collocation matrix is totally positive and banded; it is factored once
+ * per set of sites with LAPACK's band LU.
+ */
+#include "bspline_int.h"
+
+#include "linalg.h"
+
+#include <math.h>
+#include <string.h>
+
+static size_t
+align8(size_t bytes)
+{
+    return (bytes + 7u) & ~(size_t)7u;
+}
+
+size_t
+cf__spline_size(int n_max)
+{
+    size_t n = (size_t)(n_max > 5 ? n_max : 5);
+    return align8(sizeof(double) * (n + 4)) + align8(sizeof(int) * n) +
+           align8(sizeof(double) * 4 * n) +
+           align8(sizeof(double) * CF__SPLINE_LDAB * n) +
+           align8(sizeof(int) * n) + align8(sizeof(double) * 5 * n);
+}
+
+void
+cf__spline_bind(struct cf__spline *sp, void *mem, int n_max)
+{
+    size_t n = (size_t)(n_max > 5 ? n_max : 5);
+    char *p = mem;
+    sp->n = 0;
+    sp->n_max = n_max;
+    sp->knots = (double *)(void *)p;
+    p += align8(sizeof(double) * (n + 4));
+    sp->col_start = (int *)(void *)p;
+    p += align8(sizeof(int) * n);
+    sp->col = (double *)(void *)p;
+    p += align8(sizeof(double) * 4 * n);
+    sp->lu = (double *)(void *)p;
+    p += align8(sizeof(double) * CF__SPLINE_LDAB * n);
+    sp->ipiv = (int *)(void *)p;
+    p += align8(sizeof(int) * n);
+    sp->jump = (double *)(void *)p;
+}
+
+/* Knot span l with knots[l] <= x < knots[l+1], l in [3, n-1]. */
+static int
+find_span(const struct cf__spline *sp, double x)
+{
+    const double *k = sp->knots;
+    int lo = 3, hi = sp->n - 1;
+    if (x >= k[hi])
+        return hi;
+    while (hi - lo > 1) {
+        int mid = lo + (hi - lo) / 2;
+        if (x >= k[mid])
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* Basis derivatives on span l at x: d[k][j] for basis l - 3 + j. */
+static void
+basis_on_span(const double *kn, int l, double x, double d[4][4])
+{
+    /* val[k][i]: N_{l-k+i, k}(x), i = 0..k. */
+    double val[4][4] = {{0}};
+    val[0][0] = 1.0;
+    for (int k = 1; k <= 3; k++) {
+        for (int i = 0; i <= k; i++) {
+            int j = l - k + i;
+            double s = 0.0;
+            if (i > 0) {
+                double den = kn[j + k] - kn[j];
+                if (den > 0.0)
+                    s += (x - kn[j]) / den * val[k - 1][i - 1];
+            }
+            if (i < k) {
+                double den = kn[j + k + 1] - kn[j + 1];
+                if (den > 0.0)
+                    s += (kn[j + k + 1] - x) / den * val[k - 1][i];
+            }
+            val[k][i] = s;
+        }
+    }
+    for (int jj = 0; jj < 4; jj++) {
+        /* coefficients of derivative r of N_{l-3+jj,3} over the degree
+         * 3-r basis functions l-(3-r)..l, propagated one order at a time */
+        double c[5] = {0};
+        c[jj] = 1.0; /* index relative to l - 3 at degree 3 */
+        d[0][jj] = val[3][jj];
+        for (int r = 1; r <= 3; r++) {
+            int k = 4 - r; /* order being differentiated is degree k */
+            double nc[5] = {0};
+            /* c holds coefficients for basis j = l - k + i, i = 0..k, at
+             * degree k; result at degree k-1: j = l - k + 1 + i. */
+            for (int i = 0; i <= k; i++) {
+                int j = l - k + i;
+                if (c[i] == 0.0)
+                    continue;
+                double den1 = kn[j + k] - kn[j];
+                double den2 = kn[j + k + 1] - kn[j + 1];
+                if (den1 > 0.0 && i - 1 >= 0)
+                    nc[i - 1] += k * c[i] / den1;
+                if (den2 > 0.0 && i <= k - 1)
+                    nc[i] -= k * c[i] / den2;
+            }
+            double s = 0.0;
+            for (int i = 0; i <= k - 1; i++) {
+                c[i] = nc[i];
+                s += nc[i] * val[k - 1][i];
+            }
+            c[k] = 0.0;
+            d[r][jj] = s;
+        }
+    }
+}
+
+int
+cf__spline_basis(const struct cf__spline *sp, double x, double d[4][4])
+{
+    double lo = sp->knots[0], hi = sp->knots[sp->n + 3];
+    if (x < lo)
+        x = lo;
+    if (x > hi)
+        x = hi;
+    int l = find_span(sp, x);
+    basis_on_span(sp->knots, l, x, d);
+    return l - 3;
+}
+
+static enum cf_status
+check_sites(const double *t, int n, int n_max, struct cf_error *err)
+{
+    if (n < 5)
+        return CF_ERROR(err, CF_EINVAL, "need at least 5 points, got %d", n);
+    if (n > n_max)
+        return CF_ERROR(err, CF_ELIMIT,
+                        "%d points exceed the workspace size %d", n, n_max);
+    for (int i = 0; i < n; i++) {
+        if (!isfinite(t[i]))
+            return CF_ERROR(err, CF_EINVAL, "site %d is not finite", i + 1);
+        if (i > 0 && !(t[i] > t[i - 1]))
+            return CF_ERROR(err, CF_EINVAL,
+                            "sites not strictly increasing at %d", i + 1);
+    }
+    return CF_OK;
+}
+
+static void
+build_jump_rows(struct cf__spline *sp)
+{
+    int n = sp->n;
+    for (int r = 0; r < n - 4; r++) {
+        int m = r + 4; /* knot index of this interior knot */
+        double right[4][4], left[4][4];
+        basis_on_span(sp->knots, m, sp->knots[m], right);
+        basis_on_span(sp->knots, m - 1, sp->knots[m], left);
+        double *row = sp->jump + 5 * r; /* columns m-4 .. m */
+        for (int j = 0; j < 5; j++)
+            row[j] = 0.0;
+        for (int j = 0; j < 4; j++) {
+            row[j + 1] += right[3][j]; /* basis m-3+j */
+            row[j] -= left[3][j];      /* basis m-4+j */
+        }
+    }
+}
+
+enum cf_status
+cf__spline_setup(struct cf__spline *sp, const double *t, int n,
+                 struct cf_error *err)
+{
+    enum cf_status st = check_sites(t, n, sp->n_max, err);
+    if (st != CF_OK)
+        return st;
+    sp->n = n;
+    double *k = sp->knots;
+    for (int j = 0; j < 4; j++) {
+        k[j] = t[0];
+        k[n + j] = t[n - 1];
+    }
+    for (int j = 4; j < n; j++)
+        k[j] = t[j - 2];
+    const int bw = CF__SPLINE_BAND, ldab = CF__SPLINE_LDAB;
+    memset(sp->lu, 0, sizeof(double) * (size_t)ldab * (size_t)n);
+    for (int i = 0; i < n; i++) {
+        double d[4][4];
+        int first = cf__spline_basis(sp, t[i], d);
+        sp->col_start[i] = first;
+        for (int j = 0; j < 4; j++) {
+            double v = d[0][j];
+            sp->col[4 * i + j] = v;
+            int c = first + j;
+            if (v == 0.0)
+                continue;
+            if (c - i > bw || i - c > bw)
+                return CF_ERROR(err, CF_EINTERNAL,
+                                "collocation entry (%d,%d) outside the band",
+                                i, c);
+            sp->lu[(2 * bw + i - c) + (size_t)c * ldab] = v;
+        }
+    }
+    st = cf__linalg_band_lu(n, bw, bw, sp->lu, ldab, sp->ipiv, err);
+    if (st != CF_OK)
+        return st;
+    build_jump_rows(sp);
+    return CF_OK;
+}
+
+enum cf_status
+cf__spline_interpolate(const struct cf__spline *sp, const double *v,
+                       double *a, struct cf_error *err)
+{
+    memcpy(a, v, sizeof(double) * (size_t)sp->n);
+    return cf__linalg_band_lu_solve(sp->n, CF__SPLINE_BAND, CF__SPLINE_BAND, 0,
+                                    sp->lu, CF__SPLINE_LDAB, sp->ipiv, a, err);
+}
+
+void
+cf__spline_eval(const struct cf__spline *sp, const double *a, double x,
+                double *f, double *f1, double *f2)
+{
+    double d[4][4];
+    int first = cf__spline_basis(sp, x, d);
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+    for (int j = 0; j < 4; j++) {
+        s0 += a[first + j] * d[0][j];
+        s1 += a[first + j] * d[1][j];
+        s2 += a[first + j] * d[2][j];
+    }
+    if (f)
+        *f = s0;
+    if (f1)
+        *f1 = s1;
+    if (f2)
+        *f2 = s2;
+}
+
+void
+cf__spline_jumps(const struct cf__spline *sp, const double *a, double *jumps)
+{
+    for (int r = 0; r < sp->n - 4; r++) {
+        const double *row = sp->jump + 5 * r;
+        double s = 0.0;
+        for (int j = 0; j < 5; j++)
+            s += row[j] * a[r + j];
+        jumps[r] = s;
+    }
+}
+
+void
+cf__spline_values(const struct cf__spline *sp, const double *a, double *v)
+{
+    for (int i = 0; i < sp->n; i++) {
+        const double *row = sp->col + 4 * i;
+        const double *ai = a + sp->col_start[i];
+        v[i] = row[0] * ai[0] + row[1] * ai[1] + row[2] * ai[2] +
+               row[3] * ai[3];
+    }
+}

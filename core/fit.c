@@ -1,0 +1,440 @@
+/*
+ * fit.c - one CFACS data set: assembly of the banded QP, the solves at a
+ * given rho, and the two searches (epsilon on log rho, and n0).
+ *
+ * The epsilon search works on s = ln rho, theta = rho / (1 + rho)
+ * (method.md 2.4): E(s) decreases in s. From the previous rho it steps by
+ * decades until E - epsilon changes sign, then runs the Illinois variant
+ * of regula falsi on ln(E / epsilon), which converges superlinearly, with
+ * every QP warm-started from the previous one. The n0 search is the
+ * bisection of method.md 2.7 on nested feasible sets, warm-started too.
+ */
+#include "smoother_int.h"
+
+#include "jumpmap_int.h"
+
+#include <math.h>
+#include <string.h>
+
+#define LD CF__QP_LDAB
+#define LOG_RHO_MIN (-27.6) /* rho ~ 1e-12: theta -> 0 */
+#define LOG_RHO_MAX (39.0)  /* rho ~ 8.7e16: theta -> 1 */
+#define EPS_REL_TOL 1e-6    /* |E / epsilon - 1| */
+
+static void
+band_add_outer(double *band, int c0, const double *row, int width, int n,
+               double w)
+{
+    for (int a = 0; a < width && c0 + a < n; a++) {
+        if (row[a] == 0.0)
+            continue;
+        for (int b = a; b < width && c0 + b < n; b++)
+            band[(b - a) + LD * (c0 + a)] += w * row[a] * row[b];
+    }
+}
+
+static void
+assemble_bands(cf_smoother *sm)
+{
+    const struct cf__spline *sp = &sm->sp;
+    int n = sm->n;
+    size_t bytes = sizeof(double) * LD * (size_t)n;
+    memset(sm->p1, 0, bytes);
+    memset(sm->p1u, 0, bytes);
+    memset(sm->p2, 0, bytes);
+    for (int i = 0; i < n; i++) {
+        band_add_outer(sm->p1, sp->col_start[i], sp->col + 4 * i, 4, n,
+                       sm->w[i]);
+        band_add_outer(sm->p1u, sp->col_start[i], sp->col + 4 * i, 4, n, 1.0);
+    }
+    memset(sm->q, 0, sizeof(double) * (size_t)n);
+    for (int r = 0; r < n - 4; r++) {
+        double g[5];
+        for (int j = 0; j < 5; j++)
+            g[j] = sm->dw[r] * sp->jump[5 * r + j];
+        band_add_outer(sm->p2, r, g, 5, n, 1.0);
+        for (int j = 0; j < 5; j++)
+            sm->q[r + j] += g[j] * sm->c[r];
+    }
+}
+
+enum cf_status
+cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
+                const double *w, int n, struct cf_error *err)
+{
+    if (n > sm->n_max)
+        return CF_ERROR(err, CF_ELIMIT, "%d points exceed the workspace (%d)",
+                        n, sm->n_max);
+    enum cf_status st = cf__spline_setup(&sm->sp, t, n, err);
+    if (st != CF_OK)
+        return st;
+    sm->n = n;
+    memcpy(sm->t, t, sizeof(double) * (size_t)n);
+    memcpy(sm->y, y, sizeof(double) * (size_t)n);
+    memcpy(sm->w, w, sizeof(double) * (size_t)n);
+    st = cf__jumpmap_weights(&sm->sp, sm->jm_scratch, sm->dw, err);
+    if (st != CF_OK)
+        return st;
+    st = cf__spline_interpolate(&sm->sp, y, sm->ay, err);
+    if (st != CF_OK)
+        return st;
+    cf__spline_jumps(&sm->sp, sm->ay, sm->c);
+    for (int r = 0; r < n - 4; r++)
+        sm->c[r] *= sm->dw[r];
+    assemble_bands(sm);
+    memset(sm->fixed, 0, (size_t)n);
+    sm->n_exact = 0;
+    sm->n0 = 0;
+    cf__qp_reset(&sm->qp);
+    return CF_OK;
+}
+
+static void
+set_row(struct cf__qp *qp, int i, int start, const double *e, int width,
+        double scale, double lo, double hi)
+{
+    qp->row_start[i] = start;
+    for (int j = 0; j < CF__QP_ROW_WIDTH; j++)
+        qp->row[CF__QP_ROW_WIDTH * i + j] = j < width ? scale * e[j] : 0.0;
+    qp->lo[i] = lo;
+    qp->hi[i] = hi;
+}
+
+void
+cf__fit_load_rows(cf_smoother *sm)
+{
+    struct cf__qp *qp = &sm->qp;
+    const struct cf__spline *sp = &sm->sp;
+    int n = sm->n, m = 0;
+    qp->n = n;
+    for (int i = 0; i < n; i++)
+        if (sm->fixed[i]) {
+            set_row(qp, m, sp->col_start[i], sp->col + 4 * i, 4, 1.0, 0.0,
+                    0.0);
+            m++;
+        }
+    for (int k = 0; k < sm->n_exact; k++) {
+        double d[4][4];
+        int first = cf__spline_basis(sp, sm->exact_t[k], d);
+        set_row(qp, m++, first, d[0], 4, 1.0, 0.0, 0.0);
+    }
+    for (int r = 0; r < n - 4; r++) {
+        double c = sm->c[r];
+        bool reduced = sm->n0 > 0 && r + 1 >= sm->n0;
+        double lo = reduced ? -c : -fabs(c) - c;
+        double hi = reduced ? -c : fabs(c) - c;
+        set_row(qp, m++, r, sp->jump + 5 * r, 5, sm->dw[r], lo, hi);
+    }
+    qp->m = m;
+}
+
+static double
+max_abs(const double *v, int n)
+{
+    double m = 0.0;
+    for (int i = 0; i < n; i++)
+        if (fabs(v[i]) > m)
+            m = fabs(v[i]);
+    return m;
+}
+
+/* Solves the loaded QP with tolerances scaled to the data, then forms v
+ * and E. */
+static enum cf_status
+solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
+{
+    struct cf__qp *qp = &sm->qp;
+    int n = sm->n;
+    double yscale = max_abs(sm->y, n);
+    double cscale = max_abs(sm->c, n - 4);
+    double scale = yscale > cscale ? yscale : cscale;
+    if (!(scale > 0.0))
+        scale = 1.0;
+    struct cf__qp_settings s;
+    cf__qp_settings_default(&s);
+    s.eps_primal = 1e-13 * scale;
+    double qs = max_abs(qp->q, n);
+    double hs = 0.0;
+    for (int j = 0; j < n; j++)
+        if (qp->h[LD * j] > hs)
+            hs = qp->h[LD * j];
+    s.eps_dual = 1e-12 * (qs > hs * scale ? qs : hs * scale);
+    struct cf__qp_info info;
+    enum cf_status st = cf__qp_solve(qp, &s, &info, err);
+    sm->qp_solves++;
+    sm->factorizations += info.newton;
+    if (st != CF_OK)
+        return st;
+    sm->kkt = info.dual_res;
+    /* The multiplier method stalls at a residual far above rounding only
+     * when the rows conflict; a stall within 1e-7 of the data scale is
+     * ill-conditioning (theta -> 0), and its iterate is accurate to that
+     * level, which the searches tolerate. */
+    *feasible = true;
+    if (info.outcome != CF__QP_SOLVED && info.primal_res > 1e-7 * scale) {
+        if (info.outcome == CF__QP_INFEASIBLE) {
+            *feasible = false;
+        } else {
+            return CF_ERROR(err, CF_EMAXITER,
+                            "QP did not converge in %d multiplier updates "
+                            "(constraint residual %.3g)",
+                            info.outer, info.primal_res);
+        }
+    }
+    cf__spline_values(&sm->sp, qp->b, sm->scratch1);
+    double ss = 0.0;
+    for (int i = 0; i < n; i++) {
+        double d = sm->fixed[i] ? 0.0 : sm->scratch1[i];
+        sm->v[i] = sm->fixed[i] ? sm->y[i] : sm->y[i] + d;
+        double dv = sm->v[i] - sm->y[i];
+        ss += dv * dv;
+    }
+    *e = 100.0 * sqrt(ss / n);
+    if (!isfinite(*e))
+        return CF_ERROR(err, CF_ENUMERIC, "QP solution is not finite");
+    return CF_OK;
+}
+
+enum cf_status
+cf__fit_solve_rho(cf_smoother *sm, double rho, double *e, bool *feasible,
+                  struct cf_error *err)
+{
+    struct cf__qp *qp = &sm->qp;
+    int n = sm->n;
+    for (size_t k = 0; k < LD * (size_t)n; k++)
+        qp->h[k] = rho * sm->p1[k] + sm->p2[k];
+    memcpy(qp->q, sm->q, sizeof(double) * (size_t)n);
+    return solve_loaded(sm, e, feasible, err);
+}
+
+enum cf_status
+cf__fit_least_distance(cf_smoother *sm, double *e, bool *feasible,
+                       struct cf_error *err)
+{
+    struct cf__qp *qp = &sm->qp;
+    int n = sm->n;
+    memcpy(qp->h, sm->p1u, sizeof(double) * LD * (size_t)n);
+    memset(qp->q, 0, sizeof(double) * (size_t)n);
+    return solve_loaded(sm, e, feasible, err);
+}
+
+static void
+record_theta(struct cf_step_info *info, double s)
+{
+    double rho = exp(s);
+    info->rho = rho;
+    info->theta = rho / (1.0 + rho);
+    info->one_minus_theta = 1.0 / (1.0 + rho);
+}
+
+/* Evaluates f(s) = ln(E(e^s) / epsilon); the budget check is the
+ * caller's. */
+static enum cf_status
+eval_log(cf_smoother *sm, double s, double epsilon, double *f, double *e,
+         struct cf_error *err)
+{
+    bool feasible = true;
+    enum cf_status st = cf__fit_solve_rho(sm, exp(s), e, &feasible, err);
+    if (st != CF_OK)
+        return st;
+    if (!feasible)
+        return CF_ERROR(err, CF_ENUMERIC,
+                        "constraints became infeasible at rho = %.6g", exp(s));
+    *f = *e > 0.0 ? log(*e / epsilon) : -HUGE_VAL;
+    return CF_OK;
+}
+
+/* Illinois regula falsi on a bracket fa > 0 > fb. */
+static enum cf_status
+refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
+       double fb, struct cf_step_info *info, struct cf_error *err)
+{
+    int side = 0;
+    double s = sb, e = 0.0;
+    while (sm->qp_solves < sm->max_qp) {
+        double fa_c = isfinite(fa) ? fa : 50.0, fb_c = isfinite(fb) ? fb : -50.0;
+        s = sb - fb_c * (sb - sa) / (fb_c - fa_c);
+        if (!(s > fmin(sa, sb) && s < fmax(sa, sb)))
+            s = 0.5 * (sa + sb);
+        double f;
+        enum cf_status st = eval_log(sm, s, epsilon, &f, &e, err);
+        if (st != CF_OK)
+            return st;
+        record_theta(info, s);
+        info->epsilon_achieved = e;
+        if (fabs(e / epsilon - 1.0) <= EPS_REL_TOL || fabs(sb - sa) < 1e-13) {
+            info->outcome = CF_REACHED;
+            return CF_OK;
+        }
+        if (f > 0.0) {
+            sa = s;
+            fa = f;
+            if (side == -1)
+                fb *= 0.5;
+            side = -1;
+        } else {
+            sb = s;
+            fb = f;
+            if (side == 1)
+                fa *= 0.5;
+            side = 1;
+        }
+    }
+    info->outcome = CF_SEARCH_LIMIT;
+    return CF_OK;
+}
+
+enum cf_status
+cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
+                       struct cf_step_info *info, struct cf_error *err)
+{
+    double s = info->rho > 0.0 ? log(info->rho) : 0.0;
+    double f, e;
+    enum cf_status st = eval_log(sm, s, epsilon, &f, &e, err);
+    if (st != CF_OK)
+        return st;
+    record_theta(info, s);
+    info->epsilon_achieved = e;
+    if (fabs(e / epsilon - 1.0) <= EPS_REL_TOL) {
+        info->outcome = CF_REACHED;
+        return CF_OK;
+    }
+    double step = f > 0.0 ? 2.302585092994046 : -2.302585092994046;
+    double sp = s, fp = f;
+    while (sm->qp_solves < sm->max_qp) {
+        double sn = sp + step;
+        if (sn > LOG_RHO_MAX || sn < LOG_RHO_MIN) {
+            sn = step > 0.0 ? LOG_RHO_MAX : LOG_RHO_MIN;
+            if (sn == sp)
+                break;
+        }
+        double fn;
+        st = eval_log(sm, sn, epsilon, &fn, &e, err);
+        if (st != CF_OK)
+            return st;
+        record_theta(info, sn);
+        info->epsilon_achieved = e;
+        if (fabs(e / epsilon - 1.0) <= EPS_REL_TOL) {
+            info->outcome = CF_REACHED;
+            return CF_OK;
+        }
+        if ((fn > 0.0) != (fp > 0.0)) {
+            if (fp > 0.0)
+                return refine(sm, epsilon, sp, fp, sn, fn, info, err);
+            return refine(sm, epsilon, sn, fn, sp, fp, info, err);
+        }
+        if (sn == LOG_RHO_MAX || sn == LOG_RHO_MIN) {
+            info->outcome = step > 0.0 ? CF_EPSILON_TOO_SMALL
+                                       : CF_EPSILON_TOO_LARGE;
+            return CF_OK;
+        }
+        sp = sn;
+        fp = fn;
+        step *= 2.0;
+    }
+    info->outcome = CF_SEARCH_LIMIT;
+    return CF_OK;
+}
+
+static enum cf_status
+try_n0(cf_smoother *sm, int n0, double target, bool *good,
+       struct cf_step_info *info, struct cf_error *err)
+{
+    sm->n0 = n0;
+    cf__fit_load_rows(sm);
+    double e = HUGE_VAL;
+    bool feasible = true;
+    enum cf_status st = cf__fit_least_distance(sm, &e, &feasible, err);
+    if (st != CF_OK)
+        return st;
+    if (!feasible)
+        e = HUGE_VAL;
+    if (info->n0_tries < CF_N0_HISTORY) {
+        info->n0_history[info->n0_tries] = n0;
+        info->n0_error[info->n0_tries] = e;
+        info->n0_tries++;
+    }
+    *good = e <= target;
+    return CF_OK;
+}
+
+enum cf_status
+cf__fit_search_n0(cf_smoother *sm, int lo, double target,
+                  struct cf_step_info *info, struct cf_error *err)
+{
+    int hi = sm->n - 4;
+    bool good = false;
+    if (lo < 1)
+        lo = 1;
+    enum cf_status st = try_n0(sm, hi, target, &good, info, err);
+    if (st != CF_OK)
+        return st;
+    if (!good || lo >= hi) {
+        sm->n0 = good ? hi : 0;
+        return CF_OK;
+    }
+    st = try_n0(sm, lo, target, &good, info, err);
+    if (st != CF_OK)
+        return st;
+    if (good) {
+        sm->n0 = lo;
+        return CF_OK;
+    }
+    while (hi - lo > 1) {
+        int mid = lo + (hi - lo) / 2;
+        st = try_n0(sm, mid, target, &good, info, err);
+        if (st != CF_OK)
+            return st;
+        if (good)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    sm->n0 = hi;
+    return CF_OK;
+}
+
+/* Weighted jumps A v into out (n - 4 values). */
+static enum cf_status
+weighted_jumps(cf_smoother *sm, const double *v, double *out,
+               struct cf_error *err)
+{
+    enum cf_status st = cf__spline_interpolate(&sm->sp, v, sm->scratch2, err);
+    if (st != CF_OK)
+        return st;
+    cf__spline_jumps(&sm->sp, sm->scratch2, out);
+    for (int r = 0; r < sm->n - 4; r++)
+        out[r] *= sm->dw[r];
+    return CF_OK;
+}
+
+enum cf_status
+cf__fit_roughness(cf_smoother *sm, const double *v, double *s,
+                  struct cf_error *err)
+{
+    enum cf_status st = weighted_jumps(sm, v, sm->scratch1, err);
+    if (st != CF_OK)
+        return st;
+    double sum = 0.0;
+    for (int r = 0; r < sm->n - 4; r++)
+        sum += sm->scratch1[r] * sm->scratch1[r];
+    *s = sum;
+    return CF_OK;
+}
+
+int
+cf__fit_active_bounds(cf_smoother *sm, const double *v)
+{
+    if (weighted_jumps(sm, v, sm->scratch1, NULL) != CF_OK)
+        return 0;
+    double cs = max_abs(sm->c, sm->n - 4);
+    int count = 0;
+    for (int r = 0; r < sm->n - 4; r++) {
+        if (sm->n0 > 0 && r + 1 >= sm->n0)
+            continue;
+        double bound = fabs(sm->c[r]);
+        if (fabs(sm->scratch1[r]) >= bound - 1e-9 * bound - 1e-12 * cs)
+            count++;
+    }
+    return count;
+}

@@ -1,0 +1,426 @@
+/*
+ * qp.c - proximal augmented-Lagrangian QP solver with semismooth Newton.
+ *
+ * Outer loop (method of multipliers, Hestenes/Powell; proximal variant of
+ * Rockafellar 1976): y_i <- mu_i (z_i - P_i(z_i)), z_i = C_i b + y_i/mu_i,
+ * where b minimises the augmented Lagrangian
+ *   phi(b) = 1/2 b'Hb + q'b + sigma/2 |b - b_prox|^2
+ *            + sum_i mu_i/2 dist(C_i b + y_i/mu_i, [lo_i, hi_i])^2.
+ * phi is convex, piecewise quadratic and C^1; its generalised Newton
+ * matrix is H + sigma I + sum over rows outside their interval of
+ * mu_i C_i'C_i. The step length is exact: phi' along the direction is
+ * piecewise linear and nondecreasing, so its root is found by walking the
+ * sorted breakpoints. Penalties grow per row (x10) when that row's
+ * violation did not shrink by 4. sigma is 0 while H is positive definite
+ * and becomes a small proximal term only if a factorization fails.
+ * Deterministic: fixed loop order, ties in the sort broken by index.
+ */
+#include "qp_int.h"
+
+#include "linalg.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define W CF__QP_ROW_WIDTH
+#define LD CF__QP_LDAB
+
+struct event {
+    double t; /* breakpoint along the direction */
+    int code; /* 2 * row + (0: lower bound, 1: upper bound) */
+};
+
+static size_t
+align8(size_t bytes)
+{
+    return (bytes + 7u) & ~(size_t)7u;
+}
+
+size_t
+cf__qp_size(int n_max, int m_max)
+{
+    size_t n = (size_t)(n_max > 1 ? n_max : 1);
+    size_t m = (size_t)(m_max > 1 ? m_max : 1);
+    size_t d = sizeof(double);
+    return align8(d * LD * n) * 2 + align8(d * n) * 7 +
+           align8(sizeof(int) * m) + align8(d * W * m) + align8(d * m) * 7 +
+           align8(sizeof(struct event) * 2 * m);
+}
+
+static void *
+take(char **p, size_t bytes)
+{
+    void *r = *p;
+    *p += align8(bytes);
+    return r;
+}
+
+void
+cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
+{
+    size_t n = (size_t)(n_max > 1 ? n_max : 1);
+    size_t m = (size_t)(m_max > 1 ? m_max : 1);
+    size_t d = sizeof(double);
+    char *p = mem;
+    qp->n_max = n_max;
+    qp->m_max = m_max;
+    qp->n = qp->m = 0;
+    qp->h = take(&p, d * LD * n);
+    qp->k = take(&p, d * LD * n);
+    qp->q = take(&p, d * n);
+    qp->b = take(&p, d * n);
+    qp->g = take(&p, d * n);
+    qp->d = take(&p, d * n);
+    qp->hd = take(&p, d * n);
+    qp->bprox = take(&p, d * n);
+    (void)take(&p, d * n);
+    qp->row_start = take(&p, sizeof(int) * m);
+    qp->row = take(&p, d * W * m);
+    qp->lo = take(&p, d * m);
+    qp->hi = take(&p, d * m);
+    qp->y = take(&p, d * m);
+    qp->mu = take(&p, d * m);
+    qp->cb = take(&p, d * m);
+    qp->cd = take(&p, d * m);
+    qp->viol = take(&p, d * m);
+    qp->events = take(&p, sizeof(struct event) * 2 * m);
+    qp->sigma = 0.0;
+}
+
+void
+cf__qp_settings_default(struct cf__qp_settings *s)
+{
+    s->eps_primal = 1e-12;
+    s->eps_dual = 1e-12;
+    s->mu_init = 1e4;
+    s->mu_max = 1e10;
+    s->max_outer = 200;
+    s->max_newton = 60;
+}
+
+void
+cf__qp_reset(struct cf__qp *qp)
+{
+    memset(qp->b, 0, sizeof(double) * (size_t)qp->n_max);
+    memset(qp->y, 0, sizeof(double) * (size_t)qp->m_max);
+    for (int i = 0; i < qp->m_max; i++)
+        qp->mu[i] = 0.0;
+}
+
+void
+cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r)
+{
+    for (int i = 0; i < qp->m; i++) {
+        const double *row = qp->row + W * i;
+        const double *bi = b + qp->row_start[i];
+        int width = qp->n - qp->row_start[i];
+        if (width > W)
+            width = W;
+        double s = 0.0;
+        for (int j = 0; j < width; j++)
+            s += row[j] * bi[j];
+        r[i] = s;
+    }
+}
+
+/* out = H x for the symmetric band H. */
+static void
+band_times(const double *h, int n, const double *x, double *out)
+{
+    for (int i = 0; i < n; i++)
+        out[i] = h[LD * i] * x[i];
+    for (int j = 0; j < n; j++) {
+        for (int k = 1; k < LD && j + k < n; k++) {
+            double a = h[k + LD * j]; /* H(j + k, j) */
+            out[j + k] += a * x[j];
+            out[j] += a * x[j + k];
+        }
+    }
+}
+
+static double
+project(double z, double lo, double hi)
+{
+    return z < lo ? lo : (z > hi ? hi : z);
+}
+
+/* Adds w * C_i^T C_i to the band matrix k. */
+static void
+add_row_outer(const struct cf__qp *qp, double *k, int i, double w)
+{
+    const double *row = qp->row + W * i;
+    int c0 = qp->row_start[i];
+    int width = qp->n - c0 < W ? qp->n - c0 : W;
+    for (int a = 0; a < width; a++) {
+        if (row[a] == 0.0)
+            continue;
+        double wa = w * row[a];
+        for (int b = a; b < width; b++)
+            k[(b - a) + LD * (c0 + a)] += wa * row[b];
+    }
+}
+
+/* Gradient of phi at b given cb = C b; returns max |g| and, in *gscale,
+ * the largest term that entered it (for a relative stopping test). */
+static double
+gradient(struct cf__qp *qp, double *gscale)
+{
+    int n = qp->n;
+    band_times(qp->h, n, qp->b, qp->g);
+    for (int j = 0; j < n; j++) {
+        qp->hd[j] = fabs(qp->g[j]) + fabs(qp->q[j]); /* scale record */
+        qp->g[j] += qp->q[j] + qp->sigma * (qp->b[j] - qp->bprox[j]);
+    }
+    for (int i = 0; i < qp->m; i++) {
+        double z = qp->cb[i] + qp->y[i] / qp->mu[i];
+        double v = z - project(z, qp->lo[i], qp->hi[i]);
+        if (v == 0.0)
+            continue;
+        const double *row = qp->row + W * i;
+        int c0 = qp->row_start[i];
+        int width = n - c0 < W ? n - c0 : W;
+        for (int a = 0; a < width; a++) {
+            double term = qp->mu[i] * v * row[a];
+            qp->g[c0 + a] += term;
+            qp->hd[c0 + a] += fabs(term);
+        }
+    }
+    double gmax = 0.0, hmax = 0.0;
+    for (int j = 0; j < n; j++) {
+        if (fabs(qp->g[j]) > gmax)
+            gmax = fabs(qp->g[j]);
+        if (fabs(qp->hd[j]) > hmax)
+            hmax = fabs(qp->hd[j]);
+    }
+    *gscale = hmax;
+    return gmax;
+}
+
+static int
+event_cmp(const void *pa, const void *pb)
+{
+    const struct event *a = pa, *b = pb;
+    if (a->t < b->t)
+        return -1;
+    if (a->t > b->t)
+        return 1;
+    return (a->code > b->code) - (a->code < b->code);
+}
+
+/* Exact minimiser t > 0 of phi(b + t d): root of the piecewise-linear,
+ * nondecreasing phi'(t). *crossed counts the breakpoints passed (0: the
+ * active set did not change, so a unit step is the exact minimiser). */
+static double
+line_search(struct cf__qp *qp, int *crossed)
+{
+    int n = qp->n;
+    band_times(qp->h, n, qp->d, qp->hd);
+    double slope = 0.0, val = 0.0;
+    for (int j = 0; j < n; j++) {
+        slope += qp->d[j] * (qp->hd[j] + qp->sigma * qp->d[j]);
+        val += qp->d[j] * qp->g[j];
+    }
+    cf__qp_rows_times(qp, qp->d, qp->cd);
+    struct event *ev = qp->events;
+    int ne = 0;
+    for (int i = 0; i < qp->m; i++) {
+        double a = qp->cd[i];
+        if (a == 0.0)
+            continue;
+        double z = qp->cb[i] + qp->y[i] / qp->mu[i];
+        double lo = qp->lo[i], hi = qp->hi[i], w = qp->mu[i] * a * a;
+        if (lo == hi) { /* an equality is penalised on both sides */
+            slope += w;
+            continue;
+        }
+        if ((z < lo || (z == lo && a < 0.0)) || (z > hi || (z == hi && a > 0.0)))
+            slope += w;
+        if (a > 0.0) {
+            if (z < lo)
+                ev[ne++] = (struct event){(lo - z) / a, 2 * i};
+            if (z < hi)
+                ev[ne++] = (struct event){(hi - z) / a, 2 * i + 1};
+        } else {
+            if (z > hi)
+                ev[ne++] = (struct event){(hi - z) / a, 2 * i + 1};
+            if (z > lo)
+                ev[ne++] = (struct event){(lo - z) / a, 2 * i};
+        }
+    }
+    *crossed = 0;
+    if (val >= 0.0)
+        return 0.0;
+    qsort(ev, (size_t)ne, sizeof *ev, event_cmp);
+    double t = 0.0;
+    for (int e = 0; e < ne; e++) {
+        if (slope > 0.0) {
+            double root = t - val / slope;
+            if (root <= ev[e].t)
+                return root;
+        }
+        *crossed = e + 1;
+        val += slope * (ev[e].t - t);
+        t = ev[e].t;
+        int i = ev[e].code / 2, upper = ev[e].code % 2;
+        double a = qp->cd[i], w = qp->mu[i] * a * a;
+        /* crossing a lower bound upwards or an upper bound downwards
+         * leaves the penalised region; the other two crossings enter it */
+        if ((!upper && a > 0.0) || (upper && a < 0.0))
+            slope -= w;
+        else
+            slope += w;
+        if (slope < 0.0)
+            slope = 0.0;
+    }
+    return slope > 0.0 ? t - val / slope : t;
+}
+
+static enum cf_status
+newton_step(struct cf__qp *qp, double hscale, struct cf_error *err)
+{
+    int n = qp->n;
+    for (;;) {
+        memcpy(qp->k, qp->h, sizeof(double) * LD * (size_t)n);
+        for (int j = 0; j < n; j++)
+            qp->k[LD * j] += qp->sigma;
+        for (int i = 0; i < qp->m; i++) {
+            double z = qp->cb[i] + qp->y[i] / qp->mu[i];
+            if (qp->lo[i] == qp->hi[i] || z < qp->lo[i] || z > qp->hi[i])
+                add_row_outer(qp, qp->k, i, qp->mu[i]);
+        }
+        struct cf_error local;
+        cf_error_init(&local);
+        if (cf__linalg_band_cholesky(n, CF__QP_KD, qp->k, LD, &local) == CF_OK)
+            break;
+        /* H is only semidefinite in floating point: regularise */
+        double next = qp->sigma > 0.0 ? qp->sigma * 100.0 : 1e-13 * hscale;
+        if (!(next < 1e-2 * hscale) || !isfinite(next))
+            return CF_ERROR(err, CF_ENUMERIC,
+                            "Newton matrix not positive definite (%s)",
+                            local.msg);
+        qp->sigma = next;
+    }
+    for (int j = 0; j < n; j++)
+        qp->d[j] = -qp->g[j];
+    return cf__linalg_band_cholesky_solve(n, CF__QP_KD, qp->k, LD, qp->d, err);
+}
+
+static void
+init_penalties(struct cf__qp *qp, const struct cf__qp_settings *s,
+               double hscale)
+{
+    for (int i = 0; i < qp->m; i++) {
+        if (qp->mu[i] > 0.0)
+            continue;
+        const double *row = qp->row + W * i;
+        double nrm = 0.0;
+        for (int a = 0; a < W; a++)
+            nrm += row[a] * row[a];
+        qp->mu[i] = s->mu_init * hscale / (nrm > 0.0 ? nrm : 1.0);
+    }
+}
+
+static double
+primal_residual(const struct cf__qp *qp)
+{
+    double r = 0.0;
+    for (int i = 0; i < qp->m; i++) {
+        double v = fabs(qp->cb[i] - project(qp->cb[i], qp->lo[i], qp->hi[i]));
+        if (v > r)
+            r = v;
+    }
+    return r;
+}
+
+/* Inner problem: Newton steps until the gradient of phi is small. */
+static enum cf_status
+inner_solve(struct cf__qp *qp, const struct cf__qp_settings *s, double hscale,
+            double tol, struct cf__qp_info *info, struct cf_error *err)
+{
+    for (int it = 0; it < s->max_newton; it++) {
+        cf__qp_rows_times(qp, qp->b, qp->cb);
+        double gscale;
+        double gmax = gradient(qp, &gscale);
+        if (gmax <= tol || gmax <= 1e-14 * gscale)
+            return CF_OK;
+        enum cf_status st = newton_step(qp, hscale, err);
+        if (st != CF_OK)
+            return st;
+        info->newton++;
+        int crossed;
+        double t = line_search(qp, &crossed);
+        if (!(t > 0.0) || !isfinite(t))
+            break;
+        for (int j = 0; j < qp->n; j++)
+            qp->b[j] += t * qp->d[j];
+        /* a full step inside one quadratic piece is its exact minimiser */
+        if (crossed == 0 && fabs(t - 1.0) < 1e-9)
+            break;
+    }
+    cf__qp_rows_times(qp, qp->b, qp->cb);
+    return CF_OK;
+}
+
+enum cf_status
+cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
+             struct cf__qp_info *info, struct cf_error *err)
+{
+    int n = qp->n;
+    double hscale = 0.0;
+    for (int j = 0; j < n; j++)
+        if (qp->h[LD * j] > hscale)
+            hscale = qp->h[LD * j];
+    if (!(hscale > 0.0) || !isfinite(hscale))
+        return CF_ERROR(err, CF_ENUMERIC, "QP Hessian has no positive diagonal");
+    memset(info, 0, sizeof *info);
+    init_penalties(qp, s, hscale);
+    qp->sigma = 0.0;
+    double *prev_viol = qp->viol;
+    double best = HUGE_VAL;
+    int stall = 0;
+    for (int outer = 0; outer < s->max_outer; outer++) {
+        memcpy(qp->bprox, qp->b, sizeof(double) * (size_t)n);
+        enum cf_status st =
+            inner_solve(qp, s, hscale, 0.1 * s->eps_dual, info, err);
+        if (st != CF_OK)
+            return st;
+        info->outer = outer + 1;
+        for (int i = 0; i < qp->m; i++) {
+            double z = qp->cb[i] + qp->y[i] / qp->mu[i];
+            qp->y[i] = qp->mu[i] * (z - project(z, qp->lo[i], qp->hi[i]));
+        }
+        double pr = primal_residual(qp);
+        double dr = 0.0;
+        for (int j = 0; j < n; j++) {
+            double v = fabs(qp->sigma * (qp->b[j] - qp->bprox[j]));
+            if (v > dr)
+                dr = v;
+        }
+        info->primal_res = pr;
+        info->dual_res = dr + 0.1 * s->eps_dual;
+        if (pr <= s->eps_primal && dr <= 0.9 * s->eps_dual)
+            return CF_OK;
+        if (pr < 0.5 * best) {
+            best = pr;
+            stall = 0;
+        } else if (++stall > 8) {
+            int grown = 0;
+            for (int i = 0; i < qp->m; i++)
+                grown |= qp->mu[i] < s->mu_max * hscale;
+            if (!grown) {
+                info->outcome = CF__QP_INFEASIBLE;
+                return CF_OK;
+            }
+        }
+        for (int i = 0; i < qp->m; i++) {
+            double v = fabs(qp->cb[i] - project(qp->cb[i], qp->lo[i], qp->hi[i]));
+            if (v > s->eps_primal && outer > 0 && v > 0.25 * prev_viol[i] &&
+                qp->mu[i] < s->mu_max * hscale)
+                qp->mu[i] *= 10.0;
+            prev_viol[i] = v;
+        }
+    }
+    info->outcome = CF__QP_MAX_ITER;
+    return CF_OK;
+}

@@ -1,0 +1,105 @@
+/*
+ * qp_int.h - the banded convex QP solver of the CFACS core (internal).
+ *
+ * Problem:   minimise 1/2 b^T H b + q^T b   subject to  lo <= C b <= hi
+ * H is symmetric positive (semi)definite with half-bandwidth CF__QP_KD,
+ * stored lower in LAPACK band layout; each row of C has at most
+ * CF__QP_ROW_WIDTH consecutive nonzeros starting at row_start[i];
+ * equalities have lo = hi; -HUGE_VAL / HUGE_VAL mark a missing side.
+ *
+ * Method: proximal augmented Lagrangian (method of multipliers) with a
+ * semismooth Newton inner solver and an exact line search on the
+ * piecewise-quadratic augmented Lagrangian (the approach of QPALM,
+ * Hermans, Themelis and Patrinos 2019, and of the primal-dual active-set
+ * method of Hintermueller, Ito and Kunisch 2002). Every Newton matrix is
+ * H + sigma I + C_A^T M C_A for the rows A outside their bounds, which is
+ * banded and positive definite whatever the rank of C_A: linearly
+ * dependent and implicit equalities (method.md 2.5) need no special case.
+ * All storage is allocated by the owner once (cf__qp_size); solves never
+ * allocate. Warm starts: b and the multipliers are kept between solves.
+ */
+#ifndef CF_QP_INT_H
+#define CF_QP_INT_H
+
+#include "status.h"
+
+#include <stddef.h>
+
+#define CF__QP_KD 4        /* half-bandwidth of H and of C^T C */
+#define CF__QP_LDAB 5      /* CF__QP_KD + 1 */
+#define CF__QP_ROW_WIDTH 5 /* nonzeros per constraint row */
+
+/* Stopping rules and limits of one solve. */
+struct cf__qp_settings {
+    double eps_primal; /* max allowed |C b - proj(C b)| (absolute) */
+    double eps_dual;   /* max allowed |H b + q + C^T y| (absolute) */
+    double mu_init;    /* initial penalty, relative to diag(H) / |C_i|^2 */
+    double mu_max;     /* largest penalty, same scale */
+    int max_outer;     /* multiplier updates */
+    int max_newton;    /* Newton steps per inner problem */
+};
+
+/* Outcome of one solve (not an error: the status is CF_OK). */
+enum cf__qp_outcome {
+    CF__QP_SOLVED = 0,     /* both residuals within tolerance */
+    CF__QP_MAX_ITER = 1,   /* limits reached first */
+    CF__QP_INFEASIBLE = 2, /* primal residual stalled at maximal penalty */
+};
+
+/* Counters and residuals of one solve. */
+struct cf__qp_info {
+    enum cf__qp_outcome outcome; /* see enum */
+    int outer;                   /* multiplier updates done */
+    int newton;                  /* Newton steps = factorizations */
+    double primal_res;           /* final max constraint violation */
+    double dual_res;             /* final max stationarity residual */
+};
+
+/* The problem data and solver state; arrays are bound to one block. */
+struct cf__qp {
+    int n_max, m_max; /* capacity */
+    int n, m;         /* current sizes */
+    double *h;        /* LDAB x n band of H (lower) */
+    double *q;        /* n: linear term */
+    int *row_start;   /* m: first column of row i */
+    double *row;      /* WIDTH x m: entries of row i */
+    double *lo, *hi;  /* m: bounds */
+    double *b;        /* n: primal iterate (warm start in, solution out) */
+    double *y;        /* m: multipliers (warm start in, solution out) */
+    double *mu;       /* m: penalties */
+    /* scratch */
+    double *k;       /* LDAB x n Newton matrix */
+    double *g, *d;   /* n: gradient, direction */
+    double *hd;      /* n: H d */
+    double *cb, *cd; /* m: C b, C d */
+    void *events;    /* 2m line-search breakpoints (struct in qp.c) */
+    double *bprox;   /* n: proximal centre */
+    double *viol;    /* m: row violations of the previous outer step */
+    double sigma;    /* proximal weight used in the last solve */
+};
+
+/* Bytes for a solver of n_max variables and m_max rows. */
+size_t cf__qp_size(int n_max, int m_max);
+
+/* Binds the arrays of qp to mem (cf__qp_size bytes). */
+void cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max);
+
+/* Default stopping rules (tolerances must be scaled by the caller). */
+void cf__qp_settings_default(struct cf__qp_settings *s);
+
+/* Resets the warm start: b = 0, multipliers 0, penalties to be set by the
+ * next solve. */
+void cf__qp_reset(struct cf__qp *qp);
+
+/* Solves the problem currently held in qp from the current b and y.
+ * Returns CF_ENUMERIC when a factorization fails even with
+ * regularisation, CF_OK otherwise (outcome in info). O(n) per Newton
+ * step. */
+enum cf_status cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
+                            struct cf__qp_info *info, struct cf_error *err)
+    CF_WARN_UNUSED;
+
+/* r = C b for the current rows (m values). */
+void cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r);
+
+#endif /* CF_QP_INT_H */

@@ -1,0 +1,93 @@
+/*
+ * smoother_int.h - the workspace behind cf_smoother and the fitting
+ * machinery shared by the surface and LE steps (internal to core).
+ *
+ * A "fit" is one CFACS data set: sites t, values y, fit weights W
+ * (1/tau^2), fixed points, extra equality rows, and the first reduced jump
+ * row n0. In B-spline coefficients a = a_y + b the QP of method.md 2.4,
+ * divided by 2(1 - theta), is
+ *   min 1/2 b'(rho B'WB + G'G) b + (G'c)'b,  G = D J, c = A y,
+ * subject to (B b)_i = 0 at fixed points, e(t_s)'b = 0 at exact stations,
+ * G_r b = -c_r for reduced rows and -|c_r| - c_r <= G_r b <= |c_r| - c_r
+ * for the others. The least-distance problem of the n0 search uses
+ * H = B'B and q = 0 with the same rows. Everything lives in one block
+ * allocated by cf_smoother_create.
+ */
+#ifndef CF_SMOOTHER_INT_H
+#define CF_SMOOTHER_INT_H
+
+#include "bspline_int.h"
+#include "qp_int.h"
+#include "smoother.h"
+
+#include <stdbool.h>
+
+struct cf_smoother {
+    int n_max;                 /* capacity per data set */
+    struct cf_allocator alloc; /* hooks the block came from */
+    void *block;               /* the single allocation */
+    struct cf__spline sp;      /* spline of the data set being fitted */
+    struct cf__spline aux;     /* spline of the other surface (thickness) */
+    struct cf__qp qp;          /* solver */
+    struct cf__qp_settings qs; /* its stopping rules for this fit */
+    void *jm_scratch;          /* row-weight scratch */
+    int n;                     /* points of the current fit */
+    double *t, *y, *w;         /* sites, original values, fit weights */
+    double *dw;                /* n - 4 row weights of A */
+    double *ay, *c;            /* coefficients of y, c = A y */
+    double *p1, *p1u, *p2;     /* bands: B'WB, B'B, G'G */
+    double *q;                 /* G'c */
+    unsigned char *fixed;      /* 1 where v_i = y_i */
+    double *v, *aux_a;         /* result values; coefficients of aux */
+    double *scratch1, *scratch2; /* n-sized scratch */
+    double *kap_before, *kap_after; /* curvature diagnostics */
+    int n_exact;               /* exact-station rows in use */
+    double exact_t[CF_MAX_STATIONS + 1]; /* their sites */
+    int n0;                    /* first reduced row, 1-based; 0 = none */
+    int qp_solves, factorizations; /* counters of the current step */
+    int max_qp;                /* budget of the current step */
+    double kkt;                /* last QP's dual residual */
+};
+
+/* Prepares a fit of values y at sites t with fit weights w (all n):
+ * spline, row weights, c, the Hessian bands and q. */
+enum cf_status cf__fit_prepare(cf_smoother *sm, const double *t,
+                               const double *y, const double *w, int n,
+                               struct cf_error *err) CF_WARN_UNUSED;
+
+/* Loads the constraint rows for the current fixed mask, exact stations
+ * and n0 into the solver; keeps the warm start. */
+void cf__fit_load_rows(cf_smoother *sm);
+
+/* Solves the QP at rho (> 0); on return sm->v holds the values (fixed
+ * points copied) and *e the error E = 100 |v - y| / sqrt(n). *feasible is
+ * false if the constraints cannot be met (knot reduction conflicts). */
+enum cf_status cf__fit_solve_rho(cf_smoother *sm, double rho, double *e,
+                                 bool *feasible, struct cf_error *err)
+    CF_WARN_UNUSED;
+
+/* Solves the least-distance problem (minimum E under the rows). */
+enum cf_status cf__fit_least_distance(cf_smoother *sm, double *e,
+                                      bool *feasible, struct cf_error *err)
+    CF_WARN_UNUSED;
+
+/* Searches rho so that E = epsilon (|E/eps - 1| <= 1e-6); fills theta,
+ * rho, outcome and epsilon_achieved of info; sm->v holds the result. */
+enum cf_status cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
+                                      struct cf_step_info *info,
+                                      struct cf_error *err) CF_WARN_UNUSED;
+
+/* Smallest n0 in [lo, n-4] whose least-distance E is <= target, recorded
+ * in info's n0 history; 0 if none. Leaves sm->n0 set to the result. */
+enum cf_status cf__fit_search_n0(cf_smoother *sm, int lo, double target,
+                                 struct cf_step_info *info,
+                                 struct cf_error *err) CF_WARN_UNUSED;
+
+/* |A v|^2 for the current fit's weights and values v (uses scratch). */
+enum cf_status cf__fit_roughness(cf_smoother *sm, const double *v, double *s,
+                                 struct cf_error *err) CF_WARN_UNUSED;
+
+/* Number of jump rows (not reduced) at their bound for values v. */
+int cf__fit_active_bounds(cf_smoother *sm, const double *v);
+
+#endif /* CF_SMOOTHER_INT_H */

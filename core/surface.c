@@ -1,0 +1,386 @@
+/*
+ * surface.c - the CFACS surface step (paper Steps 1-3, method.md 2) and
+ * the analysis helpers that share its spline machinery.
+ *
+ * Order of work: validate, parameterize t = (x - x_LE)^abar, prepare the
+ * fit (spline, row weights of A, bands), fix the points outside the
+ * segment and at thickness stations, choose n0 (knot reduction), search
+ * rho for the target epsilon, then copy the result (fixed points
+ * bit-identical) and compute the diagnostics of method.md 4.
+ */
+#include "smoother_int.h"
+
+#include "curvature.h"
+
+#include <math.h>
+#include <string.h>
+#include <time.h>
+
+static double
+now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+static enum cf_status
+check_settings(const struct cf_surface_settings *s, struct cf_error *err)
+{
+    if (s->surface != CF_UPPER && s->surface != CF_LOWER)
+        return CF_ERROR(err, CF_EINVAL, "surface must be upper or lower");
+    if (!isfinite(s->epsilon) || !(s->epsilon > 0.0))
+        return CF_ERROR(err, CF_EINVAL, "epsilon must be > 0 (got %g)",
+                        s->epsilon);
+    if (!isfinite(s->x_start) || !isfinite(s->x_end) ||
+        !(s->x_start < s->x_end))
+        return CF_ERROR(err, CF_EINVAL,
+                        "segment [%g, %g] must have finite ends, start < end",
+                        s->x_start, s->x_end);
+    if (s->n_stations < 0 || s->n_stations > CF_MAX_STATIONS)
+        return CF_ERROR(err, CF_ELIMIT, "%d thickness stations (at most %d)",
+                        s->n_stations, CF_MAX_STATIONS);
+    for (int k = 0; k < s->n_stations; k++)
+        if (!isfinite(s->stations[k]) || !(s->stations[k] > 0.0) ||
+            !(s->stations[k] < 1.0))
+            return CF_ERROR(err, CF_EINVAL,
+                            "thickness station %d (%g) must lie in (0, 1)",
+                            k + 1, s->stations[k]);
+    if (s->thickness_mode != CF_THICKNESS_NEAREST &&
+        s->thickness_mode != CF_THICKNESS_EXACT)
+        return CF_ERROR(err, CF_EINVAL, "unknown thickness mode");
+    if (!isfinite(s->tau0) || !(s->tau0 > 0.0))
+        return CF_ERROR(err, CF_EINVAL, "tau0 must be > 0 (got %g)", s->tau0);
+    if (s->tau != CF_TAU_PAPER && s->tau != CF_TAU_UNIFORM)
+        return CF_ERROR(err, CF_EINVAL, "unknown tau mode");
+    if (!isfinite(s->alpha_bar) || s->alpha_bar < 0.0)
+        return CF_ERROR(err, CF_EINVAL, "alpha_bar must be > 0 (or 0: auto)");
+    if (s->knot_reduction != CF_KNOTS_AUTO && s->knot_reduction != CF_KNOTS_OFF &&
+        s->knot_reduction != CF_KNOTS_FIXED)
+        return CF_ERROR(err, CF_EINVAL, "unknown knot reduction mode");
+    if (s->max_qp_solves < 1)
+        return CF_ERROR(err, CF_EINVAL, "max_qp_solves must be >= 1");
+    return CF_OK;
+}
+
+/* Index (0-based) of the point nearest xs; the first one on a tie. */
+static int
+nearest_index(const double *xr, int n, double xs)
+{
+    int best = 0;
+    double bd = fabs(xr[0] - xs);
+    for (int i = 1; i < n; i++) {
+        double d = fabs(xr[i] - xs);
+        if (d < bd) {
+            bd = d;
+            best = i;
+        }
+    }
+    return best;
+}
+
+/* Surface geometry of one side and its parameterization. */
+struct side {
+    const double *x, *y; /* borrowed coordinates */
+    int n;               /* points */
+    double abar;         /* exponent */
+};
+
+static double
+side_t(const struct side *sd, double x)
+{
+    double r = x - sd->x[0];
+    return r > 0.0 ? pow(r, sd->abar) : 0.0;
+}
+
+/* Prepares the spline of the other surface in sm->aux / sm->aux_a. */
+static enum cf_status
+prepare_other(cf_smoother *sm, const struct side *o, struct cf_error *err)
+{
+    double *t = sm->kap_after; /* free until the diagnostics */
+    for (int i = 0; i < o->n; i++)
+        t[i] = side_t(o, o->x[i]);
+    enum cf_status st = cf__spline_setup(&sm->aux, t, o->n, err);
+    if (st != CF_OK)
+        return st;
+    return cf__spline_interpolate(&sm->aux, o->y, sm->aux_a, err);
+}
+
+/* Thickness at x: treated surface spline with coefficients a, minus or
+ * plus the other surface's spline. */
+static double
+thickness_at(const cf_smoother *sm, const struct side *me, const double *a,
+             const struct side *o, enum cf_surface surf, double x)
+{
+    double fm, fo;
+    cf__spline_eval(&sm->sp, a, side_t(me, x), &fm, NULL, NULL);
+    cf__spline_eval(&sm->aux, sm->aux_a, side_t(o, x), &fo, NULL, NULL);
+    return surf == CF_UPPER ? fm - fo : fo - fm;
+}
+
+/* Station of maximum thickness of the incoming geometry: best data x of
+ * either surface, refined by golden-section search on its neighbours. */
+static double
+max_thickness_station(const cf_smoother *sm, const struct side *me,
+                      const struct side *o, enum cf_surface surf)
+{
+    double x_end = fmin(me->x[me->n - 1], o->x[o->n - 1]);
+    double best_x = 0.5, best_t = -HUGE_VAL, lo = 0.0, hi = x_end;
+    const struct side *sides[2] = {me, o};
+    for (int k = 0; k < 2; k++) {
+        const struct side *sd = sides[k];
+        for (int i = 1; i + 1 < sd->n; i++) {
+            if (sd->x[i] >= x_end)
+                break;
+            double th = thickness_at(sm, me, sm->ay, o, surf, sd->x[i]);
+            if (th > best_t) {
+                best_t = th;
+                best_x = sd->x[i];
+                lo = sd->x[i - 1];
+                hi = fmin(sd->x[i + 1], x_end);
+            }
+        }
+    }
+    const double g = 0.6180339887498949;
+    double a = lo, b = hi;
+    double c = b - g * (b - a), d = a + g * (b - a);
+    double fc = thickness_at(sm, me, sm->ay, o, surf, c);
+    double fd = thickness_at(sm, me, sm->ay, o, surf, d);
+    for (int it = 0; it < 80 && b - a > 1e-15; it++) {
+        if (fc > fd) {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - g * (b - a);
+            fc = thickness_at(sm, me, sm->ay, o, surf, c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + g * (b - a);
+            fd = thickness_at(sm, me, sm->ay, o, surf, d);
+        }
+    }
+    double xm = 0.5 * (a + b);
+    if (thickness_at(sm, me, sm->ay, o, surf, xm) >= best_t)
+        best_x = xm;
+    return best_x - me->x[0];
+}
+
+/* Fixes the points outside [n1, n2] and sets the stations up. */
+static void
+setup_constraints(cf_smoother *sm, const struct cf_surface_settings *s,
+                  const struct side *me, const struct side *o,
+                  struct cf_step_info *info)
+{
+    int n = me->n;
+    for (int i = 0; i < n; i++)
+        sm->fixed[i] = (i <= info->n1 - 1 || i >= info->n2 - 1);
+    int ns = 0;
+    for (int k = 0; k < s->n_stations; k++)
+        info->station[ns++] = s->stations[k];
+    if (s->thickness_max)
+        info->station[ns++] = max_thickness_station(sm, me, o, s->surface);
+    info->n_stations = ns;
+    sm->n_exact = 0;
+    for (int k = 0; k < ns; k++) {
+        double xs = info->station[k];
+        double xa = me->x[0] + xs;
+        info->thickness_before[k] =
+            thickness_at(sm, me, sm->ay, o, s->surface, xa);
+        int idx = nearest_index(sm->scratch2, n, xs);
+        info->station_index[k] = idx + 1;
+        if (sm->fixed[idx] && s->thickness_mode == CF_THICKNESS_NEAREST)
+            info->warnings |= CF_WARN_STATION_FIXED;
+        bool inside = xs > sm->scratch2[info->n1 - 1] &&
+                      xs < sm->scratch2[info->n2 - 1];
+        if (s->thickness_mode == CF_THICKNESS_NEAREST)
+            sm->fixed[idx] = 1;
+        else if (inside)
+            sm->exact_t[sm->n_exact++] = pow(xs, me->abar);
+    }
+}
+
+static enum cf_status
+choose_n0(cf_smoother *sm, const struct cf_surface_settings *s,
+          struct cf_step_info *info, bool *too_small, struct cf_error *err)
+{
+    int n = sm->n;
+    *too_small = false;
+    sm->n0 = 0;
+    if (info->n2 != n || s->knot_reduction == CF_KNOTS_OFF) {
+        cf__fit_load_rows(sm);
+        return CF_OK;
+    }
+    if (s->knot_reduction == CF_KNOTS_FIXED) {
+        if (s->n0 < 1 || s->n0 > n - 4)
+            return CF_ERROR(err, CF_EINVAL, "n0 = %d outside [1, %d]", s->n0,
+                            n - 4);
+        sm->n0 = s->n0;
+        cf__fit_load_rows(sm);
+        double e;
+        bool feasible;
+        enum cf_status st = cf__fit_least_distance(sm, &e, &feasible, err);
+        if (st != CF_OK)
+            return st;
+        if (!feasible)
+            return CF_ERROR(err, CF_EINVAL,
+                            "knot reduction from n0 = %d conflicts with the "
+                            "fixed points", s->n0);
+        info->epsilon_achieved = e;
+        *too_small = e > s->epsilon;
+        return CF_OK;
+    }
+    int lo = info->n1 > 2 ? info->n1 - 1 : 1;
+    enum cf_status st = cf__fit_search_n0(sm, lo, 0.05 * s->epsilon, info, err);
+    if (st != CF_OK)
+        return st;
+    if (sm->n0 == 0)
+        info->warnings |= CF_WARN_N0_NONE;
+    cf__fit_load_rows(sm);
+    return CF_OK;
+}
+
+static enum cf_status
+diagnostics(cf_smoother *sm, const struct cf_surface_settings *s,
+            const struct side *me, const struct side *o,
+            struct cf_step_info *info, struct cf_error *err)
+{
+    int n = me->n;
+    double mx = 0.0, ss = 0.0, c2 = 0.0;
+    for (int i = 0; i < n; i++) {
+        double d = fabs(sm->v[i] - me->y[i]);
+        mx = d > mx ? d : mx;
+        ss += d * d;
+    }
+    info->max_abs_change = mx;
+    info->rms_change = sqrt(ss / n);
+    for (int r = 0; r < n - 4; r++)
+        c2 += sm->c[r] * sm->c[r];
+    info->roughness_before = c2;
+    enum cf_status st = cf__fit_roughness(sm, sm->v, &info->roughness_after, err);
+    if (st != CF_OK)
+        return st;
+    info->active_bounds = cf__fit_active_bounds(sm, sm->v);
+    cf_curvature_three_point(me->x, me->y, n, s->surface, sm->kap_before);
+    cf_curvature_three_point(me->x, sm->v, n, s->surface, sm->kap_after);
+    int from = info->n1 - 1 > 1 ? info->n1 - 1 : 1;
+    int to = info->n2 - 1 < n - 2 ? info->n2 - 1 : n - 2;
+    cf_curvature_counts(sm->kap_before, from, to, &info->extrema_before,
+                        &info->sign_changes_before);
+    cf_curvature_counts(sm->kap_after, from, to, &info->extrema_after,
+                        &info->sign_changes_after);
+    st = cf__spline_interpolate(&sm->sp, sm->v, sm->scratch1, err);
+    if (st != CF_OK)
+        return st;
+    for (int k = 0; k < info->n_stations; k++)
+        info->thickness_after[k] = thickness_at(
+            sm, me, sm->scratch1, o, s->surface, me->x[0] + info->station[k]);
+    (void)o;
+    return CF_OK;
+}
+
+static enum cf_status
+run_surface(cf_smoother *sm, const struct cf_airfoil *af,
+            const struct cf_surface_settings *s, struct cf_step_info *info,
+            struct side *me, struct cf_error *err)
+{
+    struct side o;
+    bool upper = s->surface == CF_UPPER;
+    *me = (struct side){upper ? af->xu : af->xl, upper ? af->yu : af->yl,
+                        upper ? af->n_upper : af->n_lower, 0.5};
+    o = (struct side){upper ? af->xl : af->xu, upper ? af->yl : af->yu,
+                      upper ? af->n_lower : af->n_upper, 0.5};
+    bool need_other = s->n_stations > 0 || s->thickness_max;
+    enum cf_status st = cf_airfoil_check_surface(
+        me->x, me->y, me->n, upper ? "upper" : "lower", err);
+    if (st == CF_OK && (o.n > 0 || need_other))
+        st = cf_airfoil_check_surface(o.x, o.y, o.n, upper ? "lower" : "upper",
+                                      err);
+    if (st != CF_OK)
+        return st;
+    if (o.n > 0 && (o.x[0] != me->x[0] || o.y[0] != me->y[0]))
+        return CF_ERROR(err, CF_EINVAL, "the surfaces must share the LE point");
+    if (me->n > sm->n_max || o.n > sm->n_max)
+        return CF_ERROR(err, CF_ELIMIT, "surface of %d points exceeds the "
+                        "workspace size %d", me->n > o.n ? me->n : o.n,
+                        sm->n_max);
+    if (s->alpha_bar > 0.0)
+        me->abar = s->alpha_bar;
+    else if (!cf_airfoil_alpha_bar(me->x, me->y, me->n, &me->abar))
+        info->warnings |= CF_WARN_ABAR_DEFAULT;
+    if (o.n > 0)
+        (void)cf_airfoil_alpha_bar(o.x, o.y, o.n, &o.abar);
+    info->alpha_bar = me->abar;
+    int n = me->n;
+    double *t = sm->kap_before, *w = sm->kap_after, *xr = sm->scratch2;
+    for (int i = 0; i < n; i++) {
+        xr[i] = me->x[i] - me->x[0];
+        t[i] = side_t(me, me->x[i]);
+        double xx = fabs(xr[i] * (1.0 - xr[i]));
+        w[i] = s->tau == CF_TAU_UNIFORM ? 1.0 : s->tau0 / (s->tau0 + xx);
+    }
+    st = cf__fit_prepare(sm, t, me->y, w, n, err);
+    if (st != CF_OK)
+        return st;
+    info->n1 = s->x_start <= 0.0 ? 1 : nearest_index(xr, n, s->x_start) + 1;
+    info->n2 = s->x_end >= 1.0 ? n : nearest_index(xr, n, s->x_end) + 1;
+    if (!(info->n1 < info->n2 - 1))
+        return CF_ERROR(err, CF_EINVAL,
+                        "segment [%g, %g] maps to points %d..%d: no free point",
+                        s->x_start, s->x_end, info->n1, info->n2);
+    if (o.n > 0) {
+        st = prepare_other(sm, &o, err);
+        if (st != CF_OK)
+            return st;
+    }
+    setup_constraints(sm, s, me, &o, info);
+    bool too_small;
+    st = choose_n0(sm, s, info, &too_small, err);
+    if (st != CF_OK)
+        return st;
+    info->n0 = sm->n0;
+    if (too_small) {
+        info->outcome = CF_EPSILON_TOO_SMALL;
+        info->theta = 1.0;
+        info->one_minus_theta = 0.0;
+        info->rho = HUGE_VAL;
+    } else {
+        info->rho = 1.0;
+        st = cf__fit_search_epsilon(sm, s->epsilon, info, err);
+        if (st != CF_OK)
+            return st;
+    }
+    return diagnostics(sm, s, me, &o, info, err);
+}
+
+enum cf_status
+cf_smoother_surface(cf_smoother *sm, const struct cf_airfoil *af,
+                    const struct cf_surface_settings *s, double *y_out,
+                    struct cf_step_info *info, struct cf_error *err)
+{
+    double t0 = now_ms();
+    memset(info, 0, sizeof *info);
+    info->n1 = info->n2 = 0;
+    if (!sm || !af || !s || !y_out)
+        return CF_ERROR(err, CF_EINVAL, "NULL argument");
+    enum cf_status st = check_settings(s, err);
+    if (st != CF_OK)
+        return st;
+    info->epsilon_target = s->epsilon;
+    sm->qp_solves = sm->factorizations = 0;
+    sm->max_qp = s->max_qp_solves;
+    struct side me;
+    st = run_surface(sm, af, s, info, &me, err);
+    if (st != CF_OK)
+        return st;
+    info->n = me.n;
+    for (int i = 0; i < me.n; i++)
+        y_out[i] = sm->fixed[i] ? me.y[i] : sm->v[i];
+    info->reached = info->outcome == CF_REACHED;
+    info->qp_solves = sm->qp_solves;
+    info->factorizations = sm->factorizations;
+    info->kkt_residual = sm->kkt;
+    info->elapsed_ms = now_ms() - t0;
+    return CF_OK;
+}

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Runs every test program under BUILD/tests and the reference check, prints
+# each program's output, and ends with the summed "N passed, N failed".
+# Exit status is non-zero when any check failed or any program crashed.
+set -u
+build=${1:-build}
+cd "$(dirname "$0")/.." || exit 2
+passed=0
+failed=0
+status=0
+run_one() {
+    local name=$1; shift
+    local out rc
+    out=$("$@" 2>&1)
+    rc=$?
+    printf '%s\n' "$out"
+    local line
+    line=$(printf '%s\n' "$out" | grep -E '[0-9]+ passed, [0-9]+ failed' | tail -n 1)
+    if [ -n "$line" ]; then
+        local p f
+        p=$(printf '%s' "$line" | sed -E 's/.*\b([0-9]+) passed.*/\1/')
+        f=$(printf '%s' "$line" | sed -E 's/.*\b([0-9]+) failed.*/\1/')
+        passed=$((passed + p))
+        failed=$((failed + f))
+    fi
+    if [ "$rc" -ne 0 ]; then
+        status=1
+        if [ -z "$line" ] || [ "$rc" -gt 1 ]; then
+            echo "run-tests: $name exited with status $rc" >&2
+            failed=$((failed + 1))
+        fi
+    fi
+}
+for t in $(find "$build/tests" -type f -perm -u+x -name 'test_*' | sort); do
+    run_one "$t" "$t"
+done
+run_one cfacs-check "$build/cfacs-check" tests/data/reference/cases.json
+echo
+echo "total: $passed passed, $failed failed"
+[ "$failed" -eq 0 ] || status=1
+exit "$status"
