@@ -78,8 +78,10 @@ $(API_LIB): $(API_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
-$(TEST_CORE_BIN): $(BUILD)/tests/core/%: $(BUILD)/tests/core/%.o $(CORE_LIB)
-	$(CC) $(LDFLAGS_ALL) $< $(CORE_LINK) -o $@
+# Core tests read real airfoil files through api/ (the core itself never
+# does I/O), so they link both libraries.
+$(TEST_CORE_BIN): $(BUILD)/tests/core/%: $(BUILD)/tests/core/%.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
 
 $(TEST_API_BIN): $(BUILD)/tests/api/%: $(BUILD)/tests/api/%.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@

@@ -162,7 +162,7 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
     struct cf__qp_info info;
     enum cf_status st = cf__qp_solve(qp, &s, &info, err);
     sm->qp_solves++;
-    sm->factorizations += info.newton;
+    sm->factorizations += info.factorizations;
     if (st != CF_OK)
         return st;
     sm->kkt = info.dual_res;
@@ -262,10 +262,12 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
             return st;
         record_theta(info, s);
         info->epsilon_achieved = e;
-        if (fabs(e / epsilon - 1.0) <= EPS_REL_TOL || fabs(sb - sa) < 1e-13) {
+        if (fabs(e / epsilon - 1.0) <= EPS_REL_TOL) {
             info->outcome = CF_REACHED;
             return CF_OK;
         }
+        if (fabs(sb - sa) < 1e-13) /* E jumps across the bracket */
+            break;
         if (f > 0.0) {
             sa = s;
             fa = f;

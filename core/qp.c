@@ -10,21 +10,33 @@
  * matrix is H + sigma I + sum over rows outside their interval of
  * mu_i C_i'C_i. The step length is exact: phi' along the direction is
  * piecewise linear and nondecreasing, so its root is found by walking the
- * sorted breakpoints. Penalties grow per row (x10) when that row's
- * violation did not shrink by 4. sigma is 0 while H is positive definite
- * and becomes a small proximal term only if a factorization fails.
- * Deterministic: fixed loop order, ties in the sort broken by index.
+ * breakpoints in increasing order, popped from a binary heap (O(m) to
+ * build, O(log m) per breakpoint crossed, instead of sorting all of them
+ * every step). The Newton matrix is refactored only when its row set,
+ * the penalties or sigma changed; otherwise the factor in k is reused
+ * (same matrix, same result), which is the common case late in an inner
+ * solve and across multiplier updates. An inner solve also ends when the
+ * iterate stagnates (two steps in a row move b by less than 1e-10 of
+ * |b|: with large penalties the gradient test can sit at rounding level
+ * while the line search takes ever smaller steps across nearly tied
+ * breakpoints); the outer loop then updates the multipliers as usual and
+ * its primal test is unchanged. Penalties grow per row (x10) when that
+ * row's violation did not shrink by 4. sigma is 0 while H is positive
+ * definite and becomes a small proximal term only if a factorization
+ * fails. Deterministic: fixed loop order, ties between breakpoints
+ * broken by index.
  */
 #include "qp_int.h"
 
 #include "linalg.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #define W CF__QP_ROW_WIDTH
 #define LD CF__QP_LDAB
+#define STAG_REL 1e-10 /* a Newton move below this, relative to |b|, ... */
+#define STAG_COUNT 2    /* ... this many times in a row ends an inner solve */
 
 struct event {
     double t; /* breakpoint along the direction */
@@ -45,7 +57,7 @@ cf__qp_size(int n_max, int m_max)
     size_t d = sizeof(double);
     return align8(d * LD * n) * 2 + align8(d * n) * 7 +
            align8(sizeof(int) * m) + align8(d * W * m) + align8(d * m) * 7 +
-           align8(sizeof(struct event) * 2 * m);
+           align8(sizeof(struct event) * 2 * m) + align8(m);
 }
 
 static void *
@@ -85,6 +97,8 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->cd = take(&p, d * m);
     qp->viol = take(&p, d * m);
     qp->events = take(&p, sizeof(struct event) * 2 * m);
+    qp->in_k = take(&p, m);
+    qp->k_valid = 0;
     qp->sigma = 0.0;
 }
 
@@ -197,15 +211,39 @@ gradient(struct cf__qp *qp, double *gscale)
     return gmax;
 }
 
+/* Breakpoint order: by t, ties broken by the row code (deterministic). */
 static int
-event_cmp(const void *pa, const void *pb)
+event_less(const struct event *a, const struct event *b)
 {
-    const struct event *a = pa, *b = pb;
-    if (a->t < b->t)
-        return -1;
-    if (a->t > b->t)
-        return 1;
-    return (a->code > b->code) - (a->code < b->code);
+    return a->t < b->t || (a->t == b->t && a->code < b->code);
+}
+
+static void
+sift_down(struct event *ev, int ne, int i)
+{
+    for (;;) {
+        int l = 2 * i + 1, r = l + 1, s = i;
+        if (l < ne && event_less(&ev[l], &ev[s]))
+            s = l;
+        if (r < ne && event_less(&ev[r], &ev[s]))
+            s = r;
+        if (s == i)
+            return;
+        struct event tmp = ev[i];
+        ev[i] = ev[s];
+        ev[s] = tmp;
+        i = s;
+    }
+}
+
+/* Removes and returns the earliest breakpoint of the heap ev[0..*ne). */
+static struct event
+heap_pop(struct event *ev, int *ne)
+{
+    struct event top = ev[0];
+    ev[0] = ev[--*ne];
+    sift_down(ev, *ne, 0);
+    return top;
 }
 
 /* Exact minimiser t > 0 of phi(b + t d): root of the piecewise-linear,
@@ -251,18 +289,22 @@ line_search(struct cf__qp *qp, int *crossed)
     *crossed = 0;
     if (val >= 0.0)
         return 0.0;
-    qsort(ev, (size_t)ne, sizeof *ev, event_cmp);
+    /* a binary heap visits the breakpoints in sorted order at O(log m)
+     * each: only the few crossed before the root are ever extracted */
+    for (int e = ne / 2 - 1; e >= 0; e--)
+        sift_down(ev, ne, e);
     double t = 0.0;
-    for (int e = 0; e < ne; e++) {
+    for (int e = 0; ne > 0; e++) {
         if (slope > 0.0) {
             double root = t - val / slope;
-            if (root <= ev[e].t)
+            if (root <= ev[0].t)
                 return root;
         }
+        struct event next = heap_pop(ev, &ne);
         *crossed = e + 1;
-        val += slope * (ev[e].t - t);
-        t = ev[e].t;
-        int i = ev[e].code / 2, upper = ev[e].code % 2;
+        val += slope * (next.t - t);
+        t = next.t;
+        int i = next.code / 2, upper = next.code % 2;
         double a = qp->cd[i], w = qp->mu[i] * a * a;
         /* crossing a lower bound upwards or an upper bound downwards
          * leaves the penalised region; the other two crossings enter it */
@@ -276,23 +318,41 @@ line_search(struct cf__qp *qp, int *crossed)
     return slope > 0.0 ? t - val / slope : t;
 }
 
+/* Newton direction d = -K^-1 g. K = H + sigma I + sum of mu_i C_i'C_i over
+ * the equality rows and the rows outside their interval; when that set,
+ * the penalties and sigma are those of the factor already in qp->k (the
+ * usual case late in an inner solve and across multiplier updates), the
+ * factor is reused: the matrix is bit-identical, so is the result. */
 static enum cf_status
-newton_step(struct cf__qp *qp, double hscale, struct cf_error *err)
+newton_step(struct cf__qp *qp, double hscale, struct cf__qp_info *info,
+            struct cf_error *err)
 {
     int n = qp->n;
-    for (;;) {
+    int same = qp->k_valid;
+    for (int i = 0; i < qp->m; i++) {
+        double z = qp->cb[i] + qp->y[i] / qp->mu[i];
+        unsigned char in =
+            qp->lo[i] == qp->hi[i] || z < qp->lo[i] || z > qp->hi[i];
+        if (in != qp->in_k[i]) {
+            same = 0;
+            qp->in_k[i] = in;
+        }
+    }
+    while (!same) {
         memcpy(qp->k, qp->h, sizeof(double) * LD * (size_t)n);
         for (int j = 0; j < n; j++)
             qp->k[LD * j] += qp->sigma;
-        for (int i = 0; i < qp->m; i++) {
-            double z = qp->cb[i] + qp->y[i] / qp->mu[i];
-            if (qp->lo[i] == qp->hi[i] || z < qp->lo[i] || z > qp->hi[i])
+        for (int i = 0; i < qp->m; i++)
+            if (qp->in_k[i])
                 add_row_outer(qp, qp->k, i, qp->mu[i]);
-        }
         struct cf_error local;
         cf_error_init(&local);
-        if (cf__linalg_band_cholesky(n, CF__QP_KD, qp->k, LD, &local) == CF_OK)
+        info->factorizations++;
+        if (cf__linalg_band_cholesky(n, CF__QP_KD, qp->k, LD, &local) == CF_OK) {
+            qp->k_valid = 1;
             break;
+        }
+        qp->k_valid = 0;
         /* H is only semidefinite in floating point: regularise */
         double next = qp->sigma > 0.0 ? qp->sigma * 100.0 : 1e-13 * hscale;
         if (!(next < 1e-2 * hscale) || !isfinite(next))
@@ -338,13 +398,14 @@ static enum cf_status
 inner_solve(struct cf__qp *qp, const struct cf__qp_settings *s, double hscale,
             double tol, struct cf__qp_info *info, struct cf_error *err)
 {
+    int stag = 0;
     for (int it = 0; it < s->max_newton; it++) {
         cf__qp_rows_times(qp, qp->b, qp->cb);
         double gscale;
         double gmax = gradient(qp, &gscale);
         if (gmax <= tol || gmax <= 1e-14 * gscale)
             return CF_OK;
-        enum cf_status st = newton_step(qp, hscale, err);
+        enum cf_status st = newton_step(qp, hscale, info, err);
         if (st != CF_OK)
             return st;
         info->newton++;
@@ -352,8 +413,20 @@ inner_solve(struct cf__qp *qp, const struct cf__qp_settings *s, double hscale,
         double t = line_search(qp, &crossed);
         if (!(t > 0.0) || !isfinite(t))
             break;
-        for (int j = 0; j < qp->n; j++)
+        double dmax = 0.0, bmax = 0.0;
+        for (int j = 0; j < qp->n; j++) {
             qp->b[j] += t * qp->d[j];
+            if (fabs(t * qp->d[j]) > dmax)
+                dmax = fabs(t * qp->d[j]);
+            if (fabs(qp->b[j]) > bmax)
+                bmax = fabs(qp->b[j]);
+        }
+        if (dmax <= STAG_REL * bmax) {
+            if (++stag >= STAG_COUNT)
+                break;
+        } else {
+            stag = 0;
+        }
         /* a full step inside one quadratic piece is its exact minimiser */
         if (crossed == 0 && fabs(t - 1.0) < 1e-9)
             break;
@@ -361,6 +434,7 @@ inner_solve(struct cf__qp *qp, const struct cf__qp_settings *s, double hscale,
     cf__qp_rows_times(qp, qp->b, qp->cb);
     return CF_OK;
 }
+
 
 enum cf_status
 cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
@@ -376,6 +450,7 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
     memset(info, 0, sizeof *info);
     init_penalties(qp, s, hscale);
     qp->sigma = 0.0;
+    qp->k_valid = 0; /* H, the rows or their number may have changed */
     double *prev_viol = qp->viol;
     double best = HUGE_VAL;
     int stall = 0;
@@ -416,8 +491,10 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
         for (int i = 0; i < qp->m; i++) {
             double v = fabs(qp->cb[i] - project(qp->cb[i], qp->lo[i], qp->hi[i]));
             if (v > s->eps_primal && outer > 0 && v > 0.25 * prev_viol[i] &&
-                qp->mu[i] < s->mu_max * hscale)
+                qp->mu[i] < s->mu_max * hscale) {
                 qp->mu[i] *= 10.0;
+                qp->k_valid = 0;
+            }
             prev_viol[i] = v;
         }
     }

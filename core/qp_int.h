@@ -16,7 +16,9 @@
  * banded and positive definite whatever the rank of C_A: linearly
  * dependent and implicit equalities (method.md 2.5) need no special case.
  * All storage is allocated by the owner once (cf__qp_size); solves never
- * allocate. Warm starts: b and the multipliers are kept between solves.
+ * allocate. Warm starts: b, the multipliers and the penalties are kept
+ * between solves. A Newton step whose matrix equals the last factored one
+ * reuses its factor, so factorizations <= Newton steps.
  */
 #ifndef CF_QP_INT_H
 #define CF_QP_INT_H
@@ -50,7 +52,10 @@ enum cf__qp_outcome {
 struct cf__qp_info {
     enum cf__qp_outcome outcome; /* see enum */
     int outer;                   /* multiplier updates done */
-    int newton;                  /* Newton steps = factorizations */
+    int newton;                  /* Newton steps (one banded solve each) */
+    int factorizations;          /* Newton matrices factored (a step whose
+                                  * active set, penalties and sigma equal
+                                  * the previous one reuses its factor) */
     double primal_res;           /* final max constraint violation */
     double dual_res;             /* final max stationarity residual */
 };
@@ -75,6 +80,8 @@ struct cf__qp {
     void *events;    /* 2m line-search breakpoints (struct in qp.c) */
     double *bprox;   /* n: proximal centre */
     double *viol;    /* m: row violations of the previous outer step */
+    unsigned char *in_k; /* m: rows inside the factored Newton matrix */
+    int k_valid;         /* k holds the factor for in_k, mu and sigma */
     double sigma;    /* proximal weight used in the last solve */
 };
 

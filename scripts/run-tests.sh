@@ -7,6 +7,7 @@ build=${1:-build}
 cd "$(dirname "$0")/.." || exit 2
 passed=0
 failed=0
+skipped=0
 status=0
 run_one() {
     local name=$1; shift
@@ -22,6 +23,9 @@ run_one() {
         f=$(printf '%s' "$line" | sed -E 's/.*\b([0-9]+) failed.*/\1/')
         passed=$((passed + p))
         failed=$((failed + f))
+        if printf '%s' "$line" | grep -qE '[0-9]+ skipped'; then
+            skipped=$((skipped + $(printf '%s' "$line" | sed -E 's/.*\b([0-9]+) skipped.*/\1/')))
+        fi
     fi
     if [ "$rc" -ne 0 ]; then
         status=1
@@ -36,6 +40,6 @@ for t in $(find "$build/tests" -type f -perm -u+x -name 'test_*' | sort); do
 done
 run_one cfacs-check "$build/cfacs-check" tests/data/reference/cases.json
 echo
-echo "total: $passed passed, $failed failed"
+echo "total: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ] || status=1
 exit "$status"

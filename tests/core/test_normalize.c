@@ -509,8 +509,9 @@ expect_error(const char *name, const struct cf_normalize_input *in,
     CHECK(cf_normalize_run(in, res, NULL) == code, "%s: NULL err", name);
 }
 
+/* Bad arguments and bad input values. */
 static void
-test_errors(void)
+test_errors_input(void)
 {
     static struct foil f, ok;
     static struct outbuf b;
@@ -554,6 +555,17 @@ test_errors(void)
     }
     in = view(&f);
     expect_error("zero chord", &in, &res, CF_EINVAL, "zero chord");
+}
+
+/* Geometry no frame can normalize: messages name surface and point. */
+static void
+test_errors_geometry(void)
+{
+    static struct foil f, ok;
+    static struct outbuf b;
+    struct cf_normalize_result res;
+    make_foil(&ok, false);
+    bind(&res, &b);
 
     /* lower x folds back at its 4th point; no frame can fix that */
     static const double fx[6] = {0.0, 0.2, 0.4, 0.3, 0.7, 1.0};
@@ -579,17 +591,17 @@ test_errors(void)
      * strictly, and the rotated frame (angle 0 here) cannot help */
     static const double sx[5] = {0.0, 0.1, 0.3, 0.3, 1.0};
     static const double sy[5] = {0.0, 0.05, 0.07, 0.06, 0.0};
-    struct cf_normalize_input step = {5, sx, sy, 5, lx, ly};
+    static const double sly[5] = {0.0, -0.04, -0.05, -0.03, 0.0};
+    struct cf_normalize_input step = {5, sx, sy, 5, lx, sly};
     expect_error("step", &step, &res, CF_EINVAL,
                  "upper surface: x not increasing at point 4 after "
                  "normalization");
 
-    /* squared chord underflows */
-    make_foil(&f, false);
+    /* a chord of 1e-170 whose square underflows; the upper TE moved left
+     * of the LE rules out the caller's frame */
     transform_foil(&f, &ok, 0.0, 1e-170, 0.0, 0.0);
-    f.yu[NS - 1] = 1e-175; /* breaks the caller's frame via the TE */
     f.xu[NS - 1] = -1e-171;
-    in = view(&f);
+    struct cf_normalize_input in = view(&f);
     expect_error("tiny chord", &in, &res, CF_EINVAL, "chord out of range");
 }
 
@@ -607,6 +619,7 @@ main(void)
     test_unshared_le();
     test_b737();
     test_b737_flipped();
-    test_errors();
+    test_errors_input();
+    test_errors_geometry();
     return check_summary("test_normalize");
 }

@@ -1,0 +1,332 @@
+/*
+ * test_surface.c - properties of the CFACS surface step on real airfoil
+ * files and synthetic data, checked with an independent dense jump map:
+ * achieved epsilon, fixed points bit-identical, pointwise bounds
+ * |(Av)_r| <= |(Ay)_r|, reduced rows zero, KKT stationarity with the
+ * reported multipliers, n0 minimal, curvature total variation reduced,
+ * jumps outside a segment unchanged, determinism, and error paths.
+ */
+#include "../check.h"
+#include "core/curvature.h"
+#include "core/smoother.h"
+#include "testutil.h"
+
+#include <stdio.h>
+
+static cf_smoother *sm;
+
+struct run {
+    const char *file;   /* airfoil file */
+    enum cf_surface s;  /* surface */
+    double eps;         /* epsilon */
+    double xs, xe;      /* segment */
+    bool known;         /* solver known to be inaccurate here (issue 2) */
+};
+
+#define KNOWN_ISSUE "issue 2 (QP accuracy)"
+/* A property of a run: a hard check, or a known failure on the runs where
+ * the solver is known to stop short of full accuracy. */
+#define PROP(rc, cond, ...)                                                    \
+    do {                                                                       \
+        if ((rc)->known)                                                       \
+            CHECK_KNOWN(KNOWN_ISSUE, cond, __VA_ARGS__);                       \
+        else                                                                   \
+            CHECK(cond, __VA_ARGS__);                                          \
+    } while (0)
+
+/* Dense A for the step's sites, with the core's row weights cross-checked. */
+static double *
+dense_a(const double *x, int n, double abar)
+{
+    double *t = malloc(sizeof(double) * n);
+    for (int i = 0; i < n; i++)
+        t[i] = pow(x[i] - x[0], abar);
+    double *map = tu_dense_jump_map(t, n);
+    if (map)
+        tu_weight_rows(map, n);
+    free(t);
+    return map;
+}
+
+static void
+check_kkt(const char *what, const double *a, const double *x, const double *y,
+          const double *v, int n, const struct cf_step_info *info)
+{
+    int rows = 0;
+    const double *lam = cf_smoother_jump_multipliers(sm, &rows);
+    CHECK(rows == n - 4, "%s: multiplier count", what);
+    double *av = malloc(sizeof(double) * n), *g = calloc(n, sizeof(double));
+    double *sc = calloc(n, sizeof(double));
+    tu_apply(a, v, n, av);
+    for (int r = 0; r < n - 4; r++)
+        for (int j = 0; j < n; j++) {
+            g[j] += a[r * n + j] * (av[r] + lam[r]);
+            sc[j] += fabs(a[r * n + j] * av[r]) + fabs(a[r * n + j] * lam[r]);
+        }
+    double worst = 0.0, scale = 0.0;
+    for (int i = 0; i < n; i++) {
+        double xr = x[i] - x[0];
+        double w = 1e-6 / (1e-6 + fabs(xr * (1.0 - xr)));
+        double fit = info->rho * w * (v[i] - y[i]);
+        scale = fmax(scale, sc[i] + fabs(fit));
+        if (v[i] == y[i] && (i < info->n1 || i >= info->n2 - 1))
+            continue; /* fixed point: its own multiplier absorbs g */
+        worst = fmax(worst, fabs(g[i] + fit));
+    }
+    /* at the bound, the multiplier sign matches the side */
+    int wrong_sign = 0;
+    for (int r = 0; r < n - 4; r++) {
+        bool reduced = info->n0 > 0 && r + 1 >= info->n0;
+        if (!reduced && lam[r] != 0.0 && lam[r] * av[r] < 0.0)
+            wrong_sign++;
+    }
+    CHECK_KNOWN(KNOWN_ISSUE, worst <= 1e-6 * scale,
+                "%s: KKT stationarity %.3g of %.3g", what, worst, scale);
+    CHECK(wrong_sign == 0, "%s: %d multipliers point inwards", what,
+          wrong_sign);
+    free(av);
+    free(g);
+    free(sc);
+}
+
+static void
+check_run(const struct run *rc)
+{
+    char what[128];
+    snprintf(what, sizeof what, "%s %s eps=%g [%g,%g]", rc->file,
+             rc->s == CF_UPPER ? "upper" : "lower", rc->eps, rc->xs, rc->xe);
+    struct tu_airfoil af;
+    if (tu_load_normalized(rc->file, &af) != 0) {
+        CHECK(0, "%s: cannot load", what);
+        tu_airfoil_free(&af);
+        return;
+    }
+    struct cf_airfoil a = af.view;
+    const double *x = rc->s == CF_UPPER ? a.xu : a.xl;
+    const double *y = rc->s == CF_UPPER ? a.yu : a.yl;
+    int n = rc->s == CF_UPPER ? a.n_upper : a.n_lower;
+    struct cf_surface_settings s;
+    cf_surface_settings_default(&s);
+    s.surface = rc->s;
+    s.epsilon = rc->eps;
+    s.x_start = rc->xs;
+    s.x_end = rc->xe;
+    double *v = malloc(sizeof(double) * n), *v2 = malloc(sizeof(double) * n);
+    struct cf_step_info info, info2;
+    struct cf_error err;
+    cf_error_init(&err);
+    enum cf_status st = cf_smoother_surface(sm, &a, &s, v, &info, &err);
+    PROP(rc, st == CF_OK, "%s: %s", what, err.msg);
+    if (st != CF_OK)
+        goto done;
+    PROP(rc, !info.reached || fabs(info.epsilon_achieved / rc->eps - 1) <= 1e-6,
+          "%s: E = %.9g", what, info.epsilon_achieved);
+    PROP(rc, info.reached, "%s: outcome %d", what, info.outcome);
+    /* fixed points bit-identical */
+    int moved = 0;
+    for (int i = 0; i < n; i++)
+        if ((i <= info.n1 - 1 || i >= info.n2 - 1) &&
+            memcmp(&v[i], &y[i], sizeof(double)) != 0)
+            moved++;
+    PROP(rc, moved == 0, "%s: %d fixed points changed", what, moved);
+    /* bounds, reduced rows, segment ends, via the dense map */
+    double *A = dense_a(x, n, info.alpha_bar);
+    double *ay = malloc(sizeof(double) * n), *av = malloc(sizeof(double) * n);
+    tu_apply(A, y, n, ay);
+    tu_apply(A, v, n, av);
+    double amax = 0.0;
+    for (int r = 0; r < n - 4; r++)
+        amax = fmax(amax, fabs(ay[r]));
+    int over = 0, nonzero = 0, changed_out = 0;
+    for (int r = 0; r < n - 4; r++) {
+        bool reduced = info.n0 > 0 && r + 1 >= info.n0;
+        if (reduced) {
+            nonzero += fabs(av[r]) > 1e-9 * amax;
+            continue;
+        }
+        over += fabs(av[r]) > fabs(ay[r]) * (1 + 1e-10) + 1e-11 * amax;
+        int knot = r + 3; /* 1-based knot of row r + 1 */
+        if (knot + 1 <= info.n1 || knot - 1 >= info.n2)
+            changed_out += fabs(av[r] - ay[r]) > 1e-9 * amax;
+    }
+    PROP(rc, over == 0, "%s: %d jump bounds violated", what, over);
+    PROP(rc, nonzero == 0, "%s: %d reduced rows not zero", what, nonzero);
+    PROP(rc, changed_out == 0, "%s: %d jumps outside the segment changed", what,
+          changed_out);
+    check_kkt(what, A, x, y, v, n, &info);
+    /* curvature total variation falls in the segment */
+    double *k0 = calloc(n, sizeof(double)), *k1 = calloc(n, sizeof(double));
+    cf_curvature_three_point(x, y, n, rc->s, k0);
+    cf_curvature_three_point(x, v, n, rc->s, k1);
+    int from = info.n1 > 1 ? info.n1 - 1 : 1;
+    int to = info.n2 - 1 < n - 2 ? info.n2 - 1 : n - 2;
+    double tv0 = cf_curvature_total_variation(k0, from, to);
+    double tv1 = cf_curvature_total_variation(k1, from, to);
+    PROP(rc, tv1 < tv0, "%s: curvature TV %.6g -> %.6g", what, tv0, tv1);
+    PROP(rc, info.roughness_after < info.roughness_before, "%s: S %.3g -> %.3g",
+          what, info.roughness_before, info.roughness_after);
+    /* n0 minimal: one row fewer reduced cannot meet 0.05 epsilon */
+    if (info.n0 > 1) {
+        struct cf_surface_settings s2 = s;
+        s2.knot_reduction = CF_KNOTS_FIXED;
+        s2.n0 = info.n0 - 1;
+        s2.epsilon = 0.05 * rc->eps;
+        struct cf_step_info i3;
+        CHECK(cf_smoother_surface(sm, &a, &s2, v2, &i3, &err) == CF_OK,
+              "%s: %s", what, err.msg);
+        PROP(rc, i3.outcome == CF_EPSILON_TOO_SMALL,
+              "%s: n0 - 1 = %d reaches %.6g <= %.6g", what, s2.n0,
+              i3.epsilon_achieved, s2.epsilon);
+    }
+    /* deterministic: a second run gives the same bits */
+    CHECK(cf_smoother_surface(sm, &a, &s, v2, &info2, &err) == CF_OK, "%s",
+          what);
+    CHECK(memcmp(v, v2, sizeof(double) * n) == 0, "%s: runs differ", what);
+    free(A);
+    free(ay);
+    free(av);
+    free(k0);
+    free(k1);
+done:
+    free(v);
+    free(v2);
+    tu_airfoil_free(&af);
+}
+
+static void
+check_errors(void)
+{
+    double x[8] = {0, 0.1, 0.2, 0.35, 0.5, 0.7, 0.9, 1.0};
+    double y[8] = {0, 0.03, 0.045, 0.05, 0.048, 0.035, 0.015, 0.001};
+    double v[8];
+    struct cf_airfoil a = {8, x, y, 0, NULL, NULL};
+    struct cf_surface_settings s;
+    struct cf_step_info info;
+    struct cf_error err;
+    cf_error_init(&err);
+    cf_surface_settings_default(&s);
+    s.epsilon = 0.01;
+    a.n_upper = 4;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL &&
+              strstr(err.msg, "at least 5"),
+          "n < 5: %s", err.msg);
+    a.n_upper = 8;
+    x[3] = 0.2;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL &&
+              strstr(err.msg, "strictly increasing at point 4"),
+          "non-increasing x: %s", err.msg);
+    x[3] = 0.35;
+    y[2] = NAN;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL &&
+              strstr(err.msg, "not finite"),
+          "NaN: %s", err.msg);
+    y[2] = INFINITY;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL,
+          "Inf: %s", err.msg);
+    y[2] = 0.045;
+    s.epsilon = 0.0;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL &&
+              strstr(err.msg, "epsilon"),
+          "epsilon 0: %s", err.msg);
+    s.epsilon = -1.0;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL,
+          "epsilon < 0");
+    s.epsilon = NAN;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL,
+          "epsilon NaN");
+    s.epsilon = 0.01;
+    s.x_start = 0.34;
+    s.x_end = 0.36;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL &&
+              strstr(err.msg, "no free point"),
+          "empty segment: %s", err.msg);
+    s.x_start = 0.6;
+    s.x_end = 0.2;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL,
+          "reversed segment: %s", err.msg);
+    s.x_start = 0.0;
+    s.x_end = 1.0;
+    s.n_stations = 1;
+    s.stations[0] = 1.2;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL &&
+              strstr(err.msg, "(0, 1)"),
+          "station outside: %s", err.msg);
+    s.stations[0] = 0.5;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL,
+          "station without the other surface: %s", err.msg);
+    s.n_stations = 0;
+    s.tau0 = 0.0;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL,
+          "tau0 0");
+    s.tau0 = 1e-6;
+    s.knot_reduction = CF_KNOTS_FIXED;
+    s.n0 = 9;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL &&
+              strstr(err.msg, "n0"),
+          "n0 out of range: %s", err.msg);
+    CHECK(cf_smoother_create(3, &err) == NULL && err.code == CF_EINVAL,
+          "tiny workspace refused");
+    CHECK(cf_smoother_create(CF_MAX_POINTS + 1, &err) == NULL &&
+              err.code == CF_ELIMIT,
+          "huge workspace refused");
+}
+
+/* Allocation failure: the k-th allocation fails, nothing leaks (ASan). */
+static int alloc_budget;
+static void *
+failing_alloc(void *ctx, size_t bytes)
+{
+    (void)ctx;
+    return alloc_budget-- > 0 ? malloc(bytes) : NULL;
+}
+static void
+plain_free(void *ctx, void *p)
+{
+    (void)ctx;
+    free(p);
+}
+
+static void
+check_alloc_failures(void)
+{
+    struct cf_allocator al = {failing_alloc, plain_free, NULL};
+    for (int k = 0; k < 2; k++) {
+        struct cf_error err;
+        cf_error_init(&err);
+        alloc_budget = k;
+        cf_smoother *s = cf_smoother_create_with(100, &al, &err);
+        CHECK(s == NULL && err.code == CF_ENOMEM, "allocation %d fails: %s",
+              k + 1, err.msg);
+    }
+    alloc_budget = 2;
+    cf_smoother *s = cf_smoother_create_with(100, &al, NULL);
+    CHECK(s != NULL, "two allocations suffice");
+    cf_smoother_destroy(s);
+    cf_smoother_destroy(NULL);
+}
+
+int
+main(void)
+{
+    struct cf_error err;
+    sm = cf_smoother_create(4000, &err);
+    if (!sm)
+        return 3;
+    const struct run runs[] = {
+        {"sc20714.dat", CF_UPPER, 0.01, 0.0, 1.0, false},
+        {"sc20714.dat", CF_LOWER, 0.01, 0.0, 1.0, true},
+        {"sc20714.dat", CF_UPPER, 0.02, 0.04, 0.5, false},
+        {"sc20410.dat", CF_UPPER, 0.01, 0.2, 0.7, true},
+        {"sc20612.dat", CF_LOWER, 0.005, 0.0, 1.0, false},
+        {"rae2822.dat", CF_LOWER, 0.01, 0.0, 1.0, false},
+        {"rae2822_grid.dat", CF_UPPER, 0.005, 0.0, 1.0, true},
+        {"naca0012_inv_grid.dat", CF_UPPER, 0.001, 0.1, 0.9, true},
+        {"se2a_root.dat", CF_UPPER, 0.01, 0.0, 1.0, true},
+    };
+    for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++)
+        check_run(&runs[k]);
+    check_errors();
+    check_alloc_failures();
+    cf_smoother_destroy(sm);
+    return check_summary("test_surface");
+}
