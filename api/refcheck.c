@@ -171,7 +171,7 @@ done:
 static void
 run_le_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
 {
-    int nu = 0, nl = 0, k1 = 0, k2 = 0, k3 = 0, k4 = 0, k5 = 0, k6 = 0;
+    int nu = 0, nl = 0, k1 = 0, k2 = 0, k3 = 0, k4 = 0;
     double *xu = read_array(c, "xu", &nu), *yu = read_array(c, "yu", &k1);
     double *xl = read_array(c, "xl", &nl), *yl = read_array(c, "yl", &k2);
     double *xub = read_array(c, "xu_bar", &k3), *xlb = read_array(c, "xl_bar", &k4);
@@ -179,8 +179,6 @@ run_le_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
     double *ol = malloc(sizeof(double) * (size_t)(nl > 0 ? nl : 1));
     const cJSON *opt = cJSON_GetObjectItemCaseSensitive(c, "options");
     r->n0 = r->n0_ref = -1;
-    (void)k5;
-    (void)k6;
     if (!xu || !yu || !xl || !yl || !xub || !xlb || !ou || !ol || nu != k1 ||
         nl != k2 || nu != k3 || nl != k4 || !cJSON_IsObject(opt)) {
         snprintf(r->note, sizeof r->note, "case lacks LE section fields");
@@ -199,7 +197,6 @@ run_le_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
         snprintf(r->note, sizeof r->note, "core error: %s", err.msg);
         goto done;
     }
-    double du = deviation(ou, xu, xub, nu), dl = deviation(ol, xl, xlb, nl);
     double num = 0.0, den = 0.0;
     for (int i = 0; i < nu; i++) {
         num = fmax(num, fabs(ou[i] - xub[i]));
@@ -209,8 +206,6 @@ run_le_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
         num = fmax(num, fabs(ol[i] - xlb[i]));
         den = fmax(den, fabs(xl[i] - xlb[i]));
     }
-    (void)du;
-    (void)dl;
     r->max_dev_rel = den > 0.0 ? num / den : (num > 0.0 ? HUGE_VAL : 0.0);
     bool k_ok = info.k1_lower == (int)num_or(c, "k1L", -1) &&
                 info.k2_lower == (int)num_or(c, "k2L", -1) &&

@@ -276,7 +276,6 @@ diagnostics(cf_smoother *sm, const struct cf_surface_settings *s,
     for (int k = 0; k < info->n_stations; k++)
         info->thickness_after[k] = thickness_at(
             sm, me, sm->scratch1, o, s->surface, me->x[0] + info->station[k]);
-    (void)o;
     return CF_OK;
 }
 
