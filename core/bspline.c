@@ -37,7 +37,7 @@ cf__spline_bind(struct cf__spline *sp, void *mem, int n_max)
 {
     size_t n = (size_t)(n_max > 5 ? n_max : 5);
     char *p = mem;
-    sp->n = 0;
+    sp->n = sp->ns = 0;
     sp->n_max = n_max;
     sp->knots = (double *)(void *)p;
     p += align8(sizeof(double) * (n + 4));
@@ -184,7 +184,7 @@ cf__spline_setup(struct cf__spline *sp, const double *t, int n,
     enum cf_status st = check_sites(t, n, sp->n_max, err);
     if (st != CF_OK)
         return st;
-    sp->n = n;
+    sp->n = sp->ns = n;
     double *k = sp->knots;
     for (int j = 0; j < 4; j++) {
         k[j] = t[0];
@@ -214,6 +214,33 @@ cf__spline_setup(struct cf__spline *sp, const double *t, int n,
     st = cf__linalg_band_lu(n, bw, bw, sp->lu, ldab, sp->ipiv, err);
     if (st != CF_OK)
         return st;
+    build_jump_rows(sp);
+    return CF_OK;
+}
+
+enum cf_status
+cf__spline_setup_reduced(struct cf__spline *sp, const double *t, int n,
+                         int kept, struct cf_error *err)
+{
+    if (n < 5 || n > sp->n_max || kept < 0 || kept > n - 4)
+        return CF_ERROR(err, CF_EINTERNAL,
+                        "reduced basis: %d kept knots of %d sites", kept, n);
+    int nc = kept + 4;
+    double *k = sp->knots;
+    for (int j = 0; j < 4; j++) {
+        k[j] = t[0];
+        k[nc + j] = t[n - 1];
+    }
+    for (int j = 4; j < nc; j++)
+        k[j] = t[j - 2];
+    sp->n = nc;
+    sp->ns = n;
+    for (int i = 0; i < n; i++) {
+        double d[4][4];
+        sp->col_start[i] = cf__spline_basis(sp, t[i], d);
+        for (int j = 0; j < 4; j++)
+            sp->col[4 * i + j] = d[0][j];
+    }
     build_jump_rows(sp);
     return CF_OK;
 }
@@ -262,7 +289,7 @@ cf__spline_jumps(const struct cf__spline *sp, const double *a, double *jumps)
 void
 cf__spline_values(const struct cf__spline *sp, const double *a, double *v)
 {
-    for (int i = 0; i < sp->n; i++) {
+    for (int i = 0; i < sp->ns; i++) {
         const double *row = sp->col + 4 * i;
         const double *ai = a + sp->col_start[i];
         v[i] = row[0] * ai[0] + row[1] * ai[1] + row[2] * ai[2] +

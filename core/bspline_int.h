@@ -23,7 +23,8 @@
 /* The spline basis for one set of sites. Arrays point into a block the
  * owner allocated with cf__spline_size(n_max) bytes. */
 struct cf__spline {
-    int n;          /* number of sites = number of coefficients */
+    int n;          /* number of coefficients (= sites when not reduced) */
+    int ns;         /* number of sites (collocation rows) */
     int n_max;      /* capacity the arrays were sized for */
     double *knots;  /* n + 4 knots, t_1 x4, t_3..t_{n-2}, t_n x4 */
     int *col_start; /* n: first column of collocation row i */
@@ -46,6 +47,17 @@ void cf__spline_bind(struct cf__spline *sp, void *mem, int n_max);
 enum cf_status cf__spline_setup(struct cf__spline *sp, const double *t, int n,
                                 struct cf_error *err) CF_WARN_UNUSED;
 
+/* Builds the reduced basis of the same sites: the not-a-knot knots with
+ * all but the first `kept` interior knots removed (t_1 x4, t_3 ..
+ * t_{kept+2}, t_n x4; kept + 4 coefficients). Its splines are exactly the
+ * interpolants whose jumps at the removed knots vanish, i.e. the knot
+ * reduction (13) of method.md 2.4 as a basis rather than as equality rows.
+ * Collocation rows (ns = n sites) and kept jump rows are built; there is
+ * no LU (B is n x (kept + 4)). Sites must have passed cf__spline_setup. */
+enum cf_status cf__spline_setup_reduced(struct cf__spline *sp,
+                                        const double *t, int n, int kept,
+                                        struct cf_error *err) CF_WARN_UNUSED;
+
 /* Interpolates: solves B a = v for the coefficients a (n values). */
 enum cf_status cf__spline_interpolate(const struct cf__spline *sp,
                                       const double *v, double *a,
@@ -64,7 +76,7 @@ void cf__spline_eval(const struct cf__spline *sp, const double *a, double x,
 void cf__spline_jumps(const struct cf__spline *sp, const double *a,
                       double *jumps);
 
-/* v = B a, the spline values at the sites. */
+/* v = B a, the spline values at the ns sites. */
 void cf__spline_values(const struct cf__spline *sp, const double *a,
                        double *v);
 

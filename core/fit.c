@@ -33,29 +33,55 @@ band_add_outer(double *band, int c0, const double *row, int width, int n,
     }
 }
 
-static void
-assemble_bands(cf_smoother *sm)
+/* Builds the bands and linear terms for the basis of the current n0.
+ * Variables x: the change of the full coefficients (n0 = 0; a0 = a_y, so
+ * the fit target e is 0 and the jump offset c0 is c), or the reduced
+ * coefficients themselves (n0 > 0; a0 = 0, e = y, c0 = 0). */
+static enum cf_status
+assemble_bands(cf_smoother *sm, struct cf_error *err)
 {
-    const struct cf__spline *sp = &sm->sp;
     int n = sm->n;
-    size_t bytes = sizeof(double) * LD * (size_t)n;
+    if (sm->n0 > 0) {
+        enum cf_status st =
+            cf__spline_setup_reduced(&sm->red, sm->t, n, sm->n0 - 1, err);
+        if (st != CF_OK)
+            return st;
+        sm->basis = &sm->red;
+    } else {
+        sm->basis = &sm->sp;
+    }
+    const struct cf__spline *sp = sm->basis;
+    int nv = sp->n;
+    sm->nj = nv - 4;
+    size_t bytes = sizeof(double) * LD * (size_t)nv;
     memset(sm->p1, 0, bytes);
     memset(sm->p1u, 0, bytes);
     memset(sm->p2, 0, bytes);
+    memset(sm->q, 0, sizeof(double) * (size_t)nv);
+    memset(sm->qf, 0, sizeof(double) * (size_t)nv);
+    memset(sm->qfu, 0, sizeof(double) * (size_t)nv);
     for (int i = 0; i < n; i++) {
-        band_add_outer(sm->p1, sp->col_start[i], sp->col + 4 * i, 4, n,
-                       sm->w[i]);
-        band_add_outer(sm->p1u, sp->col_start[i], sp->col + 4 * i, 4, n, 1.0);
+        const double *row = sp->col + 4 * i;
+        int c0 = sp->col_start[i];
+        sm->e[i] = sm->n0 > 0 ? sm->y[i] : 0.0;
+        band_add_outer(sm->p1, c0, row, 4, nv, sm->w[i]);
+        band_add_outer(sm->p1u, c0, row, 4, nv, 1.0);
+        for (int j = 0; j < 4 && c0 + j < nv; j++) {
+            sm->qf[c0 + j] -= sm->w[i] * sm->e[i] * row[j];
+            sm->qfu[c0 + j] -= sm->e[i] * row[j];
+        }
     }
-    memset(sm->q, 0, sizeof(double) * (size_t)n);
-    for (int r = 0; r < n - 4; r++) {
+    for (int r = 0; r < sm->nj; r++) {
         double g[5];
+        double c0 = sm->n0 > 0 ? 0.0 : sm->c[r];
         for (int j = 0; j < 5; j++)
             g[j] = sm->dw[r] * sp->jump[5 * r + j];
-        band_add_outer(sm->p2, r, g, 5, n, 1.0);
+        band_add_outer(sm->p2, r, g, 5, nv, 1.0);
         for (int j = 0; j < 5; j++)
-            sm->q[r + j] += g[j] * sm->c[r];
+            sm->q[r + j] += g[j] * c0;
     }
+    sm->basis_n0 = sm->n0;
+    return CF_OK;
 }
 
 enum cf_status
@@ -81,10 +107,12 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     cf__spline_jumps(&sm->sp, sm->ay, sm->c);
     for (int r = 0; r < n - 4; r++)
         sm->c[r] *= sm->dw[r];
-    assemble_bands(sm);
     memset(sm->fixed, 0, (size_t)n);
     sm->n_exact = 0;
     sm->n0 = 0;
+    sm->basis_n0 = -1;
+    sm->basis = &sm->sp;
+    sm->nj = n - 4;
     cf__qp_reset(&sm->qp);
     return CF_OK;
 }
@@ -100,32 +128,165 @@ set_row(struct cf__qp *qp, int i, int start, const double *e, int width,
     qp->hi[i] = hi;
 }
 
-void
-cf__fit_load_rows(cf_smoother *sm)
+/* Entry (i, j) of the full collocation matrix. */
+static double
+colloc_at(const struct cf__spline *sp, int i, int j)
+{
+    int k = j - sp->col_start[i];
+    return k >= 0 && k < 4 ? sp->col[4 * i + k] : 0.0;
+}
+
+/* The one-parameter family of method.md 2.5 on a fixed end region of L
+ * points: coefficients f (in f[0..L], mirrored when right) of the spline
+ * change that vanishes at those points. Returns false if L < 3 or a pivot
+ * vanishes. The recurrence grows geometrically; it is rescaled on the way
+ * (only signs matter to the caller). */
+static bool
+end_family(const struct cf__spline *sp, int L, bool right, double *f)
+{
+    int n = sp->n;
+#define MAP(k) (right ? n - 1 - (k) : (k))
+#define BM(i, j) colloc_at(sp, MAP(i), MAP(j))
+    if (L < 3)
+        return false;
+    f[0] = 0.0;
+    f[1] = 1.0;
+    double a11 = BM(1, 2), a12 = BM(1, 3), a21 = BM(2, 2), a22 = BM(2, 3);
+    double r1 = -BM(1, 1), r2 = -BM(2, 1);
+    double det = a11 * a22 - a12 * a21;
+    if (!(fabs(det) > 0.0))
+        return false;
+    f[2] = (r1 * a22 - a12 * r2) / det;
+    f[3] = (a11 * r2 - a21 * r1) / det;
+    for (int i = 3; i < L; i++) {
+        double piv = BM(i, i + 1);
+        if (!(fabs(piv) > 0.0))
+            return false;
+        f[i + 1] = -(BM(i, i - 1) * f[i - 1] + BM(i, i) * f[i]) / piv;
+        if (fabs(f[i + 1]) > 1e100)
+            for (int k = 0; k <= i + 1; k++)
+                f[k] *= 1e-100;
+    }
+#undef BM
+#undef MAP
+    return true;
+}
+
+/* True when the jump bounds force the family to zero: two rows inside
+ * the region ask for opposite signs of its parameter, or a row whose
+ * original jump is zero is moved by it. */
+static bool
+region_frozen(const cf_smoother *sm, int L, bool right, double *f)
+{
+    const struct cf__spline *sp = &sm->sp;
+    int n = sm->n;
+    if (!end_family(sp, L, right, f))
+        return false;
+    int pos = 0, neg = 0;
+    for (int r = 0; r < n - 4; r++) {
+        int lo_col = r, hi_col = r + 4;
+        bool inside = right ? lo_col >= n - 1 - L : hi_col <= L;
+        if (!inside)
+            continue;
+        double g = 0.0, mag = 0.0;
+        for (int j = 0; j < 5; j++) {
+            int col = r + j, k = right ? n - 1 - col : col;
+            double term = sp->jump[5 * r + j] * f[k];
+            g += term;
+            mag += fabs(term);
+        }
+        if (!(fabs(g) > 1e-10 * mag))
+            continue;
+        if (sm->c[r] == 0.0)
+            return true;
+        if (g * sm->c[r] > 0.0)
+            pos = 1;
+        else
+            neg = 1;
+    }
+    return pos && neg;
+}
+
+/* Decides which end regions are frozen (method.md 2.5): there the spline
+ * cannot change, so the coefficients of the basis functions living on the
+ * region keep their values. Writing that as unit rows replaces the fixed
+ * points and the jump rows inside, which are linearly dependent on each
+ * other, by independent rows. In the reduced basis only the left region
+ * qualifies, and only while its basis functions are the full ones. */
+static void
+choose_frozen(cf_smoother *sm)
+{
+    int n = sm->n, left = 0, right = 0;
+    while (left < n && sm->fixed[left])
+        left++;
+    while (right < n && sm->fixed[n - 1 - right])
+        right++;
+    sm->frozen_lo = sm->frozen_hi = 0;
+    if (left >= n - 1)
+        return;
+    double *f = sm->scratch2;
+    bool left_ok = sm->n0 == 0 || left <= sm->n0 - 3;
+    if (left_ok && left >= 5 && region_frozen(sm, left, false, f))
+        sm->frozen_lo = left + 1;
+    if (sm->n0 == 0 && right >= 5 && right + left + 2 < n &&
+        region_frozen(sm, right, true, f))
+        sm->frozen_hi = right + 1;
+}
+
+static bool
+row_in_frozen(const cf_smoother *sm, int first, int last)
+{
+    int nv = sm->basis->n;
+    return last < sm->frozen_lo || first >= nv - sm->frozen_hi;
+}
+
+enum cf_status
+cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
 {
     struct cf__qp *qp = &sm->qp;
-    const struct cf__spline *sp = &sm->sp;
-    int n = sm->n, m = 0;
-    qp->n = n;
-    for (int i = 0; i < n; i++)
-        if (sm->fixed[i]) {
-            set_row(qp, m, sp->col_start[i], sp->col + 4 * i, 4, 1.0, 0.0,
-                    0.0);
-            m++;
-        }
-    for (int k = 0; k < sm->n_exact; k++) {
-        double d[4][4];
-        int first = cf__spline_basis(sp, sm->exact_t[k], d);
-        set_row(qp, m++, first, d[0], 4, 1.0, 0.0, 0.0);
+    if (sm->basis_n0 != sm->n0) {
+        enum cf_status st = assemble_bands(sm, err);
+        if (st != CF_OK)
+            return st;
+        /* the variables changed meaning: restart the primal iterate; the
+         * row states (same functionals, same order) stay a warm start */
+        memset(qp->b, 0, sizeof(double) * (size_t)qp->n_max);
+        qp->k_valid = 0;
     }
-    for (int r = 0; r < n - 4; r++) {
-        double c = sm->c[r];
-        bool reduced = sm->n0 > 0 && r + 1 >= sm->n0;
-        double lo = reduced ? -c : -fabs(c) - c;
-        double hi = reduced ? -c : fabs(c) - c;
+    choose_frozen(sm);
+    const struct cf__spline *sp = sm->basis;
+    int n = sm->n, nv = sp->n, m = 0;
+    qp->n = nv;
+    /* jump rows first, so that row r is always jump r (warm starts) */
+    for (int r = 0; r < sm->nj; r++) {
+        double c = sm->c[r], c0 = sm->n0 > 0 ? 0.0 : c;
+        double lo = -fabs(c) - c0, hi = fabs(c) - c0;
+        if (row_in_frozen(sm, r, r + 4))
+            lo = -HUGE_VAL, hi = HUGE_VAL; /* implied by the frozen rows */
         set_row(qp, m++, r, sp->jump + 5 * r, 5, sm->dw[r], lo, hi);
     }
+    const double one = 1.0;
+    for (int j = 0; j < nv; j++) {
+        if (!row_in_frozen(sm, j, j))
+            continue;
+        double target = sm->n0 > 0 ? sm->ay[j] : 0.0;
+        set_row(qp, m++, j, &one, 1, 1.0, target, target);
+    }
+    for (int i = 0; i < n; i++) {
+        int first = sp->col_start[i];
+        if (!sm->fixed[i] || row_in_frozen(sm, first, first + 3))
+            continue;
+        set_row(qp, m++, first, sp->col + 4 * i, 4, 1.0, sm->e[i], sm->e[i]);
+    }
+    for (int k = 0; k < sm->n_exact; k++) {
+        double d[4][4], f = 0.0;
+        int first = cf__spline_basis(sp, sm->exact_t[k], d);
+        if (sm->n0 > 0)
+            cf__spline_eval(&sm->sp, sm->ay, sm->exact_t[k], &f, NULL, NULL);
+        set_row(qp, m++, first, d[0], 4, 1.0, f, f);
+    }
     qp->m = m;
+    return CF_OK;
 }
 
 static double
@@ -153,9 +314,9 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
     struct cf__qp_settings s;
     cf__qp_settings_default(&s);
     s.eps_primal = 1e-13 * scale;
-    double qs = max_abs(qp->q, n);
+    double qs = max_abs(qp->q, qp->n);
     double hs = 0.0;
-    for (int j = 0; j < n; j++)
+    for (int j = 0; j < qp->n; j++)
         if (qp->h[LD * j] > hs)
             hs = qp->h[LD * j];
     s.eps_dual = 1e-12 * (qs > hs * scale ? qs : hs * scale);
@@ -181,10 +342,10 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
                             info.outer, info.primal_res);
         }
     }
-    cf__spline_values(&sm->sp, qp->b, sm->scratch1);
+    cf__spline_values(sm->basis, qp->b, sm->scratch1);
     double ss = 0.0;
     for (int i = 0; i < n; i++) {
-        double d = sm->fixed[i] ? 0.0 : sm->scratch1[i];
+        double d = sm->scratch1[i] - sm->e[i]; /* v - y */
         sm->v[i] = sm->fixed[i] ? sm->y[i] : sm->y[i] + d;
         double dv = sm->v[i] - sm->y[i];
         ss += dv * dv;
@@ -200,10 +361,11 @@ cf__fit_solve_rho(cf_smoother *sm, double rho, double *e, bool *feasible,
                   struct cf_error *err)
 {
     struct cf__qp *qp = &sm->qp;
-    int n = sm->n;
-    for (size_t k = 0; k < LD * (size_t)n; k++)
+    int nv = qp->n;
+    for (size_t k = 0; k < LD * (size_t)nv; k++)
         qp->h[k] = rho * sm->p1[k] + sm->p2[k];
-    memcpy(qp->q, sm->q, sizeof(double) * (size_t)n);
+    for (int j = 0; j < nv; j++)
+        qp->q[j] = sm->q[j] + rho * sm->qf[j];
     return solve_loaded(sm, e, feasible, err);
 }
 
@@ -212,9 +374,9 @@ cf__fit_least_distance(cf_smoother *sm, double *e, bool *feasible,
                        struct cf_error *err)
 {
     struct cf__qp *qp = &sm->qp;
-    int n = sm->n;
-    memcpy(qp->h, sm->p1u, sizeof(double) * LD * (size_t)n);
-    memset(qp->q, 0, sizeof(double) * (size_t)n);
+    int nv = qp->n;
+    memcpy(qp->h, sm->p1u, sizeof(double) * LD * (size_t)nv);
+    memcpy(qp->q, sm->qfu, sizeof(double) * (size_t)nv);
     return solve_loaded(sm, e, feasible, err);
 }
 
@@ -343,10 +505,12 @@ try_n0(cf_smoother *sm, int n0, double target, bool *good,
        struct cf_step_info *info, struct cf_error *err)
 {
     sm->n0 = n0;
-    cf__fit_load_rows(sm);
+    enum cf_status st = cf__fit_load_rows(sm, err);
+    if (st != CF_OK)
+        return st;
     double e = HUGE_VAL;
     bool feasible = true;
-    enum cf_status st = cf__fit_least_distance(sm, &e, &feasible, err);
+    st = cf__fit_least_distance(sm, &e, &feasible, err);
     if (st != CF_OK)
         return st;
     if (!feasible)

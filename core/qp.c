@@ -57,7 +57,7 @@ cf__qp_size(int n_max, int m_max)
     size_t d = sizeof(double);
     return align8(d * LD * n) * 2 + align8(d * n) * 7 +
            align8(sizeof(int) * m) + align8(d * W * m) + align8(d * m) * 7 +
-           align8(sizeof(struct event) * 2 * m) + align8(m);
+           align8(sizeof(struct event) * 2 * m) + align8(m) * 2 + align8(d * m);
 }
 
 static void *
@@ -86,7 +86,7 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->d = take(&p, d * n);
     qp->hd = take(&p, d * n);
     qp->bprox = take(&p, d * n);
-    (void)take(&p, d * n);
+    qp->rhs = take(&p, d * n);
     qp->row_start = take(&p, sizeof(int) * m);
     qp->row = take(&p, d * W * m);
     qp->lo = take(&p, d * m);
@@ -98,6 +98,9 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->viol = take(&p, d * m);
     qp->events = take(&p, sizeof(struct event) * 2 * m);
     qp->in_k = take(&p, m);
+    qp->act = take(&p, m);
+    qp->pmu = take(&p, d * m);
+    qp->act_valid = 0;
     qp->k_valid = 0;
     qp->sigma = 0.0;
 }
@@ -120,6 +123,8 @@ cf__qp_reset(struct cf__qp *qp)
     memset(qp->y, 0, sizeof(double) * (size_t)qp->m_max);
     for (int i = 0; i < qp->m_max; i++)
         qp->mu[i] = 0.0;
+    qp->act_valid = 0;
+    qp->act_m = 0;
 }
 
 void
@@ -139,8 +144,8 @@ cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r)
 }
 
 /* out = H x for the symmetric band H. */
-static void
-band_times(const double *h, int n, const double *x, double *out)
+void
+cf__qp_band_times(const double *h, int n, const double *x, double *out)
 {
     for (int i = 0; i < n; i++)
         out[i] = h[LD * i] * x[i];
@@ -160,8 +165,8 @@ project(double z, double lo, double hi)
 }
 
 /* Adds w * C_i^T C_i to the band matrix k. */
-static void
-add_row_outer(const struct cf__qp *qp, double *k, int i, double w)
+void
+cf__qp_add_row_outer(const struct cf__qp *qp, double *k, int i, double w)
 {
     const double *row = qp->row + W * i;
     int c0 = qp->row_start[i];
@@ -181,7 +186,7 @@ static double
 gradient(struct cf__qp *qp, double *gscale)
 {
     int n = qp->n;
-    band_times(qp->h, n, qp->b, qp->g);
+    cf__qp_band_times(qp->h, n, qp->b, qp->g);
     for (int j = 0; j < n; j++) {
         qp->hd[j] = fabs(qp->g[j]) + fabs(qp->q[j]); /* scale record */
         qp->g[j] += qp->q[j] + qp->sigma * (qp->b[j] - qp->bprox[j]);
@@ -253,7 +258,7 @@ static double
 line_search(struct cf__qp *qp, int *crossed)
 {
     int n = qp->n;
-    band_times(qp->h, n, qp->d, qp->hd);
+    cf__qp_band_times(qp->h, n, qp->d, qp->hd);
     double slope = 0.0, val = 0.0;
     for (int j = 0; j < n; j++) {
         slope += qp->d[j] * (qp->hd[j] + qp->sigma * qp->d[j]);
@@ -272,6 +277,8 @@ line_search(struct cf__qp *qp, int *crossed)
             slope += w;
             continue;
         }
+        if (!isfinite(lo) && !isfinite(hi)) /* a row that cannot bind */
+            continue;
         if ((z < lo || (z == lo && a < 0.0)) || (z > hi || (z == hi && a > 0.0)))
             slope += w;
         if (a > 0.0) {
@@ -344,7 +351,7 @@ newton_step(struct cf__qp *qp, double hscale, struct cf__qp_info *info,
             qp->k[LD * j] += qp->sigma;
         for (int i = 0; i < qp->m; i++)
             if (qp->in_k[i])
-                add_row_outer(qp, qp->k, i, qp->mu[i]);
+                cf__qp_add_row_outer(qp, qp->k, i, qp->mu[i]);
         struct cf_error local;
         cf_error_init(&local);
         info->factorizations++;
@@ -436,18 +443,13 @@ inner_solve(struct cf__qp *qp, const struct cf__qp_settings *s, double hscale,
 }
 
 
-enum cf_status
-cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
-             struct cf__qp_info *info, struct cf_error *err)
+/* The augmented Lagrangian stage: robust, slower, accurate to its
+ * tolerances; used when the active-set stage cycles. */
+static enum cf_status
+alm_solve(struct cf__qp *qp, const struct cf__qp_settings *s, double hscale,
+          struct cf__qp_info *info, struct cf_error *err)
 {
     int n = qp->n;
-    double hscale = 0.0;
-    for (int j = 0; j < n; j++)
-        if (qp->h[LD * j] > hscale)
-            hscale = qp->h[LD * j];
-    if (!(hscale > 0.0) || !isfinite(hscale))
-        return CF_ERROR(err, CF_ENUMERIC, "QP Hessian has no positive diagonal");
-    memset(info, 0, sizeof *info);
     init_penalties(qp, s, hscale);
     qp->sigma = 0.0;
     qp->k_valid = 0; /* H, the rows or their number may have changed */
@@ -499,5 +501,66 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
         }
     }
     info->outcome = CF__QP_MAX_ITER;
+    return CF_OK;
+}
+
+/* The working set the augmented Lagrangian iterate points at: the rows
+ * with a nonzero multiplier, on the side of its sign. */
+static void
+working_set_from_multipliers(struct cf__qp *qp)
+{
+    for (int i = 0; i < qp->m; i++) {
+        if (qp->lo[i] == qp->hi[i])
+            qp->act[i] = 2;
+        else
+            qp->act[i] = qp->y[i] > 0.0 ? 1 : (qp->y[i] < 0.0 ? -1 : 0);
+    }
+    qp->act_valid = 1;
+    if (qp->m > qp->act_m)
+        qp->act_m = qp->m;
+}
+
+enum cf_status
+cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
+             struct cf__qp_info *info, struct cf_error *err)
+{
+    int n = qp->n;
+    double hscale = 0.0;
+    for (int j = 0; j < n; j++)
+        if (qp->h[LD * j] > hscale)
+            hscale = qp->h[LD * j];
+    if (!(hscale > 0.0) || !isfinite(hscale))
+        return CF_ERROR(err, CF_ENUMERIC, "QP Hessian has no positive diagonal");
+    memset(info, 0, sizeof *info);
+    bool solved = false;
+    enum cf_status st = cf__qp_solve_active_set(qp, s, info, &solved, err);
+    if (st != CF_OK || solved)
+        return st;
+    struct cf__qp_info alm;
+    memset(&alm, 0, sizeof alm);
+    st = alm_solve(qp, s, hscale, &alm, err);
+    if (st != CF_OK)
+        return st;
+    int fact = info->factorizations + alm.factorizations;
+    int newton = info->newton + alm.newton;
+    /* polish: the active-set stage restarted from the working set the
+     * multipliers identify; it is exact when it converges, otherwise the
+     * augmented Lagrangian result stands */
+    memcpy(qp->bprox, qp->b, sizeof(double) * (size_t)n);
+    memcpy(qp->viol, qp->y, sizeof(double) * (size_t)qp->m);
+    working_set_from_multipliers(qp);
+    memset(info, 0, sizeof *info);
+    st = cf__qp_solve_active_set(qp, s, info, &solved, err);
+    if (st != CF_OK)
+        return st;
+    fact += info->factorizations;
+    newton += info->newton;
+    if (!solved) {
+        memcpy(qp->b, qp->bprox, sizeof(double) * (size_t)n);
+        memcpy(qp->y, qp->viol, sizeof(double) * (size_t)qp->m);
+        *info = alm;
+    }
+    info->factorizations = fact;
+    info->newton = newton;
     return CF_OK;
 }

@@ -25,6 +25,7 @@
 
 #include "status.h"
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #define CF__QP_KD 4        /* half-bandwidth of H and of C^T C */
@@ -81,6 +82,12 @@ struct cf__qp {
     double *bprox;   /* n: proximal centre */
     double *viol;    /* m: row violations of the previous outer step */
     unsigned char *in_k; /* m: rows inside the factored Newton matrix */
+    signed char *act;    /* m: active-set state: 0 free, +1 at hi, -1 at lo,
+                          * 2 equality (primal-dual active-set method) */
+    int act_valid;       /* act describes a previous solve (warm start) */
+    int act_m;           /* rows whose act entry was ever set */
+    double *pmu;         /* m: penalties of the equality subproblems */
+    double *rhs;         /* n: right-hand side scratch */
     int k_valid;         /* k holds the factor for in_k, mu and sigma */
     double sigma;    /* proximal weight used in the last solve */
 };
@@ -105,6 +112,20 @@ void cf__qp_reset(struct cf__qp *qp);
 enum cf_status cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
                             struct cf__qp_info *info, struct cf_error *err)
     CF_WARN_UNUSED;
+
+/* Solves the loaded problem by the primal-dual active-set method alone
+ * (the first stage of cf__qp_solve): *solved is false when it neither
+ * converged nor was sure of its answer, and b, y are then a warm start. */
+enum cf_status cf__qp_solve_active_set(struct cf__qp *qp,
+                                       const struct cf__qp_settings *s,
+                                       struct cf__qp_info *info, bool *solved,
+                                       struct cf_error *err) CF_WARN_UNUSED;
+
+/* out = H x for the band H of the solver. */
+void cf__qp_band_times(const double *h, int n, const double *x, double *out);
+
+/* Adds w C_i' C_i to the band matrix k. */
+void cf__qp_add_row_outer(const struct cf__qp *qp, double *k, int i, double w);
 
 /* r = C b for the current rows (m values). */
 void cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r);

@@ -68,7 +68,7 @@ layout(cf_smoother *sm, char *mem, int n_max)
     double **vec[] = {&sm->t,     &sm->y,       &sm->w,        &sm->dw,
                       &sm->ay,    &sm->c,       &sm->q,        &sm->v,
                       &sm->aux_a, &sm->scratch1, &sm->scratch2, &sm->kap_before,
-                      &sm->kap_after};
+                      &sm->kap_after, &sm->qf,   &sm->qfu,      &sm->e};
     for (size_t k = 0; k < sizeof vec / sizeof vec[0]; k++) {
         if (mem)
             *vec[k] = (double *)(void *)(mem + off);
@@ -88,6 +88,9 @@ layout(cf_smoother *sm, char *mem, int n_max)
     off += align8(cf__spline_size(n_max));
     if (mem)
         cf__spline_bind(&sm->aux, mem + off, n_max);
+    off += align8(cf__spline_size(n_max));
+    if (mem)
+        cf__spline_bind(&sm->red, mem + off, n_max);
     off += align8(cf__spline_size(n_max));
     if (mem)
         sm->jm_scratch = mem + off;
@@ -150,10 +153,10 @@ cf_smoother_destroy(cf_smoother *sm)
 const double *
 cf_smoother_jump_multipliers(const cf_smoother *sm, int *count)
 {
-    int rows = sm->n - 4;
+    int rows = sm->nj;
     if (count)
         *count = rows > 0 ? rows : 0;
-    return rows > 0 ? sm->qp.y + (sm->qp.m - rows) : NULL;
+    return rows > 0 ? sm->qp.y : NULL;
 }
 
 const double *

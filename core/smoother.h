@@ -164,9 +164,11 @@ enum cf_status cf_smoother_le(cf_smoother *sm, const struct cf_airfoil *af,
                               double *xl_out, struct cf_step_info *info,
                               struct cf_error *err) CF_WARN_UNUSED;
 
-/* After a successful step: the multipliers of the n - 4 jump rows of the
- * last QP (for the objective rho sum W (v-y)^2 + |A v|^2 halved) and the
- * row weights of A. Borrowed; valid until the next step. */
+/* After a successful step: the multipliers of the jump rows of the last
+ * QP (for the objective rho sum W (v-y)^2 + |A v|^2 halved; with knot
+ * reduction only the first n0 - 1 rows, the reduced ones being removed
+ * from the basis) and the n - 4 row weights of A. Borrowed; valid until
+ * the next step. */
 const double *cf_smoother_jump_multipliers(const cf_smoother *sm, int *count);
 const double *cf_smoother_row_weights(const cf_smoother *sm, int *count);
 

@@ -28,6 +28,11 @@ struct cf_smoother {
     void *block;               /* the single allocation */
     struct cf__spline sp;      /* spline of the data set being fitted */
     struct cf__spline aux;     /* spline of the other surface (thickness) */
+    struct cf__spline red;     /* reduced basis when n0 > 0 (knot reduction) */
+    const struct cf__spline *basis; /* sp or red: the QP's variables */
+    int basis_n0;              /* n0 the bands were built for; -1 none */
+    int nj;                    /* jump rows kept (not reduced) */
+    int frozen_lo, frozen_hi;  /* coefficients frozen at each end */
     struct cf__qp qp;          /* solver */
     struct cf__qp_settings qs; /* its stopping rules for this fit */
     void *jm_scratch;          /* row-weight scratch */
@@ -36,7 +41,9 @@ struct cf_smoother {
     double *dw;                /* n - 4 row weights of A */
     double *ay, *c;            /* coefficients of y, c = A y */
     double *p1, *p1u, *p2;     /* bands: B'WB, B'B, G'G */
-    double *q;                 /* G'c */
+    double *q;                 /* G'c0: roughness linear term */
+    double *qf, *qfu;          /* fit linear terms -B'We, -B'e */
+    double *e;                 /* fit target y - B a0 of the variables */
     unsigned char *fixed;      /* 1 where v_i = y_i */
     double *v, *aux_a;         /* result values; coefficients of aux */
     double *scratch1, *scratch2; /* n-sized scratch */
@@ -56,8 +63,10 @@ enum cf_status cf__fit_prepare(cf_smoother *sm, const double *t,
                                struct cf_error *err) CF_WARN_UNUSED;
 
 /* Loads the constraint rows for the current fixed mask, exact stations
- * and n0 into the solver; keeps the warm start. */
-void cf__fit_load_rows(cf_smoother *sm);
+ * and n0 into the solver (building the reduced basis and the bands when
+ * n0 changed); keeps the warm start. */
+enum cf_status cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
+    CF_WARN_UNUSED;
 
 /* Solves the QP at rho (> 0); on return sm->v holds the values (fixed
  * points copied) and *e the error E = 100 |v - y| / sqrt(n). *feasible is

@@ -208,19 +208,19 @@ choose_n0(cf_smoother *sm, const struct cf_surface_settings *s,
     int n = sm->n;
     *too_small = false;
     sm->n0 = 0;
-    if (info->n2 != n || s->knot_reduction == CF_KNOTS_OFF) {
-        cf__fit_load_rows(sm);
-        return CF_OK;
-    }
+    if (info->n2 != n || s->knot_reduction == CF_KNOTS_OFF)
+        return cf__fit_load_rows(sm, err);
     if (s->knot_reduction == CF_KNOTS_FIXED) {
         if (s->n0 < 1 || s->n0 > n - 4)
             return CF_ERROR(err, CF_EINVAL, "n0 = %d outside [1, %d]", s->n0,
                             n - 4);
         sm->n0 = s->n0;
-        cf__fit_load_rows(sm);
+        enum cf_status st = cf__fit_load_rows(sm, err);
+        if (st != CF_OK)
+            return st;
         double e;
         bool feasible;
-        enum cf_status st = cf__fit_least_distance(sm, &e, &feasible, err);
+        st = cf__fit_least_distance(sm, &e, &feasible, err);
         if (st != CF_OK)
             return st;
         if (!feasible)
@@ -237,8 +237,7 @@ choose_n0(cf_smoother *sm, const struct cf_surface_settings *s,
         return st;
     if (sm->n0 == 0)
         info->warnings |= CF_WARN_N0_NONE;
-    cf__fit_load_rows(sm);
-    return CF_OK;
+    return cf__fit_load_rows(sm, err);
 }
 
 static enum cf_status

@@ -48,45 +48,90 @@ dense_a(const double *x, int n, double abar)
     return map;
 }
 
+/* KKT stationarity at the free points, in y-space with the dense map:
+ * rho W (v - y) + A'(A v) + A' lambda = 0, lambda from the core for the
+ * kept jump rows. Rows whose multipliers the core does not report (rows
+ * inside a fixed end region, which the core replaces by frozen
+ * coefficients, and knot-reduced rows, removed from its basis) get
+ * multipliers fitted here by least squares. */
 static void
 check_kkt(const char *what, const double *a, const double *x, const double *y,
           const double *v, int n, const struct cf_step_info *info)
 {
     int rows = 0;
     const double *lam = cf_smoother_jump_multipliers(sm, &rows);
-    CHECK(rows == n - 4, "%s: multiplier count", what);
-    double *av = malloc(sizeof(double) * n), *g = calloc(n, sizeof(double));
+    int expect = info->n0 > 0 ? info->n0 - 1 : n - 4;
+    CHECK(rows == expect, "%s: %d multipliers, expected %d", what, rows,
+          expect);
+    int nr = n - 4, left = info->n1, right = n - info->n2 + 1;
+    double *av = malloc(sizeof(double) * n), *r0 = calloc(n, sizeof(double));
     double *sc = calloc(n, sizeof(double));
+    bool *unk = calloc(nr, sizeof(bool));
+    int *uidx = malloc(sizeof(int) * nr), nu = 0;
     tu_apply(a, v, n, av);
-    for (int r = 0; r < n - 4; r++)
+    for (int r = 0; r < nr; r++) {
+        unk[r] = r >= rows || r + 4 <= left - 1 || r >= n - right;
+        if (unk[r])
+            uidx[nu++] = r;
+        double l = (r < rows && !unk[r]) ? lam[r] : 0.0;
         for (int j = 0; j < n; j++) {
-            g[j] += a[r * n + j] * (av[r] + lam[r]);
-            sc[j] += fabs(a[r * n + j] * av[r]) + fabs(a[r * n + j] * lam[r]);
+            r0[j] += a[r * n + j] * (av[r] + l);
+            sc[j] += fabs(a[r * n + j] * av[r]) + fabs(a[r * n + j] * l);
         }
-    double worst = 0.0, scale = 0.0;
+    }
+    bool *freept = calloc(n, sizeof(bool));
+    double scale = 0.0;
     for (int i = 0; i < n; i++) {
         double xr = x[i] - x[0];
         double w = 1e-6 / (1e-6 + fabs(xr * (1.0 - xr)));
         double fit = info->rho * w * (v[i] - y[i]);
+        r0[i] += fit;
         scale = fmax(scale, sc[i] + fabs(fit));
-        if (v[i] == y[i] && (i < info->n1 || i >= info->n2 - 1))
-            continue; /* fixed point: its own multiplier absorbs g */
-        worst = fmax(worst, fabs(g[i] + fit));
+        freept[i] = !(v[i] == y[i] && (i < info->n1 || i >= info->n2 - 1));
     }
+    if (nu > 0) {
+        double *mm = calloc((size_t)nu * nu, sizeof(double));
+        double *rhs = calloc(nu, sizeof(double));
+        for (int p = 0; p < nu; p++)
+            for (int i = 0; i < n; i++) {
+                if (!freept[i])
+                    continue;
+                double api = a[uidx[p] * n + i];
+                rhs[p] -= api * r0[i];
+                for (int q = 0; q < nu; q++)
+                    mm[p * nu + q] += api * a[uidx[q] * n + i];
+            }
+        double tr = 0.0;
+        for (int p = 0; p < nu; p++)
+            tr += mm[p * nu + p];
+        for (int p = 0; p < nu; p++)
+            mm[p * nu + p] += 1e-13 * tr / nu;
+        if (tu_dense_solve(mm, rhs, nu) == 0)
+            for (int p = 0; p < nu; p++)
+                for (int i = 0; i < n; i++)
+                    r0[i] += a[uidx[p] * n + i] * rhs[p];
+        free(mm);
+        free(rhs);
+    }
+    double worst = 0.0;
+    for (int i = 0; i < n; i++)
+        if (freept[i])
+            worst = fmax(worst, fabs(r0[i]));
     /* at the bound, the multiplier sign matches the side */
     int wrong_sign = 0;
-    for (int r = 0; r < n - 4; r++) {
-        bool reduced = info->n0 > 0 && r + 1 >= info->n0;
-        if (!reduced && lam[r] != 0.0 && lam[r] * av[r] < 0.0)
+    for (int r = 0; r < rows; r++)
+        if (!unk[r] && lam[r] != 0.0 && lam[r] * av[r] < 0.0)
             wrong_sign++;
-    }
-    CHECK_KNOWN(KNOWN_ISSUE, worst <= 1e-6 * scale,
-                "%s: KKT stationarity %.3g of %.3g", what, worst, scale);
+    CHECK(worst <= 1e-6 * scale, "%s: KKT stationarity %.3g of %.3g", what,
+          worst, scale);
     CHECK(wrong_sign == 0, "%s: %d multipliers point inwards", what,
           wrong_sign);
     free(av);
-    free(g);
+    free(r0);
     free(sc);
+    free(unk);
+    free(uidx);
+    free(freept);
 }
 
 static void
@@ -314,14 +359,14 @@ main(void)
         return 3;
     const struct run runs[] = {
         {"sc20714.dat", CF_UPPER, 0.01, 0.0, 1.0, false},
-        {"sc20714.dat", CF_LOWER, 0.01, 0.0, 1.0, true},
+        {"sc20714.dat", CF_LOWER, 0.01, 0.0, 1.0, false},
         {"sc20714.dat", CF_UPPER, 0.02, 0.04, 0.5, false},
-        {"sc20410.dat", CF_UPPER, 0.01, 0.2, 0.7, true},
-        {"sc20612.dat", CF_LOWER, 0.005, 0.0, 1.0, false},
+        {"sc20410.dat", CF_UPPER, 0.01, 0.2, 0.7, false},
+        {"sc20612.dat", CF_LOWER, 0.005, 0.0, 1.0, true},
         {"rae2822.dat", CF_LOWER, 0.01, 0.0, 1.0, false},
-        {"rae2822_grid.dat", CF_UPPER, 0.005, 0.0, 1.0, true},
+        {"rae2822_grid.dat", CF_UPPER, 0.005, 0.0, 1.0, false},
         {"naca0012_inv_grid.dat", CF_UPPER, 0.001, 0.1, 0.9, true},
-        {"se2a_root.dat", CF_UPPER, 0.01, 0.0, 1.0, true},
+        {"se2a_root.dat", CF_UPPER, 0.01, 0.0, 1.0, false},
     };
     for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++)
         check_run(&runs[k]);

@@ -1,0 +1,299 @@
+/*
+ * active_set.c - the primal-dual active-set stage of the QP solver.
+ *
+ * The primal-dual active-set method (Hintermueller, Ito and Kunisch, SIAM
+ * J. Optim. 13, 2002) guesses which bound of every inequality row holds,
+ * solves the equality-constrained QP on that working set, and updates the
+ * guess from the signs of the multipliers and the violated rows; an
+ * unchanged working set is an exact solution. Many rows may change per
+ * iteration, so the iteration count barely grows with n, and the working
+ * set of the previous solve (previous rho or n0) is the warm start.
+ *
+ * The equality subproblem is solved by the method of multipliers with a
+ * fixed penalty: K = H + sum_W mu_i C_i'C_i is factored once (banded
+ * Cholesky) and b = K^-1 (-q - C_W'(y - mu r)), y += mu (C_W b - r) is
+ * repeated until C_W b = r. Stationarity H b + q + C'y = 0 holds exactly
+ * after every update, and the iteration converges for linearly dependent
+ * but consistent rows too (the implicit equalities of method.md 2.5), so
+ * no rank decision is ever needed. If the guesses cycle, the method falls
+ * back to one change per iteration, and finally to the augmented
+ * Lagrangian stage of qp.c.
+ */
+#include "qp_int.h"
+
+#include "linalg.h"
+
+#include <math.h>
+#include <string.h>
+
+#define W CF__QP_ROW_WIDTH
+#define LD CF__QP_LDAB
+#define PENALTY 1e10     /* mu_i (C_i diag(H)^-1 C_i') */
+#define MAX_ITER 80      /* working-set updates per solve */
+#define FULL_ITER 30     /* updates that may change many rows */
+#define MAX_REFINE 60    /* multiplier updates per equality subproblem */
+
+static int
+width_of(const struct cf__qp *qp, int i)
+{
+    int w = qp->n - qp->row_start[i];
+    return w < W ? w : W;
+}
+
+static double
+row_dot(const struct cf__qp *qp, int i, const double *x)
+{
+    const double *row = qp->row + W * i;
+    const double *xi = x + qp->row_start[i];
+    double s = 0.0;
+    for (int a = 0; a < width_of(qp, i); a++)
+        s += row[a] * xi[a];
+    return s;
+}
+
+static void
+row_axpy(const struct cf__qp *qp, int i, double alpha, double *x)
+{
+    const double *row = qp->row + W * i;
+    double *xi = x + qp->row_start[i];
+    for (int a = 0; a < width_of(qp, i); a++)
+        xi[a] += alpha * row[a];
+}
+
+static double
+row_norm1(const struct cf__qp *qp, int i)
+{
+    const double *row = qp->row + W * i;
+    double s = 0.0;
+    for (int a = 0; a < width_of(qp, i); a++)
+        s = fmax(s, fabs(row[a]));
+    return s;
+}
+
+static void
+set_penalties(struct cf__qp *qp, double hscale)
+{
+    for (int i = 0; i < qp->m; i++) {
+        const double *row = qp->row + W * i;
+        int c0 = qp->row_start[i];
+        double dual = 0.0;
+        for (int a = 0; a < width_of(qp, i); a++) {
+            double hjj = qp->h[LD * (c0 + a)];
+            if (hjj < 1e-300 * hscale || !(hjj > 0.0))
+                hjj = hscale;
+            dual += row[a] * row[a] / hjj;
+        }
+        qp->pmu[i] = dual > 0.0 ? PENALTY / dual : PENALTY * hscale;
+    }
+}
+
+/* Starting working set: rows that hold with equality at the current b. */
+static void
+init_working_set(struct cf__qp *qp, double tol)
+{
+    for (int i = 0; i < qp->m; i++) {
+        if (qp->lo[i] == qp->hi[i]) {
+            qp->act[i] = 2;
+            continue;
+        }
+        if (qp->act_valid && i < qp->act_m && qp->act[i] != 2)
+            continue;
+        /* a cold start guesses every inequality free: the corner b = 0,
+         * where all bounds hold with equality, is maximally degenerate */
+        (void)tol;
+        qp->act[i] = 0;
+    }
+    for (int i = 0; i < qp->m; i++)
+        if (qp->act[i] == 0)
+            qp->y[i] = 0.0;
+}
+
+static double
+target(const struct cf__qp *qp, int i)
+{
+    return qp->act[i] == -1 ? qp->lo[i] : qp->hi[i];
+}
+
+/* Equality subproblem on the working set. *consistent is false when the
+ * rows could not be met (contradictory guesses or infeasible rows). */
+static enum cf_status
+solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
+                  struct cf__qp_info *info, bool *consistent,
+                  struct cf_error *err)
+{
+    int n = qp->n;
+    memcpy(qp->k, qp->h, sizeof(double) * LD * (size_t)n);
+    for (int i = 0; i < qp->m; i++)
+        if (qp->act[i] != 0)
+            cf__qp_add_row_outer(qp, qp->k, i, qp->pmu[i]);
+    info->factorizations++;
+    qp->k_valid = 0; /* the augmented Lagrangian stage keeps its own */
+    struct cf_error local;
+    cf_error_init(&local);
+    if (cf__linalg_band_cholesky(n, CF__QP_KD, qp->k, LD, &local) != CF_OK) {
+        *consistent = false;
+        return CF_OK;
+    }
+    /* Iterative refinement of the regularised KKT system
+     *   [H  C_W'; C_W  -1/mu] (db, dy) = -(H b + q + C_W'y, C_W b - r):
+     * both residuals are recomputed each time, so rounding in the solves
+     * with the strongly penalised K is corrected as well. */
+    double prev = HUGE_VAL;
+    int slow = 0;
+    for (int it = 0; it < MAX_REFINE; it++) {
+        double *g = qp->g, *rhs = qp->rhs;
+        cf__qp_band_times(qp->h, n, qp->b, g);
+        double gscale = 0.0;
+        for (int j = 0; j < n; j++) {
+            gscale = fmax(gscale, fabs(g[j]) + fabs(qp->q[j]));
+            g[j] += qp->q[j];
+        }
+        double res = 0.0;
+        for (int i = 0; i < qp->m; i++) {
+            if (qp->act[i] == 0)
+                continue;
+            row_axpy(qp, i, qp->y[i], g);
+            gscale = fmax(gscale, fabs(qp->y[i]) * row_norm1(qp, i));
+            double r = row_dot(qp, i, qp->b) - target(qp, i);
+            qp->cb[i] = r;
+            res = fmax(res, fabs(r));
+        }
+        double gres = 0.0;
+        for (int j = 0; j < n; j++) {
+            gres = fmax(gres, fabs(g[j]));
+            rhs[j] = -g[j];
+        }
+        if (res <= s->eps_primal && gres <= 1e-11 * gscale) {
+            *consistent = true;
+            return CF_OK;
+        }
+        for (int i = 0; i < qp->m; i++)
+            if (qp->act[i] != 0)
+                row_axpy(qp, i, -qp->pmu[i] * qp->cb[i], rhs);
+        enum cf_status st =
+            cf__linalg_band_cholesky_solve(n, CF__QP_KD, qp->k, LD, rhs, err);
+        if (st != CF_OK)
+            return st;
+        for (int j = 0; j < n; j++)
+            qp->b[j] += rhs[j];
+        for (int i = 0; i < qp->m; i++)
+            if (qp->act[i] != 0)
+                qp->y[i] += qp->pmu[i] * (row_dot(qp, i, rhs) + qp->cb[i]);
+        double score = fmax(res / fmax(s->eps_primal, 1e-300),
+                            gres / fmax(1e-11 * gscale, 1e-300));
+        slow = score > 0.5 * prev ? slow + 1 : 0;
+        if (slow >= 6)
+            break;
+        prev = fmin(prev, score);
+    }
+    *consistent = false;
+    return CF_OK;
+}
+
+/* Updates the working set from the multipliers and the violated rows;
+ * returns the number of rows changed. In the late phase only the single
+ * worst row changes (violations before wrong-signed multipliers). */
+static int
+update_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
+                   bool single)
+{
+    double ymax = 0.0;
+    for (int i = 0; i < qp->m; i++)
+        ymax = fmax(ymax, fabs(qp->y[i]));
+    double ytol = 1e-12 * ymax, ptol = s->eps_primal;
+    int changes = 0, worst = -1, worst_kind = 0;
+    double worst_score = 0.0;
+    for (int i = 0; i < qp->m; i++) {
+        signed char a = qp->act[i], na = a;
+        double score = 0.0;
+        int kind = 0;
+        if (a == 1 && qp->y[i] < -ytol) {
+            na = 0, score = -qp->y[i], kind = 1;
+        } else if (a == -1 && qp->y[i] > ytol) {
+            na = 0, score = qp->y[i], kind = 1;
+        } else if (a == 0) {
+            double v = row_dot(qp, i, qp->b);
+            if (v > qp->hi[i] + ptol)
+                na = 1, score = v - qp->hi[i], kind = 2;
+            else if (v < qp->lo[i] - ptol)
+                na = -1, score = qp->lo[i] - v, kind = 2;
+        }
+        if (na == a)
+            continue;
+        changes++;
+        if (!single) {
+            qp->act[i] = na;
+            if (na == 0)
+                qp->y[i] = 0.0;
+        } else if (kind > worst_kind ||
+                   (kind == worst_kind && score > worst_score)) {
+            worst = i, worst_kind = kind, worst_score = score;
+        }
+    }
+    if (single && worst >= 0) {
+        int i = worst;
+        if (qp->act[i] != 0) {
+            qp->act[i] = 0;
+            qp->y[i] = 0.0;
+        } else {
+            qp->act[i] = row_dot(qp, i, qp->b) > qp->hi[i] ? 1 : -1;
+        }
+    }
+    return changes;
+}
+
+static void
+final_residuals(struct cf__qp *qp, struct cf__qp_info *info)
+{
+    int n = qp->n;
+    double pr = 0.0;
+    for (int i = 0; i < qp->m; i++) {
+        double v = row_dot(qp, i, qp->b);
+        pr = fmax(pr, fmax(v - qp->hi[i], qp->lo[i] - v));
+    }
+    cf__qp_band_times(qp->h, n, qp->b, qp->g);
+    for (int j = 0; j < n; j++)
+        qp->g[j] += qp->q[j];
+    for (int i = 0; i < qp->m; i++)
+        if (qp->y[i] != 0.0)
+            row_axpy(qp, i, qp->y[i], qp->g);
+    double dr = 0.0;
+    for (int j = 0; j < n; j++)
+        dr = fmax(dr, fabs(qp->g[j]));
+    info->primal_res = pr > 0.0 ? pr : 0.0;
+    info->dual_res = dr;
+}
+
+enum cf_status
+cf__qp_solve_active_set(struct cf__qp *qp, const struct cf__qp_settings *s,
+                        struct cf__qp_info *info, bool *solved,
+                        struct cf_error *err)
+{
+    double hscale = 0.0;
+    for (int j = 0; j < qp->n; j++)
+        hscale = fmax(hscale, qp->h[LD * j]);
+    *solved = false;
+    set_penalties(qp, hscale);
+    init_working_set(qp, s->eps_primal);
+    for (int it = 0; it < MAX_ITER; it++) {
+        bool consistent;
+        enum cf_status st = solve_working_set(qp, s, info, &consistent, err);
+        if (st != CF_OK)
+            return st;
+        info->newton++;
+        info->outer = it + 1;
+        if (!consistent)
+            break;
+        if (update_working_set(qp, s, it >= FULL_ITER) == 0) {
+            final_residuals(qp, info);
+            info->outcome = CF__QP_SOLVED;
+            qp->act_valid = 1;
+            if (qp->m > qp->act_m)
+                qp->act_m = qp->m;
+            *solved = true;
+            return CF_OK;
+        }
+    }
+    qp->act_valid = 0;
+    return CF_OK;
+}
