@@ -35,17 +35,22 @@ cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Synthetic upper surface: NACA 0012 thickness, cosine spacing, 4-decimal
- * rounding. */
+/* Synthetic upper surface: NACA 0012 thickness on a cosine grid with
+ * deterministic pseudo-random noise of +-3e-4 chord (an LCG, so every run
+ * and machine sees the same data), rounded to 4 decimals like the UIUC
+ * SC(2) files. */
 static void
 synthetic(int n, double *x, double *y)
 {
+    unsigned long long state = 0x2385u + (unsigned long long)n;
     for (int i = 0; i < n; i++) {
         double xi = 0.5 * (1.0 - cos(M_PI * i / (n - 1)));
         double yt = 0.6 * (0.2969 * sqrt(xi) - 0.1260 * xi - 0.3516 * xi * xi +
                            0.2843 * xi * xi * xi - 0.1036 * pow(xi, 4));
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        double u = (double)(state >> 11) / 9007199254740992.0; /* [0,1) */
         x[i] = xi;
-        y[i] = round(yt * 1e4) / 1e4;
+        y[i] = round((yt + 3e-4 * (2.0 * u - 1.0)) * 1e4) / 1e4;
     }
     y[0] = 0.0;
     x[0] = 0.0;

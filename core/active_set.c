@@ -1,23 +1,28 @@
 /*
- * active_set.c - the primal-dual active-set stage of the QP solver.
+ * active_set.c - the active-set stages of the QP solver.
  *
- * The primal-dual active-set method (Hintermueller, Ito and Kunisch, SIAM
- * J. Optim. 13, 2002) guesses which bound of every inequality row holds,
- * solves the equality-constrained QP on that working set, and updates the
- * guess from the signs of the multipliers and the violated rows; an
- * unchanged working set is an exact solution. Many rows may change per
- * iteration, so the iteration count barely grows with n, and the working
- * set of the previous solve (previous rho or n0) is the warm start.
+ * Primal-dual active-set method (Hintermueller, Ito and Kunisch, SIAM J.
+ * Optim. 13, 2002): guess which bound of every inequality row holds, solve
+ * the equality-constrained QP on that working set, update the guess from
+ * the multipliers' signs and the violated rows; an unchanged working set
+ * is an exact solution. Many rows change per iteration, so the count
+ * barely grows with n, and the working set of the previous solve (the
+ * previous rho or n0) is the warm start. A first phase uses loose
+ * tolerances, so that weakly active rows (at their bound with a
+ * multiplier near zero, plentiful where the solution keeps the original
+ * spline) do not flip at every step; a second phase finishes exactly.
  *
- * The equality subproblem is solved by the method of multipliers with a
- * fixed penalty: K = H + sum_W mu_i C_i'C_i is factored once (banded
- * Cholesky) and b = K^-1 (-q - C_W'(y - mu r)), y += mu (C_W b - r) is
- * repeated until C_W b = r. Stationarity H b + q + C'y = 0 holds exactly
- * after every update, and the iteration converges for linearly dependent
- * but consistent rows too (the implicit equalities of method.md 2.5), so
- * no rank decision is ever needed. If the guesses cycle, the method falls
- * back to one change per iteration, and finally to the augmented
- * Lagrangian stage of qp.c.
+ * The equality subproblem is solved by iterative refinement of the
+ * regularised KKT system [H C_W'; C_W -1/mu]: K = H + sum_W mu_i C_i'C_i
+ * is factored once (banded Cholesky) and both the stationarity and the
+ * feasibility residuals are recomputed at every refinement step. This
+ * converges for linearly dependent but consistent rows too (the implicit
+ * equalities of method.md 2.5), so no rank decision is needed.
+ *
+ * If the guesses cycle, a primal active-set method takes over from a
+ * feasible point supplied by the caller: one row added (ratio test) or
+ * released per step, objective non-increasing. The augmented Lagrangian
+ * stage of qp.c is the last resort.
  */
 #include "qp_int.h"
 
@@ -31,7 +36,17 @@
 #define PENALTY 1e10     /* mu_i (C_i diag(H)^-1 C_i') */
 #define MAX_ITER 80      /* working-set updates per solve */
 #define FULL_ITER 30     /* updates that may change many rows */
+#define YTOL 1e-9        /* multipliers below this (x max |y|) are 0 */
+#define PTOL 10.0        /* violations below this (x eps_primal) are 0 */
+#define LOOSE 1e5        /* both scaled up in the first phase */
 #define MAX_REFINE 60    /* multiplier updates per equality subproblem */
+
+/* max without libm's NaN handling (fmax is a library call at -O2) */
+static inline double
+dmax(double a, double b)
+{
+    return a > b ? a : b;
+}
 
 static int
 width_of(const struct cf__qp *qp, int i)
@@ -66,7 +81,7 @@ row_norm1(const struct cf__qp *qp, int i)
     const double *row = qp->row + W * i;
     double s = 0.0;
     for (int a = 0; a < width_of(qp, i); a++)
-        s = fmax(s, fabs(row[a]));
+        s = dmax(s, fabs(row[a]));
     return s;
 }
 
@@ -145,7 +160,7 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
         cf__qp_band_times(qp->h, n, qp->b, g);
         double gscale = 0.0;
         for (int j = 0; j < n; j++) {
-            gscale = fmax(gscale, fabs(g[j]) + fabs(qp->q[j]));
+            gscale = dmax(gscale, fabs(g[j]) + fabs(qp->q[j]));
             g[j] += qp->q[j];
         }
         double res = 0.0;
@@ -153,17 +168,19 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
             if (qp->act[i] == 0)
                 continue;
             row_axpy(qp, i, qp->y[i], g);
-            gscale = fmax(gscale, fabs(qp->y[i]) * row_norm1(qp, i));
+            gscale = dmax(gscale, fabs(qp->y[i]) * row_norm1(qp, i));
             double r = row_dot(qp, i, qp->b) - target(qp, i);
             qp->cb[i] = r;
-            res = fmax(res, fabs(r));
+            res = dmax(res, fabs(r));
         }
         double gres = 0.0;
         for (int j = 0; j < n; j++) {
-            gres = fmax(gres, fabs(g[j]));
+            gres = dmax(gres, fabs(g[j]));
             rhs[j] = -g[j];
         }
-        if (res <= s->eps_primal && gres <= 1e-11 * gscale) {
+        /* at least one solve: the stationarity test is relative to terms
+         * (large fixed-point multipliers) that may hide a change of H */
+        if (it > 0 && res <= s->eps_primal && gres <= 1e-11 * gscale) {
             *consistent = true;
             return CF_OK;
         }
@@ -179,8 +196,8 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
         for (int i = 0; i < qp->m; i++)
             if (qp->act[i] != 0)
                 qp->y[i] += qp->pmu[i] * (row_dot(qp, i, rhs) + qp->cb[i]);
-        double score = fmax(res / fmax(s->eps_primal, 1e-300),
-                            gres / fmax(1e-11 * gscale, 1e-300));
+        double score = dmax(res / dmax(s->eps_primal, 1e-300),
+                            gres / dmax(1e-11 * gscale, 1e-300));
         slow = score > 0.5 * prev ? slow + 1 : 0;
         if (slow >= 6)
             break;
@@ -195,12 +212,15 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
  * worst row changes (violations before wrong-signed multipliers). */
 static int
 update_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
-                   bool single)
+                   bool single, double loose)
 {
+    /* the scale of the inequality multipliers only: equality rows (fixed
+     * points) can carry far larger ones */
     double ymax = 0.0;
     for (int i = 0; i < qp->m; i++)
-        ymax = fmax(ymax, fabs(qp->y[i]));
-    double ytol = 1e-12 * ymax, ptol = s->eps_primal;
+        if (qp->act[i] != 2)
+            ymax = dmax(ymax, fabs(qp->y[i]));
+    double ytol = YTOL * loose * ymax, ptol = PTOL * s->eps_primal * loose;
     int changes = 0, worst = -1, worst_kind = 0;
     double worst_score = 0.0;
     for (int i = 0; i < qp->m; i++) {
@@ -249,7 +269,7 @@ final_residuals(struct cf__qp *qp, struct cf__qp_info *info)
     double pr = 0.0;
     for (int i = 0; i < qp->m; i++) {
         double v = row_dot(qp, i, qp->b);
-        pr = fmax(pr, fmax(v - qp->hi[i], qp->lo[i] - v));
+        pr = dmax(pr, dmax(v - qp->hi[i], qp->lo[i] - v));
     }
     cf__qp_band_times(qp->h, n, qp->b, qp->g);
     for (int j = 0; j < n; j++)
@@ -259,7 +279,7 @@ final_residuals(struct cf__qp *qp, struct cf__qp_info *info)
             row_axpy(qp, i, qp->y[i], qp->g);
     double dr = 0.0;
     for (int j = 0; j < n; j++)
-        dr = fmax(dr, fabs(qp->g[j]));
+        dr = dmax(dr, fabs(qp->g[j]));
     info->primal_res = pr > 0.0 ? pr : 0.0;
     info->dual_res = dr;
 }
@@ -271,11 +291,16 @@ cf__qp_solve_active_set(struct cf__qp *qp, const struct cf__qp_settings *s,
 {
     double hscale = 0.0;
     for (int j = 0; j < qp->n; j++)
-        hscale = fmax(hscale, qp->h[LD * j]);
+        hscale = dmax(hscale, qp->h[LD * j]);
     *solved = false;
     set_penalties(qp, hscale);
     init_working_set(qp, s->eps_primal);
-    for (int it = 0; it < MAX_ITER; it++) {
+    /* first with loose tolerances, so that weakly active rows (at their
+     * bound with a multiplier near zero, plentiful where the solution
+     * keeps the original) do not flip at every step; then exactly */
+    double loose = LOOSE;
+    int since = 0;
+    for (int it = 0; it < MAX_ITER; it++, since++) {
         bool consistent;
         enum cf_status st = solve_working_set(qp, s, info, &consistent, err);
         if (st != CF_OK)
@@ -284,7 +309,13 @@ cf__qp_solve_active_set(struct cf__qp *qp, const struct cf__qp_settings *s,
         info->outer = it + 1;
         if (!consistent)
             break;
-        if (update_working_set(qp, s, it >= FULL_ITER) == 0) {
+        int changes = update_working_set(qp, s, since >= FULL_ITER, loose);
+        if (changes == 0 && loose > 1.0) {
+            loose = 1.0;
+            since = 0;
+            changes = update_working_set(qp, s, false, loose);
+        }
+        if (changes == 0) {
             final_residuals(qp, info);
             info->outcome = CF__QP_SOLVED;
             qp->act_valid = 1;
@@ -294,6 +325,139 @@ cf__qp_solve_active_set(struct cf__qp *qp, const struct cf__qp_settings *s,
             return CF_OK;
         }
     }
+    qp->act_valid = 0;
+    return CF_OK;
+}
+
+/* Largest violation of the rows at x (0 when feasible). */
+static double
+violation_at(const struct cf__qp *qp, const double *x)
+{
+    double v = 0.0;
+    for (int i = 0; i < qp->m; i++) {
+        double c = row_dot(qp, i, x);
+        v = dmax(v, dmax(c - qp->hi[i], qp->lo[i] - c));
+    }
+    return v;
+}
+
+/* Longest step alpha <= 1 from x along p keeping the free rows within
+ * their bounds; *block is the row that stops it (-1 if none) and *side
+ * the bound it meets. */
+static double
+ratio_test(const struct cf__qp *qp, const double *x, const double *p,
+           int *block, signed char *side)
+{
+    double alpha = 1.0;
+    *block = -1;
+    for (int i = 0; i < qp->m; i++) {
+        if (qp->act[i] != 0)
+            continue;
+        double a = row_dot(qp, i, p);
+        if (a == 0.0)
+            continue;
+        double c = row_dot(qp, i, x);
+        double room = a > 0.0 ? qp->hi[i] - c : qp->lo[i] - c;
+        if (!isfinite(room))
+            continue;
+        double t = room / a;
+        if (t < 0.0)
+            t = 0.0;
+        if (t < alpha) {
+            alpha = t;
+            *block = i;
+            *side = a > 0.0 ? 1 : -1;
+        }
+    }
+    return alpha;
+}
+
+/* Releases the working row with the most wrong-signed multiplier;
+ * returns false when every multiplier has the right sign. */
+static bool
+release_worst(struct cf__qp *qp)
+{
+    double ymax = 0.0, worst = 0.0;
+    int wi = -1;
+    for (int i = 0; i < qp->m; i++)
+        ymax = dmax(ymax, fabs(qp->y[i]));
+    for (int i = 0; i < qp->m; i++) {
+        double wrong = qp->act[i] == 1    ? -qp->y[i]
+                       : qp->act[i] == -1 ? qp->y[i]
+                                          : 0.0;
+        if (wrong > 1e-12 * ymax && wrong > worst) {
+            worst = wrong;
+            wi = i;
+        }
+    }
+    if (wi < 0)
+        return false;
+    qp->act[wi] = 0;
+    qp->y[wi] = 0.0;
+    return true;
+}
+
+enum cf_status
+cf__qp_solve_primal(struct cf__qp *qp, const struct cf__qp_settings *s,
+                    struct cf__qp_info *info, bool *solved,
+                    struct cf_error *err)
+{
+    int n = qp->n;
+    double hscale = 0.0;
+    for (int j = 0; j < n; j++)
+        hscale = dmax(hscale, qp->h[LD * j]);
+    memset(info, 0, sizeof *info);
+    *solved = false;
+    double *x = qp->x, *p = qp->d;
+    memcpy(x, qp->bfeas, sizeof(double) * (size_t)n);
+    if (violation_at(qp, x) > 10.0 * s->eps_primal)
+        return CF_OK;
+    set_penalties(qp, hscale);
+    for (int i = 0; i < qp->m; i++) {
+        qp->act[i] = qp->lo[i] == qp->hi[i] ? 2 : 0;
+        qp->y[i] = 0.0;
+    }
+    int max_iter = 2 * qp->m + 50;
+    for (int it = 0; it < max_iter; it++) {
+        memcpy(qp->b, x, sizeof(double) * (size_t)n);
+        bool consistent;
+        enum cf_status st = solve_working_set(qp, s, info, &consistent, err);
+        if (st != CF_OK)
+            return st;
+        info->newton++;
+        info->outer = it + 1;
+        if (!consistent)
+            break;
+        double pmax = 0.0, xmax = 0.0;
+        for (int j = 0; j < n; j++) {
+            p[j] = qp->b[j] - x[j];
+            pmax = dmax(pmax, fabs(p[j]));
+            xmax = dmax(xmax, fabs(x[j]));
+        }
+        int block = -1;
+        signed char side = 0;
+        double alpha = pmax > 0.0 ? ratio_test(qp, x, p, &block, &side) : 1.0;
+        for (int j = 0; j < n; j++)
+            x[j] += alpha * p[j];
+        if (block >= 0) {
+            qp->act[block] = side;
+            continue;
+        }
+        /* at the working-set minimiser: optimal unless a multiplier has
+         * the wrong sign */
+        if (!release_worst(qp)) {
+            memcpy(qp->b, x, sizeof(double) * (size_t)n);
+            final_residuals(qp, info);
+            info->outcome = CF__QP_SOLVED;
+            qp->act_valid = 1;
+            if (qp->m > qp->act_m)
+                qp->act_m = qp->m;
+            *solved = true;
+            return CF_OK;
+        }
+        (void)xmax;
+    }
+    memcpy(qp->b, x, sizeof(double) * (size_t)n);
     qp->act_valid = 0;
     return CF_OK;
 }

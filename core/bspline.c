@@ -158,11 +158,12 @@ check_sites(const double *t, int n, int n_max, struct cf_error *err)
     return CF_OK;
 }
 
+/* Jump rows first .. n - 5 (row r: knot r + 4, basis r .. r + 4). */
 static void
-build_jump_rows(struct cf__spline *sp)
+build_jump_rows_from(struct cf__spline *sp, int first)
 {
     int n = sp->n;
-    for (int r = 0; r < n - 4; r++) {
+    for (int r = first; r < n - 4; r++) {
         int m = r + 4; /* knot index of this interior knot */
         double right[4][4], left[4][4];
         basis_on_span(sp->knots, m, sp->knots[m], right);
@@ -214,13 +215,14 @@ cf__spline_setup(struct cf__spline *sp, const double *t, int n,
     st = cf__linalg_band_lu(n, bw, bw, sp->lu, ldab, sp->ipiv, err);
     if (st != CF_OK)
         return st;
-    build_jump_rows(sp);
+    build_jump_rows_from(sp, 0);
     return CF_OK;
 }
 
 enum cf_status
-cf__spline_setup_reduced(struct cf__spline *sp, const double *t, int n,
-                         int kept, struct cf_error *err)
+cf__spline_setup_reduced(struct cf__spline *sp, const struct cf__spline *full,
+                         const double *t, int n, int kept,
+                         struct cf_error *err)
 {
     if (n < 5 || n > sp->n_max || kept < 0 || kept > n - 4)
         return CF_ERROR(err, CF_EINTERNAL,
@@ -235,13 +237,23 @@ cf__spline_setup_reduced(struct cf__spline *sp, const double *t, int n,
         k[j] = t[j - 2];
     sp->n = nc;
     sp->ns = n;
+    /* basis functions 0 .. kept - 1 have the same knots as in the full
+     * basis: rows that only use them are copied from it */
     for (int i = 0; i < n; i++) {
+        if (full && full->col_start[i] + 3 <= kept - 1) {
+            sp->col_start[i] = full->col_start[i];
+            memcpy(sp->col + 4 * i, full->col + 4 * i, 4 * sizeof(double));
+            continue;
+        }
         double d[4][4];
         sp->col_start[i] = cf__spline_basis(sp, t[i], d);
         for (int j = 0; j < 4; j++)
             sp->col[4 * i + j] = d[0][j];
     }
-    build_jump_rows(sp);
+    int copied = full ? kept - 4 : 0; /* jump rows over shared functions */
+    if (copied > 0)
+        memcpy(sp->jump, full->jump, 5 * sizeof(double) * (size_t)copied);
+    build_jump_rows_from(sp, copied > 0 ? copied : 0);
     return CF_OK;
 }
 

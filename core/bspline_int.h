@@ -53,8 +53,11 @@ enum cf_status cf__spline_setup(struct cf__spline *sp, const double *t, int n,
  * interpolants whose jumps at the removed knots vanish, i.e. the knot
  * reduction (13) of method.md 2.4 as a basis rather than as equality rows.
  * Collocation rows (ns = n sites) and kept jump rows are built; there is
- * no LU (B is n x (kept + 4)). Sites must have passed cf__spline_setup. */
+ * no LU (B is n x (kept + 4)). Sites must have passed cf__spline_setup;
+ * full (the full basis of the same sites, or NULL) lends the rows that
+ * only involve the basis functions both share. */
 enum cf_status cf__spline_setup_reduced(struct cf__spline *sp,
+                                        const struct cf__spline *full,
                                         const double *t, int n, int kept,
                                         struct cf_error *err) CF_WARN_UNUSED;
 

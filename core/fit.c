@@ -12,12 +12,13 @@
 #include "smoother_int.h"
 
 #include "jumpmap_int.h"
+#include "linalg.h"
 
 #include <math.h>
 #include <string.h>
 
 #define LD CF__QP_LDAB
-#define LOG_RHO_MIN (-27.6) /* rho ~ 1e-12: theta -> 0 */
+#define LOG_RHO_MIN (-20.7) /* rho ~ 1e-9: theta -> 0 */
 #define LOG_RHO_MAX (39.0)  /* rho ~ 8.7e16: theta -> 1 */
 #define EPS_REL_TOL 1e-6    /* |E / epsilon - 1| */
 
@@ -43,7 +44,7 @@ assemble_bands(cf_smoother *sm, struct cf_error *err)
     int n = sm->n;
     if (sm->n0 > 0) {
         enum cf_status st =
-            cf__spline_setup_reduced(&sm->red, sm->t, n, sm->n0 - 1, err);
+            cf__spline_setup_reduced(&sm->red, &sm->sp, sm->t, n, sm->n0 - 1, err);
         if (st != CF_OK)
             return st;
         sm->basis = &sm->red;
@@ -113,7 +114,9 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     sm->basis_n0 = -1;
     sm->basis = &sm->sp;
     sm->nj = n - 4;
+    sm->lo_ok = sm->hi_ok = false;
     cf__qp_reset(&sm->qp);
+    sm->qp.has_feas = 0;
     return CF_OK;
 }
 
@@ -452,6 +455,7 @@ enum cf_status
 cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
                        struct cf_step_info *info, struct cf_error *err)
 {
+    cf__fit_set_feasible_start(sm, sm->hi_ok ? sm->v_hi : NULL);
     double s = info->rho > 0.0 ? log(info->rho) : 0.0;
     double f, e;
     enum cf_status st = eval_log(sm, s, epsilon, &f, &e, err);
@@ -500,6 +504,34 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
     return CF_OK;
 }
 
+void
+cf__fit_set_feasible_start(cf_smoother *sm, const double *v)
+{
+    struct cf__qp *qp = &sm->qp;
+    const struct cf__spline *sp = sm->basis;
+    int nv = sp->n;
+    qp->has_feas = 0;
+    if (sp == &sm->sp) {
+        memset(qp->bfeas, 0, sizeof(double) * (size_t)nv);
+        qp->has_feas = 1;
+        return;
+    }
+    if (!v)
+        return;
+    /* v lies in this basis' span: the normal equations recover it */
+    memset(qp->bfeas, 0, sizeof(double) * (size_t)nv);
+    for (int i = 0; i < sm->n; i++)
+        for (int j = 0; j < 4 && sp->col_start[i] + j < nv; j++)
+            qp->bfeas[sp->col_start[i] + j] += sp->col[4 * i + j] * v[i];
+    memcpy(qp->k, sm->p1u, sizeof(double) * LD * (size_t)nv);
+    qp->k_valid = 0;
+    if (cf__linalg_band_cholesky(nv, CF__QP_KD, qp->k, LD, NULL) != CF_OK ||
+        cf__linalg_band_cholesky_solve(nv, CF__QP_KD, qp->k, LD, qp->bfeas,
+                                       NULL) != CF_OK)
+        return;
+    qp->has_feas = 1;
+}
+
 static enum cf_status
 try_n0(cf_smoother *sm, int n0, double target, bool *good,
        struct cf_step_info *info, struct cf_error *err)
@@ -508,6 +540,7 @@ try_n0(cf_smoother *sm, int n0, double target, bool *good,
     enum cf_status st = cf__fit_load_rows(sm, err);
     if (st != CF_OK)
         return st;
+    cf__fit_set_feasible_start(sm, sm->lo_ok ? sm->v_lo : NULL);
     double e = HUGE_VAL;
     bool feasible = true;
     st = cf__fit_least_distance(sm, &e, &feasible, err);
@@ -515,6 +548,13 @@ try_n0(cf_smoother *sm, int n0, double target, bool *good,
         return st;
     if (!feasible)
         e = HUGE_VAL;
+    else if (e <= target) {
+        memcpy(sm->v_hi, sm->v, sizeof(double) * (size_t)sm->n);
+        sm->hi_ok = true;
+    } else {
+        memcpy(sm->v_lo, sm->v, sizeof(double) * (size_t)sm->n);
+        sm->lo_ok = true;
+    }
     if (info->n0_tries < CF_N0_HISTORY) {
         info->n0_history[info->n0_tries] = n0;
         info->n0_error[info->n0_tries] = e;
@@ -532,19 +572,40 @@ cf__fit_search_n0(cf_smoother *sm, int lo, double target,
     bool good = false;
     if (lo < 1)
         lo = 1;
-    enum cf_status st = try_n0(sm, hi, target, &good, info, err);
+    if (lo > hi)
+        lo = hi;
+    /* The smallest n0 first: its solution (a cubic when lo = 1, a tiny
+     * problem) is feasible for every larger n0 and starts the primal
+     * stage of the later solves. */
+    enum cf_status st = try_n0(sm, lo, target, &good, info, err);
     if (st != CF_OK)
         return st;
-    if (!good || lo >= hi) {
-        sm->n0 = good ? hi : 0;
+    if (good || lo == hi) {
+        sm->n0 = good ? lo : 0;
         return CF_OK;
     }
-    st = try_n0(sm, lo, target, &good, info, err);
+    st = try_n0(sm, hi, target, &good, info, err);
     if (st != CF_OK)
         return st;
-    if (good) {
-        sm->n0 = lo;
+    if (!good) {
+        sm->n0 = 0;
         return CF_OK;
+    }
+    /* E_min falls as n0 grows (nested feasible sets), so any bracketing
+     * finds the same smallest n0. Knot reduction usually covers only the
+     * trailing-edge cluster: step down from n - 4 by doubling strides, so
+     * that the problems solved stay close to the answer and to each
+     * other (warm starts), then bisect the last stride. */
+    for (int stride = 1; hi - stride > lo; stride *= 2) {
+        int k = hi - stride;
+        st = try_n0(sm, k, target, &good, info, err);
+        if (st != CF_OK)
+            return st;
+        if (!good) {
+            lo = k;
+            break;
+        }
+        hi = k;
     }
     while (hi - lo > 1) {
         int mid = lo + (hi - lo) / 2;

@@ -55,7 +55,7 @@ cf__qp_size(int n_max, int m_max)
     size_t n = (size_t)(n_max > 1 ? n_max : 1);
     size_t m = (size_t)(m_max > 1 ? m_max : 1);
     size_t d = sizeof(double);
-    return align8(d * LD * n) * 2 + align8(d * n) * 7 +
+    return align8(d * LD * n) * 2 + align8(d * n) * 9 +
            align8(sizeof(int) * m) + align8(d * W * m) + align8(d * m) * 7 +
            align8(sizeof(struct event) * 2 * m) + align8(m) * 2 + align8(d * m);
 }
@@ -87,6 +87,9 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->hd = take(&p, d * n);
     qp->bprox = take(&p, d * n);
     qp->rhs = take(&p, d * n);
+    qp->bfeas = take(&p, d * n);
+    qp->x = take(&p, d * n);
+    qp->has_feas = 0;
     qp->row_start = take(&p, sizeof(int) * m);
     qp->row = take(&p, d * W * m);
     qp->lo = take(&p, d * m);
@@ -536,6 +539,16 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
     enum cf_status st = cf__qp_solve_active_set(qp, s, info, &solved, err);
     if (st != CF_OK || solved)
         return st;
+    if (qp->has_feas) {
+        int fact0 = info->factorizations, newton0 = info->newton;
+        st = cf__qp_solve_primal(qp, s, info, &solved, err);
+        if (st != CF_OK)
+            return st;
+        info->factorizations += fact0;
+        info->newton += newton0;
+        if (solved)
+            return CF_OK;
+    }
     struct cf__qp_info alm;
     memset(&alm, 0, sizeof alm);
     st = alm_solve(qp, s, hscale, &alm, err);

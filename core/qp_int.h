@@ -88,6 +88,9 @@ struct cf__qp {
     int act_m;           /* rows whose act entry was ever set */
     double *pmu;         /* m: penalties of the equality subproblems */
     double *rhs;         /* n: right-hand side scratch */
+    double *bfeas;       /* n: a feasible point supplied by the caller */
+    int has_feas;        /* bfeas is set (enables the primal stage) */
+    double *x;           /* n: primal active-set iterate */
     int k_valid;         /* k holds the factor for in_k, mu and sigma */
     double sigma;    /* proximal weight used in the last solve */
 };
@@ -120,6 +123,17 @@ enum cf_status cf__qp_solve_active_set(struct cf__qp *qp,
                                        const struct cf__qp_settings *s,
                                        struct cf__qp_info *info, bool *solved,
                                        struct cf_error *err) CF_WARN_UNUSED;
+
+/* Solves the loaded problem by a primal active-set method from the
+ * feasible point qp->bfeas: steps to the minimiser of the working set,
+ * cut by the ratio test, one row added (blocking) or released (most
+ * wrong-signed multiplier) per iteration, so the working set stays
+ * linearly independent and the objective never increases. *solved is
+ * false when bfeas is not feasible or the iteration limit is reached. */
+enum cf_status cf__qp_solve_primal(struct cf__qp *qp,
+                                   const struct cf__qp_settings *s,
+                                   struct cf__qp_info *info, bool *solved,
+                                   struct cf_error *err) CF_WARN_UNUSED;
 
 /* out = H x for the band H of the solver. */
 void cf__qp_band_times(const double *h, int n, const double *x, double *out);

@@ -33,6 +33,9 @@ struct cf_smoother {
     int basis_n0;              /* n0 the bands were built for; -1 none */
     int nj;                    /* jump rows kept (not reduced) */
     int frozen_lo, frozen_hi;  /* coefficients frozen at each end */
+    double *v_lo, *v_hi;       /* least-distance solutions of the n0
+                                * search: largest bad n0, smallest good */
+    bool lo_ok, hi_ok;         /* v_lo, v_hi hold solutions */
     struct cf__qp qp;          /* solver */
     struct cf__qp_settings qs; /* its stopping rules for this fit */
     void *jm_scratch;          /* row-weight scratch */
@@ -79,6 +82,11 @@ enum cf_status cf__fit_solve_rho(cf_smoother *sm, double rho, double *e,
 enum cf_status cf__fit_least_distance(cf_smoother *sm, double *e,
                                       bool *feasible, struct cf_error *err)
     CF_WARN_UNUSED;
+
+/* Gives the solver a feasible starting point: 0 in the full basis (v = y
+ * is feasible there), else the least-squares coefficients of v (a
+ * solution for a smaller n0, feasible for this one) or none (v NULL). */
+void cf__fit_set_feasible_start(cf_smoother *sm, const double *v);
 
 /* Searches rho so that E = epsilon (|E/eps - 1| <= 1e-6); fills theta,
  * rho, outcome and epsilon_achieved of info; sm->v holds the result. */

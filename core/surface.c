@@ -229,6 +229,8 @@ choose_n0(cf_smoother *sm, const struct cf_surface_settings *s,
                             "fixed points", s->n0);
         info->epsilon_achieved = e;
         *too_small = e > s->epsilon;
+        memcpy(sm->v_hi, sm->v, sizeof(double) * (size_t)n);
+        sm->hi_ok = true;
         return CF_OK;
     }
     int lo = info->n1 > 2 ? info->n1 - 1 : 1;

@@ -15,7 +15,6 @@
 
 static int check_passed_count; /* checks that held */
 static int check_failed_count; /* checks that failed */
-static int check_known_count;  /* known failures (documented issue) */
 
 static inline int
 check_record(int ok, const char *file, int line, const char *expr,
@@ -64,33 +63,12 @@ check_record(int ok, const char *file, int line, const char *expr,
                      __LINE__, #x " ~ " #ref, check_detail_);                  \
     } while (0)
 
-/* CHECK_KNOWN(issue, cond, fmt, ...): a property that is known not to
- * hold yet, tracked in the named issue. A failure prints a KNOWN line and
- * counts as skipped, a success counts as passed, so the day it is fixed
- * the line disappears. */
-#define CHECK_KNOWN(issue, cond, ...)                                          \
-    do {                                                                       \
-        if (cond) {                                                            \
-            check_passed_count++;                                              \
-        } else {                                                               \
-            char check_detail_[512];                                           \
-            snprintf(check_detail_, sizeof check_detail_, __VA_ARGS__);       \
-            check_known_count++;                                               \
-            fprintf(stderr, "KNOWN %s %s:%d: %s: %s\n", (issue), __FILE__,    \
-                    __LINE__, #cond, check_detail_);                           \
-        }                                                                      \
-    } while (0)
-
 /* Prints the closing line and returns the process exit status. */
 static inline int
 check_summary(const char *name)
 {
-    if (check_known_count)
-        printf("%s: %d passed, %d failed, %d skipped\n", name,
-               check_passed_count, check_failed_count, check_known_count);
-    else
-        printf("%s: %d passed, %d failed\n", name, check_passed_count,
-               check_failed_count);
+    printf("%s: %d passed, %d failed\n", name, check_passed_count,
+           check_failed_count);
     return check_failed_count ? 1 : 0;
 }
 

@@ -20,19 +20,8 @@ struct run {
     enum cf_surface s;  /* surface */
     double eps;         /* epsilon */
     double xs, xe;      /* segment */
-    bool known;         /* solver known to be inaccurate here (issue 2) */
 };
 
-#define KNOWN_ISSUE "issue 2 (QP accuracy)"
-/* A property of a run: a hard check, or a known failure on the runs where
- * the solver is known to stop short of full accuracy. */
-#define PROP(rc, cond, ...)                                                    \
-    do {                                                                       \
-        if ((rc)->known)                                                       \
-            CHECK_KNOWN(KNOWN_ISSUE, cond, __VA_ARGS__);                       \
-        else                                                                   \
-            CHECK(cond, __VA_ARGS__);                                          \
-    } while (0)
 
 /* Dense A for the step's sites, with the core's row weights cross-checked. */
 static double *
@@ -161,19 +150,24 @@ check_run(const struct run *rc)
     struct cf_error err;
     cf_error_init(&err);
     enum cf_status st = cf_smoother_surface(sm, &a, &s, v, &info, &err);
-    PROP(rc, st == CF_OK, "%s: %s", what, err.msg);
+    CHECK(st == CF_OK, "%s: %s", what, err.msg);
     if (st != CF_OK)
         goto done;
-    PROP(rc, !info.reached || fabs(info.epsilon_achieved / rc->eps - 1) <= 1e-6,
+    CHECK(!info.reached || fabs(info.epsilon_achieved / rc->eps - 1) <= 1e-6,
           "%s: E = %.9g", what, info.epsilon_achieved);
-    PROP(rc, info.reached, "%s: outcome %d", what, info.outcome);
+    /* "epsilon too large" is a correct outcome when even theta -> 0
+     * cannot reach epsilon (every jump bound binds) */
+    bool too_large = info.outcome == CF_EPSILON_TOO_LARGE &&
+                     info.epsilon_achieved < rc->eps;
+    CHECK(info.reached || too_large, "%s: outcome %d, E %.6g", what,
+         info.outcome, info.epsilon_achieved);
     /* fixed points bit-identical */
     int moved = 0;
     for (int i = 0; i < n; i++)
         if ((i <= info.n1 - 1 || i >= info.n2 - 1) &&
             memcmp(&v[i], &y[i], sizeof(double)) != 0)
             moved++;
-    PROP(rc, moved == 0, "%s: %d fixed points changed", what, moved);
+    CHECK(moved == 0, "%s: %d fixed points changed", what, moved);
     /* bounds, reduced rows, segment ends, via the dense map */
     double *A = dense_a(x, n, info.alpha_bar);
     double *ay = malloc(sizeof(double) * n), *av = malloc(sizeof(double) * n);
@@ -194,9 +188,9 @@ check_run(const struct run *rc)
         if (knot + 1 <= info.n1 || knot - 1 >= info.n2)
             changed_out += fabs(av[r] - ay[r]) > 1e-9 * amax;
     }
-    PROP(rc, over == 0, "%s: %d jump bounds violated", what, over);
-    PROP(rc, nonzero == 0, "%s: %d reduced rows not zero", what, nonzero);
-    PROP(rc, changed_out == 0, "%s: %d jumps outside the segment changed", what,
+    CHECK(over == 0, "%s: %d jump bounds violated", what, over);
+    CHECK(nonzero == 0, "%s: %d reduced rows not zero", what, nonzero);
+    CHECK(changed_out == 0, "%s: %d jumps outside the segment changed", what,
           changed_out);
     check_kkt(what, A, x, y, v, n, &info);
     /* curvature total variation falls in the segment */
@@ -207,8 +201,10 @@ check_run(const struct run *rc)
     int to = info.n2 - 1 < n - 2 ? info.n2 - 1 : n - 2;
     double tv0 = cf_curvature_total_variation(k0, from, to);
     double tv1 = cf_curvature_total_variation(k1, from, to);
-    PROP(rc, tv1 < tv0, "%s: curvature TV %.6g -> %.6g", what, tv0, tv1);
-    PROP(rc, info.roughness_after < info.roughness_before, "%s: S %.3g -> %.3g",
+    CHECK(info.max_abs_change == 0.0 ? tv1 == tv0 : tv1 < tv0, "%s: curvature TV %.6g -> %.6g", what, tv0, tv1);
+    CHECK(info.max_abs_change == 0.0
+             ? info.roughness_after == info.roughness_before
+             : info.roughness_after < info.roughness_before, "%s: S %.3g -> %.3g",
           what, info.roughness_before, info.roughness_after);
     /* n0 minimal: one row fewer reduced cannot meet 0.05 epsilon */
     if (info.n0 > 1) {
@@ -219,7 +215,7 @@ check_run(const struct run *rc)
         struct cf_step_info i3;
         CHECK(cf_smoother_surface(sm, &a, &s2, v2, &i3, &err) == CF_OK,
               "%s: %s", what, err.msg);
-        PROP(rc, i3.outcome == CF_EPSILON_TOO_SMALL,
+        CHECK(i3.outcome == CF_EPSILON_TOO_SMALL,
               "%s: n0 - 1 = %d reaches %.6g <= %.6g", what, s2.n0,
               i3.epsilon_achieved, s2.epsilon);
     }
@@ -358,15 +354,15 @@ main(void)
     if (!sm)
         return 3;
     const struct run runs[] = {
-        {"sc20714.dat", CF_UPPER, 0.01, 0.0, 1.0, false},
-        {"sc20714.dat", CF_LOWER, 0.01, 0.0, 1.0, false},
-        {"sc20714.dat", CF_UPPER, 0.02, 0.04, 0.5, false},
-        {"sc20410.dat", CF_UPPER, 0.01, 0.2, 0.7, false},
-        {"sc20612.dat", CF_LOWER, 0.005, 0.0, 1.0, true},
-        {"rae2822.dat", CF_LOWER, 0.01, 0.0, 1.0, false},
-        {"rae2822_grid.dat", CF_UPPER, 0.005, 0.0, 1.0, false},
-        {"naca0012_inv_grid.dat", CF_UPPER, 0.001, 0.1, 0.9, true},
-        {"se2a_root.dat", CF_UPPER, 0.01, 0.0, 1.0, false},
+        {"sc20714.dat", CF_UPPER, 0.01, 0.0, 1.0},
+        {"sc20714.dat", CF_LOWER, 0.01, 0.0, 1.0},
+        {"sc20714.dat", CF_UPPER, 0.02, 0.04, 0.5},
+        {"sc20410.dat", CF_UPPER, 0.01, 0.2, 0.7},
+        {"sc20612.dat", CF_LOWER, 0.005, 0.0, 1.0},
+        {"rae2822.dat", CF_LOWER, 0.01, 0.0, 1.0},
+        {"rae2822_grid.dat", CF_UPPER, 0.005, 0.0, 1.0},
+        {"naca0012_inv_grid.dat", CF_UPPER, 0.001, 0.1, 0.9},
+        {"se2a_root.dat", CF_UPPER, 0.01, 0.0, 1.0},
     };
     for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++)
         check_run(&runs[k]);
