@@ -434,9 +434,13 @@ cf__qp_solve_primal(struct cf__qp *qp, const struct cf__qp_settings *s,
             pmax = dmax(pmax, fabs(p[j]));
             xmax = dmax(xmax, fabs(x[j]));
         }
+        /* a step at rounding level is no step: blocking it row by row
+         * would only grow the working set with degenerate rows */
         int block = -1;
         signed char side = 0;
-        double alpha = pmax > 0.0 ? ratio_test(qp, x, p, &block, &side) : 1.0;
+        double alpha = 1.0;
+        if (pmax > 1e-12 * xmax)
+            alpha = ratio_test(qp, x, p, &block, &side);
         for (int j = 0; j < n; j++)
             x[j] += alpha * p[j];
         if (block >= 0) {
@@ -455,7 +459,6 @@ cf__qp_solve_primal(struct cf__qp *qp, const struct cf__qp_settings *s,
             *solved = true;
             return CF_OK;
         }
-        (void)xmax;
     }
     memcpy(qp->b, x, sizeof(double) * (size_t)n);
     qp->act_valid = 0;
