@@ -164,6 +164,28 @@ enum cf_status cf_smoother_le(cf_smoother *sm, const struct cf_airfoil *af,
                               double *xl_out, struct cf_step_info *info,
                               struct cf_error *err) CF_WARN_UNUSED;
 
+/* Analytic curvature of the representation x = x_0 + t^(1/abar),
+ * y = f(t), f the not-a-knot spline through (t_i, y_i), at the points
+ * 1 .. n-1 of a surface ordered LE to TE (paper sign convention: convex
+ * positive). kappa[0] is left unchanged: at the LE the representation's
+ * curvature is finite only for abar <= 1/2 (use cf_curvature_le there).
+ * alpha_bar 0 takes abar from the data (Eq. 5); *abar_used reports it.
+ * Uses the workspace (invalidates cf_smoother_jump_multipliers). O(n). */
+enum cf_status cf_smoother_analytic_curvature(cf_smoother *sm, const double *x,
+                                              const double *y, int n,
+                                              enum cf_surface surface,
+                                              double alpha_bar, double *kappa,
+                                              double *abar_used,
+                                              struct cf_error *err)
+    CF_WARN_UNUSED;
+
+/* Roughness S(y) = |A y|^2 of a surface (method.md 2.2) with the step's
+ * parameterization (alpha_bar 0: from the data). Same workspace rule. */
+enum cf_status cf_smoother_roughness(cf_smoother *sm, const double *x,
+                                     const double *y, int n, double alpha_bar,
+                                     double *roughness, struct cf_error *err)
+    CF_WARN_UNUSED;
+
 /* After a successful step: the multipliers of the jump rows of the last
  * QP (for the objective rho sum W (v-y)^2 + |A v|^2 halved; with knot
  * reduction only the first n0 - 1 rows, the reduced ones being removed

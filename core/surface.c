@@ -384,3 +384,89 @@ cf_smoother_surface(cf_smoother *sm, const struct cf_airfoil *af,
     info->elapsed_ms = now_ms() - t0;
     return CF_OK;
 }
+
+/* Sites t = (x - x_0)^abar of one surface into t; abar from the data
+ * unless given. */
+static enum cf_status
+surface_sites(const double *x, const double *y, int n, double alpha_bar,
+              double *t, double *abar, struct cf_error *err)
+{
+    enum cf_status st = cf_airfoil_check_surface(x, y, n, "surface", err);
+    if (st != CF_OK)
+        return st;
+    if (!isfinite(alpha_bar) || alpha_bar < 0.0)
+        return CF_ERROR(err, CF_EINVAL, "alpha_bar must be > 0 (or 0: auto)");
+    if (alpha_bar > 0.0)
+        *abar = alpha_bar;
+    else
+        (void)cf_airfoil_alpha_bar(x, y, n, abar);
+    for (int i = 0; i < n; i++)
+        t[i] = i == 0 ? 0.0 : pow(x[i] - x[0], *abar);
+    return CF_OK;
+}
+
+enum cf_status
+cf_smoother_analytic_curvature(cf_smoother *sm, const double *x,
+                               const double *y, int n,
+                               enum cf_surface surface, double alpha_bar,
+                               double *kappa, double *abar_used,
+                               struct cf_error *err)
+{
+    if (!sm || !kappa)
+        return CF_ERROR(err, CF_EINVAL, "NULL argument");
+    if (n > sm->n_max)
+        return CF_ERROR(err, CF_ELIMIT, "%d points exceed the workspace (%d)",
+                        n, sm->n_max);
+    double abar = 0.5;
+    enum cf_status st =
+        surface_sites(x, y, n, alpha_bar, sm->scratch1, &abar, err);
+    if (st != CF_OK)
+        return st;
+    sm->n = sm->nj = 0; /* the fit state is gone */
+    st = cf__spline_setup(&sm->aux, sm->scratch1, n, err);
+    if (st == CF_OK)
+        st = cf__spline_interpolate(&sm->aux, y, sm->aux_a, err);
+    if (st != CF_OK)
+        return st;
+    double p = 1.0 / abar, sign = surface == CF_UPPER ? -1.0 : 1.0;
+    for (int i = 1; i < n; i++) {
+        double t = sm->scratch1[i], f1, f2;
+        cf__spline_eval(&sm->aux, sm->aux_a, t, NULL, &f1, &f2);
+        double x1 = p * pow(t, p - 1.0), x2 = p * (p - 1.0) * pow(t, p - 2.0);
+        double den = pow(x1 * x1 + f1 * f1, 1.5);
+        kappa[i] = den > 0.0 ? sign * (x1 * f2 - f1 * x2) / den : 0.0;
+        if (!isfinite(kappa[i]))
+            return CF_ERROR(err, CF_ENUMERIC,
+                            "analytic curvature not finite at point %d", i + 1);
+    }
+    if (abar_used)
+        *abar_used = abar;
+    return CF_OK;
+}
+
+enum cf_status
+cf_smoother_roughness(cf_smoother *sm, const double *x, const double *y, int n,
+                      double alpha_bar, double *roughness,
+                      struct cf_error *err)
+{
+    if (!sm || !roughness)
+        return CF_ERROR(err, CF_EINVAL, "NULL argument");
+    if (n > sm->n_max)
+        return CF_ERROR(err, CF_ELIMIT, "%d points exceed the workspace (%d)",
+                        n, sm->n_max);
+    double abar = 0.5;
+    enum cf_status st =
+        surface_sites(x, y, n, alpha_bar, sm->kap_before, &abar, err);
+    if (st != CF_OK)
+        return st;
+    for (int i = 0; i < n; i++)
+        sm->kap_after[i] = 1.0;
+    st = cf__fit_prepare(sm, sm->kap_before, y, sm->kap_after, n, err);
+    if (st != CF_OK)
+        return st;
+    double sum = 0.0;
+    for (int r = 0; r < n - 4; r++)
+        sum += sm->c[r] * sm->c[r];
+    *roughness = sum;
+    return CF_OK;
+}

@@ -5,6 +5,7 @@
  */
 #include "../check.h"
 #include "core/curvature.h"
+#include "core/smoother.h"
 #include "testutil.h"
 
 static void
@@ -86,12 +87,69 @@ check_manifest(const char *file, int ext_u, int ext_l, int sc_u, int sc_l)
     airfoil_io_clear(&af);
 }
 
+/* Analytic curvature of the spline representation against the exact
+ * curvature of an ellipse x = a (1 - cos th), y = +-b sin th. */
+static void
+check_analytic(void)
+{
+    enum { N = 201 };
+    const double a = 0.5, b = 0.0617;
+    double x[N], yu[N], yl[N], ku[N], kl[N], k3[N];
+    for (int i = 0; i < N; i++) {
+        double th = M_PI * (1.0 - cos(M_PI * i / (N - 1))) / 2.0;
+        x[i] = a * (1.0 - cos(th));
+        yu[i] = b * sin(th);
+        yl[i] = -yu[i];
+    }
+    x[0] = 0.0;
+    yu[0] = yl[0] = 0.0;
+    struct cf_error err;
+    cf_error_init(&err);
+    cf_smoother *sm = cf_smoother_create(N, &err);
+    double abar = 0.0;
+    CHECK(sm && cf_smoother_analytic_curvature(sm, x, yu, N, CF_UPPER, 0.0, ku,
+                                               &abar, &err) == CF_OK,
+          "analytic upper: %s", err.msg);
+    CHECK(cf_smoother_analytic_curvature(sm, x, yl, N, CF_LOWER, 0.0, kl,
+                                         NULL, &err) == CF_OK,
+          "analytic lower: %s", err.msg);
+    CHECK_ABS(abar, 0.5, 0.02, "abar of an elliptic nose");
+    cf_curvature_three_point(x, yu, N, CF_UPPER, k3);
+    double worst = 0.0, worst3 = 0.0, worst_sym = 0.0;
+    /* the ellipse's TE is a second vertical tangent, which y = f(t)
+     * cannot follow: compare up to x = 0.9 (airfoils have finite TE
+     * slopes) */
+    for (int i = 1; x[i] < 0.9; i++) {
+        double th = M_PI * (1.0 - cos(M_PI * i / (N - 1))) / 2.0;
+        double s = sin(th), c = cos(th);
+        double exact = a * b / pow(a * a * s * s + b * b * c * c, 1.5);
+        worst = fmax(worst, fabs(ku[i] - exact) / exact);
+        worst3 = fmax(worst3, fabs(k3[i] - exact) / exact);
+        worst_sym = fmax(worst_sym, fabs(ku[i] - kl[i]) / exact);
+    }
+    CHECK(worst < 3e-3, "analytic curvature off by %.3g relative", worst);
+    CHECK(worst3 < 1e-2, "three-point curvature off by %.3g relative", worst3);
+    CHECK(worst_sym < 1e-12, "upper and lower differ by %.3g", worst_sym);
+    /* errors */
+    double xbad[N];
+    memcpy(xbad, x, sizeof x);
+    xbad[7] = xbad[6];
+    CHECK(cf_smoother_analytic_curvature(sm, xbad, yu, N, CF_UPPER, 0.0, ku,
+                                         NULL, &err) == CF_EINVAL,
+          "non-increasing x refused");
+    CHECK(cf_smoother_analytic_curvature(sm, x, yu, N, CF_UPPER, -1.0, ku,
+                                         NULL, &err) == CF_EINVAL,
+          "negative alpha_bar refused");
+    cf_smoother_destroy(sm);
+}
+
 int
 main(void)
 {
     check_circle();
     check_convex_sign();
     check_counts();
+    check_analytic();
     /* MANIFEST.md columns "sc U/L" and "ext U/L" (whole surface) */
     check_manifest("sc20714.dat", 68, 53, 32, 19);
     check_manifest("rae2822.dat", 6, 5, 0, 1);

@@ -193,6 +193,11 @@ check_run(const struct run *rc)
     CHECK(changed_out == 0, "%s: %d jumps outside the segment changed", what,
           changed_out);
     check_kkt(what, A, x, y, v, n, &info);
+    /* the reported roughness is |A y|^2 with the dense map too */
+    double s_dense = 0.0;
+    for (int r = 0; r < n - 4; r++)
+        s_dense += ay[r] * ay[r];
+    CHECK_REL(info.roughness_before, s_dense, 1e-6, "S(y) against dense");
     /* curvature total variation falls in the segment */
     double *k0 = calloc(n, sizeof(double)), *k1 = calloc(n, sizeof(double));
     cf_curvature_three_point(x, y, n, rc->s, k0);
