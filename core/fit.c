@@ -115,7 +115,7 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     sm->basis = &sm->sp;
     sm->nj = n - 4;
     sm->lo_ok = sm->hi_ok = false;
-    cf__qp_reset(&sm->qp);
+    cf__qp_reset(&sm->qp, n, 2 * n + CF_MAX_STATIONS + 1);
     sm->qp.has_feas = 0;
     return CF_OK;
 }
@@ -253,7 +253,7 @@ cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
             return st;
         /* the variables changed meaning: restart the primal iterate; the
          * row states (same functionals, same order) stay a warm start */
-        memset(qp->b, 0, sizeof(double) * (size_t)qp->n_max);
+        memset(qp->b, 0, sizeof(double) * (size_t)sm->basis->n);
         qp->k_valid = 0;
     }
     choose_frozen(sm);

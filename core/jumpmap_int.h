@@ -17,7 +17,7 @@
 
 #include <stddef.h>
 
-#define CF__JUMPMAP_DECAY 1e-20
+#define CF__JUMPMAP_DECAY 1e-17
 
 /* Bytes of scratch cf__jumpmap_weights needs for up to n_max points. */
 size_t cf__jumpmap_scratch_size(int n_max);

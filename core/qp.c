@@ -120,12 +120,13 @@ cf__qp_settings_default(struct cf__qp_settings *s)
 }
 
 void
-cf__qp_reset(struct cf__qp *qp)
+cf__qp_reset(struct cf__qp *qp, int n, int m)
 {
-    memset(qp->b, 0, sizeof(double) * (size_t)qp->n_max);
-    memset(qp->y, 0, sizeof(double) * (size_t)qp->m_max);
-    for (int i = 0; i < qp->m_max; i++)
-        qp->mu[i] = 0.0;
+    n = n < qp->n_max ? n : qp->n_max;
+    m = m < qp->m_max ? m : qp->m_max;
+    memset(qp->b, 0, sizeof(double) * (size_t)n);
+    memset(qp->y, 0, sizeof(double) * (size_t)m);
+    memset(qp->mu, 0, sizeof(double) * (size_t)m);
     qp->act_valid = 0;
     qp->act_m = 0;
 }

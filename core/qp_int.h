@@ -104,9 +104,9 @@ void cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max);
 /* Default stopping rules (tolerances must be scaled by the caller). */
 void cf__qp_settings_default(struct cf__qp_settings *s);
 
-/* Resets the warm start: b = 0, multipliers 0, penalties to be set by the
- * next solve. */
-void cf__qp_reset(struct cf__qp *qp);
+/* Resets the warm start for up to n variables and m rows: b = 0,
+ * multipliers 0, penalties and working set to be set by the next solve. */
+void cf__qp_reset(struct cf__qp *qp, int n, int m);
 
 /* Solves the problem currently held in qp from the current b and y.
  * Returns CF_ENUMERIC when a factorization fails even with

@@ -12,6 +12,7 @@
 #include "testutil.h"
 
 #include <stdio.h>
+#include <threads.h>
 
 static cf_smoother *sm;
 
@@ -351,6 +352,65 @@ check_alloc_failures(void)
     cf_smoother_destroy(NULL);
 }
 
+/* Threads: each with its own workspace, all computing the same step;
+ * the results must be bit-identical to the serial one. */
+struct job {
+    const struct cf_airfoil *af;           /* shared input */
+    const struct cf_surface_settings *s;  /* shared settings */
+    double *out;                           /* own output */
+    int status;                            /* cf_status of the step */
+};
+
+static int
+run_job(void *arg)
+{
+    struct job *j = arg;
+    struct cf_error err;
+    cf_smoother *w = cf_smoother_create(j->af->n_upper, &err);
+    struct cf_step_info info;
+    j->status = w ? (int)cf_smoother_surface(w, j->af, j->s, j->out, &info,
+                                            &err)
+                  : -1;
+    cf_smoother_destroy(w);
+    return 0;
+}
+
+static void
+check_threads(void)
+{
+    struct tu_airfoil af;
+    if (tu_load_normalized("sc20714.dat", &af) != 0) {
+        CHECK(0, "load sc20714");
+        tu_airfoil_free(&af);
+        return;
+    }
+    struct cf_airfoil a = af.view;
+    struct cf_surface_settings s;
+    cf_surface_settings_default(&s);
+    s.epsilon = 0.01;
+    int n = a.n_upper;
+    double *ref = malloc(sizeof(double) * n);
+    struct job serial = {&a, &s, ref, 0};
+    run_job(&serial);
+    enum { T = 4 };
+    struct job jobs[T];
+    thrd_t th[T];
+    for (int k = 0; k < T; k++) {
+        jobs[k] = (struct job){&a, &s, malloc(sizeof(double) * n), 0};
+        CHECK(thrd_create(&th[k], run_job, &jobs[k]) == thrd_success,
+              "thread %d", k);
+    }
+    for (int k = 0; k < T; k++) {
+        thrd_join(th[k], NULL);
+        CHECK(jobs[k].status == CF_OK &&
+                  memcmp(jobs[k].out, ref, sizeof(double) * n) == 0,
+              "thread %d result differs from the serial one", k);
+        free(jobs[k].out);
+    }
+    free(ref);
+    tu_airfoil_free(&af);
+}
+
 int
 main(void)
 {
@@ -373,6 +433,7 @@ main(void)
         check_run(&runs[k]);
     check_errors();
     check_alloc_failures();
+    check_threads();
     cf_smoother_destroy(sm);
     return check_summary("test_surface");
 }
