@@ -1,5 +1,10 @@
 /*
- * qp.c - proximal augmented-Lagrangian QP solver with semismooth Newton.
+ * qp.c - the QP solver's driver and its last-resort stage.
+ *
+ * cf__qp_solve runs the active-set stages of active_set.c (primal-dual,
+ * then primal from a feasible point) and, only when both fail, the
+ * proximal augmented Lagrangian with semismooth Newton below, polished by
+ * one more active-set run from the working set its multipliers identify.
  *
  * Outer loop (method of multipliers, Hestenes/Powell; proximal variant of
  * Rockafellar 1976): y_i <- mu_i (z_i - P_i(z_i)), z_i = C_i b + y_i/mu_i,

@@ -7,14 +7,14 @@
  * CF__QP_ROW_WIDTH consecutive nonzeros starting at row_start[i];
  * equalities have lo = hi; -HUGE_VAL / HUGE_VAL mark a missing side.
  *
- * Method: proximal augmented Lagrangian (method of multipliers) with a
- * semismooth Newton inner solver and an exact line search on the
- * piecewise-quadratic augmented Lagrangian (the approach of QPALM,
- * Hermans, Themelis and Patrinos 2019, and of the primal-dual active-set
- * method of Hintermueller, Ito and Kunisch 2002). Every Newton matrix is
- * H + sigma I + C_A^T M C_A for the rows A outside their bounds, which is
- * banded and positive definite whatever the rank of C_A: linearly
- * dependent and implicit equalities (method.md 2.5) need no special case.
+ * Method (in stages, see qp.c and active_set.c): a primal-dual active-set
+ * method whose equality subproblems are solved by iterative refinement of
+ * the regularised KKT system (one banded Cholesky of H + C_W'M C_W each),
+ * which tolerates the linearly dependent and implicit equalities of
+ * method.md 2.5; a primal active-set method from a caller-supplied
+ * feasible point when the first cycles; and, last, a proximal augmented
+ * Lagrangian with semismooth Newton (QPALM-like, Hermans, Themelis and
+ * Patrinos 2019) with an active-set polish.
  * All storage is allocated by the owner once (cf__qp_size); solves never
  * allocate. Warm starts: b, the multipliers and the penalties are kept
  * between solves. A Newton step whose matrix equals the last factored one
