@@ -267,7 +267,22 @@ refcheck_run(const char *json, size_t len, struct refcheck_result **results,
     }
     int n = cJSON_GetArraySize(root);
     struct refcheck_result *res = calloc((size_t)(n > 0 ? n : 1), sizeof *res);
-    cf_smoother *sm = cf_smoother_create(CF_MAX_POINTS, err);
+    /* one workspace, sized for the largest case */
+    int n_max = 5;
+    const cJSON *cs;
+    cJSON_ArrayForEach(cs, root)
+    {
+        int nx = cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(cs, "x"));
+        int nu = cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(cs, "xu"));
+        int nl = cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(cs, "xl"));
+        if (nx > n_max)
+            n_max = nx;
+        if (nu + nl > n_max)
+            n_max = nu + nl;
+    }
+    if (n_max > CF_MAX_POINTS)
+        n_max = CF_MAX_POINTS;
+    cf_smoother *sm = cf_smoother_create(n_max, err);
     if (!res || !sm) {
         free(res);
         cf_smoother_destroy(sm);

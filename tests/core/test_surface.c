@@ -318,6 +318,90 @@ check_errors(void)
           "huge workspace refused");
 }
 
+/* Thickness constraints (11) in all three modes, and the knot-reduction
+ * modes (13), on real files. */
+static void
+check_thickness_and_knots(void)
+{
+    struct tu_airfoil af;
+    if (tu_load_normalized("sc20714.dat", &af) != 0) {
+        CHECK(0, "load sc20714");
+        tu_airfoil_free(&af);
+        return;
+    }
+    const struct cf_airfoil *a = &af.view;
+    int n = a->n_upper;
+    double *v = malloc(sizeof(double) * n), *v2 = malloc(sizeof(double) * n);
+    struct cf_surface_settings s;
+    struct cf_step_info info, i2;
+    struct cf_error err;
+    cf_error_init(&err);
+
+    /* nearest: the data point nearest each station is fixed */
+    cf_surface_settings_default(&s);
+    s.epsilon = 0.02;
+    s.n_stations = 2;
+    s.stations[0] = 0.15;
+    s.stations[1] = 0.6;
+    CHECK(cf_smoother_surface(sm, a, &s, v, &info, &err) == CF_OK, "%s",
+          err.msg);
+    CHECK(info.reached && info.n_stations == 2, "nearest: outcome %d",
+          info.outcome);
+    for (int k = 0; k < 2; k++) {
+        int idx = info.station_index[k] - 1;
+        CHECK(idx >= 0 && idx < n && v[idx] == a->yu[idx] &&
+                  fabs(a->xu[idx] - s.stations[k]) <= 0.006,
+              "nearest: station %g held at point %d", s.stations[k], idx + 1);
+    }
+    /* exact: the thickness at the station itself is kept */
+    s.thickness_mode = CF_THICKNESS_EXACT;
+    s.stations[0] = 0.153;
+    s.stations[1] = 0.617;
+    CHECK(cf_smoother_surface(sm, a, &s, v, &info, &err) == CF_OK, "%s",
+          err.msg);
+    CHECK(info.reached, "exact: outcome %d", info.outcome);
+    for (int k = 0; k < 2; k++)
+        CHECK_ABS(info.thickness_after[k], info.thickness_before[k],
+                  1e-12 * info.thickness_before[k], "exact station thickness");
+    /* max: the station of maximum thickness is found and held */
+    s.n_stations = 0;
+    s.thickness_max = true;
+    CHECK(cf_smoother_surface(sm, a, &s, v, &info, &err) == CF_OK, "%s",
+          err.msg);
+    CHECK(info.n_stations == 1 && info.station[0] > 0.3 &&
+              info.station[0] < 0.45,
+          "max thickness of SC(2)-0714 at x = %g", info.station[0]);
+    CHECK_REL(info.thickness_before[0], 0.14, 0.01,
+              "SC(2)-0714 is 14 percent thick");
+    CHECK_ABS(info.thickness_after[0], info.thickness_before[0],
+              1e-12, "max thickness kept");
+    /* knot reduction: off gives n0 = 0, an explicit n0 the auto result */
+    cf_surface_settings_default(&s);
+    s.epsilon = 0.01;
+    CHECK(cf_smoother_surface(sm, a, &s, v, &info, &err) == CF_OK, "%s",
+          err.msg);
+    s.knot_reduction = CF_KNOTS_FIXED;
+    s.n0 = info.n0;
+    CHECK(info.n0 > 0 &&
+              cf_smoother_surface(sm, a, &s, v2, &i2, &err) == CF_OK,
+          "explicit n0 = %d: %s", info.n0, err.msg);
+    double dmax = 0.0, chg = 0.0;
+    for (int i = 0; i < n; i++) {
+        dmax = fmax(dmax, fabs(v[i] - v2[i]));
+        chg = fmax(chg, fabs(v[i] - a->yu[i]));
+    }
+    /* both meet epsilon to 1e-6, at slightly different theta */
+    CHECK(i2.reached && i2.n0 == info.n0 && dmax <= 1e-4 * chg,
+          "explicit n0 reproduces auto (%.3g of %.3g)", dmax, chg);
+    s.knot_reduction = CF_KNOTS_OFF;
+    CHECK(cf_smoother_surface(sm, a, &s, v2, &i2, &err) == CF_OK &&
+              i2.n0 == 0 && i2.reached,
+          "knot reduction off: n0 %d", i2.n0);
+    free(v);
+    free(v2);
+    tu_airfoil_free(&af);
+}
+
 /* Allocation failure: the k-th allocation fails, nothing leaks (ASan). */
 static int alloc_budget;
 static void *
@@ -432,6 +516,7 @@ main(void)
     for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++)
         check_run(&runs[k]);
     check_errors();
+    check_thickness_and_knots();
     check_alloc_failures();
     check_threads();
     cf_smoother_destroy(sm);
