@@ -1,0 +1,114 @@
+/*
+ * recipe.h - smoothing recipes: an ordered list of steps (upper, lower or
+ * LE section) read from JSON and validated into core settings (method.md 5).
+ *
+ * A recipe is {"steps": [...]} or {"preset": "cleanup"}. Validation never
+ * stops at the first problem: every error is collected with the RFC 6901
+ * JSON pointer of the offending value and a sentence. All structs are
+ * fixed-size and caller-owned; nothing here allocates, prints or keeps
+ * global state, so every function is reentrant.
+ */
+#ifndef CFACS_API_RECIPE_H
+#define CFACS_API_RECIPE_H
+
+#include "core/smoother.h"
+#include "core/status.h"
+
+#include <cJSON.h>
+#include <stdbool.h>
+
+/* Most steps a recipe may hold. */
+#define RECIPE_MAX_STEPS 64
+/* Most errors kept in a struct recipe_errors; further ones are counted. */
+#define RECIPE_MAX_ERRORS 64
+/* Buffer sizes of one error (longer pointers/messages are truncated at a
+ * UTF-8 character boundary, so the text stays valid UTF-8). */
+#define RECIPE_POINTER_SIZE 128
+#define RECIPE_MESSAGE_SIZE 200
+/* Buffer size of a preset name. */
+#define RECIPE_PRESET_SIZE 32
+
+/* What a step treats. */
+enum recipe_surface {
+    RECIPE_UPPER = 0, /* upper surface step (method.md 2) */
+    RECIPE_LOWER = 1, /* lower surface step (method.md 2) */
+    RECIPE_LE = 2,    /* LE section step (method.md 3) */
+};
+
+/* The smoothing method of a step. Only CFACS is implemented; the
+ * baselines of method.md 6 are rejected with a "not available yet"
+ * error until they are. */
+enum recipe_method {
+    RECIPE_CFACS = 0, /* "cfacs" */
+};
+
+/* One validated step. */
+struct recipe_step {
+    enum recipe_surface surface; /* selects the member of the union */
+    enum recipe_method method;   /* smoothing method */
+    union {
+        struct cf_surface_settings surf; /* RECIPE_UPPER / RECIPE_LOWER */
+        struct cf_le_settings le;        /* RECIPE_LE */
+    };
+};
+
+/* A validated recipe. */
+struct recipe {
+    int n_steps;                              /* steps in use, 1..MAX */
+    struct recipe_step steps[RECIPE_MAX_STEPS]; /* in execution order */
+    char preset[RECIPE_PRESET_SIZE];          /* preset used, "" if none */
+};
+
+/* One validation error. */
+struct recipe_error {
+    char pointer[RECIPE_POINTER_SIZE]; /* RFC 6901 pointer, "/recipe/..." */
+    char message[RECIPE_MESSAGE_SIZE]; /* one sentence saying what is wrong */
+};
+
+/* A capped list of validation errors, in document order. */
+struct recipe_errors {
+    int count;                                 /* entries in e, 0..MAX */
+    int more;                                  /* errors dropped past MAX */
+    struct recipe_error e[RECIPE_MAX_ERRORS];  /* the kept errors */
+};
+
+/* Empties an error list. NULL is a no-op. */
+void recipe_errors_init(struct recipe_errors *errs);
+
+/* Appends an error (or counts it in errs->more when the list is full), so
+ * callers validating a larger document can share one list. pointer NULL
+ * means "". NULL errs is a no-op. */
+void recipe_errors_add(struct recipe_errors *errs, const char *pointer,
+                       const char *fmt, ...) CF_PRINTF(3, 4);
+
+/* Total number of errors recorded, kept or dropped. */
+int recipe_errors_total(const struct recipe_errors *errs);
+
+/* Validates the recipe object json (borrowed for the call) and fills out.
+ * prefix is the JSON pointer of json inside the caller's document ("" for
+ * the root, "/recipe" when embedded); every error pointer starts with it.
+ * Errors are appended to errs without clearing it first (call
+ * recipe_errors_init), so several parts of a document can share a list;
+ * errs may be NULL when only the status matters.
+ * Checks types, finiteness, ranges, unknown and duplicate fields, fields
+ * that do not apply to the step's surface, the step limit and presets;
+ * the n0 upper bound and geometry-dependent checks are left to the core.
+ * Returns CF_OK, or CF_EINVAL when this call recorded any error; then out
+ * holds no steps (n_steps 0, preset ""). Cost O(size of json). */
+enum cf_status recipe_parse(const cJSON *json, const char *prefix,
+                            struct recipe *out, struct recipe_errors *errs)
+    CF_WARN_UNUSED;
+
+/* Expands the named preset into out ("cleanup": upper full chord epsilon
+ * 0.001, lower full chord 0.01, LE section 0.001; all else default).
+ * CF_EINVAL for an unknown name (out then holds no steps). */
+enum cf_status recipe_preset(const char *name, struct recipe *out,
+                             struct cf_error *err) CF_WARN_UNUSED;
+
+/* "upper", "lower" or "le"; "unknown" out of range. Static string. */
+const char *recipe_surface_name(enum recipe_surface surface);
+
+/* "cfacs"; "unknown" out of range. Static string. */
+const char *recipe_method_name(enum recipe_method method);
+
+#endif /* CFACS_API_RECIPE_H */
