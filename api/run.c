@@ -1,0 +1,266 @@
+/*
+ * run.c - recipe execution over one core workspace.
+ *
+ * The airfoil is normalized once (or checked to be in the method's frame
+ * already), every step reads the geometry the previous one produced, and
+ * the change flags record which points a step moved (bitwise compare).
+ * The caller-frame result copies the input coordinates of every point
+ * that never moved, through the normalization's source indexes, and maps
+ * only moved points back with the inverse transform.
+ */
+#include "run.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void
+run_result_init(struct run_result *r)
+{
+    if (r)
+        memset(r, 0, sizeof *r);
+}
+
+static void
+surface_free(struct run_surface *s)
+{
+    free(s->x);
+    free(s->y);
+    s->x = s->y = NULL;
+    s->n = 0;
+}
+
+void
+run_result_clear(struct run_result *r)
+{
+    if (!r)
+        return;
+    surface_free(&r->in_upper);
+    surface_free(&r->in_lower);
+    surface_free(&r->out_upper);
+    surface_free(&r->out_lower);
+    surface_free(&r->caller_upper);
+    surface_free(&r->caller_lower);
+    free(r->changed_upper);
+    free(r->changed_lower);
+    run_result_init(r);
+}
+
+static enum cf_status
+surface_alloc(struct run_surface *s, int n, struct cf_error *err)
+{
+    s->x = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1));
+    s->y = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1));
+    s->n = n;
+    if (!s->x || !s->y)
+        return CF_ERROR(err, CF_ENOMEM, "cannot allocate %d points", n);
+    return CF_OK;
+}
+
+static enum cf_status
+surface_copy(struct run_surface *dst, const double *x, const double *y, int n,
+             struct cf_error *err)
+{
+    enum cf_status st = surface_alloc(dst, n, err);
+    if (st != CF_OK)
+        return st;
+    memcpy(dst->x, x, sizeof(double) * (size_t)n);
+    memcpy(dst->y, y, sizeof(double) * (size_t)n);
+    return CF_OK;
+}
+
+/* Normalized input into r->in_*, with source indexes for the way back. */
+struct frame {
+    int *src_upper, *src_lower; /* input point of each normalized point */
+};
+
+static enum cf_status
+normalize_input(const struct airfoil_io_data *af, struct run_result *r,
+                struct frame *fr, struct cf_error *err)
+{
+    int nu = (int)af->upper.n, nl = (int)af->lower.n, cap = nu + nl;
+    struct cf_normalize_result res;
+    memset(&res, 0, sizeof res);
+    res.capacity = cap;
+    enum cf_status st = surface_alloc(&r->in_upper, cap, err);
+    if (st == CF_OK)
+        st = surface_alloc(&r->in_lower, cap, err);
+    fr->src_upper = malloc(sizeof(int) * (size_t)cap);
+    fr->src_lower = malloc(sizeof(int) * (size_t)cap);
+    if (st == CF_OK && (!fr->src_upper || !fr->src_lower))
+        st = CF_ERROR(err, CF_ENOMEM, "cannot allocate %d indexes", cap);
+    if (st != CF_OK)
+        return st;
+    res.upper = (struct cf_normalize_surface){r->in_upper.x, r->in_upper.y,
+                                              fr->src_upper, 0};
+    res.lower = (struct cf_normalize_surface){r->in_lower.x, r->in_lower.y,
+                                              fr->src_lower, 0};
+    struct cf_normalize_input in = {nu, af->upper.x, af->upper.y,
+                                    nl, af->lower.x, af->lower.y};
+    st = cf_normalize_run(&in, &res, err);
+    if (st != CF_OK)
+        return st;
+    r->in_upper.n = res.upper.n;
+    r->in_lower.n = res.lower.n;
+    r->transform = res.transform;
+    r->normalized = true;
+    r->removed_duplicates = res.removed_upper + res.removed_lower;
+    if (r->removed_duplicates > 0)
+        r->warnings |= RUN_WARN_DUPLICATES;
+    if (res.transform.rotated)
+        r->warnings |= RUN_WARN_ROTATED;
+    return CF_OK;
+}
+
+/* normalize: false: the surfaces as given, which must share (0, 0). */
+static enum cf_status
+take_input_as_is(const struct airfoil_io_data *af, struct run_result *r,
+                 struct cf_error *err)
+{
+    const struct airfoil_io_surface *u = &af->upper, *l = &af->lower;
+    if (u->n < 1 || l->n < 1 || u->x[0] != 0.0 || u->y[0] != 0.0 ||
+        l->x[0] != 0.0 || l->y[0] != 0.0)
+        return CF_ERROR(err, CF_EINVAL,
+                        "without normalization both surfaces must start at "
+                        "the LE point (0, 0)");
+    enum cf_status st = cf_airfoil_check_surface(u->x, u->y, (int)u->n,
+                                                 "upper", err);
+    if (st == CF_OK)
+        st = cf_airfoil_check_surface(l->x, l->y, (int)l->n, "lower", err);
+    if (st == CF_OK)
+        st = surface_copy(&r->in_upper, u->x, u->y, (int)u->n, err);
+    if (st == CF_OK)
+        st = surface_copy(&r->in_lower, l->x, l->y, (int)l->n, err);
+    return st;
+}
+
+/* Marks points whose coordinates differ bitwise from before. */
+static void
+mark_changed(const double *before, const double *after, int n,
+             unsigned char *changed)
+{
+    for (int i = 0; i < n; i++)
+        if (memcmp(&before[i], &after[i], sizeof(double)) != 0)
+            changed[i] = 1;
+}
+
+static enum cf_status
+run_steps(const struct recipe *recipe, struct run_result *r,
+          struct cf_error *err)
+{
+    struct run_surface *u = &r->out_upper, *l = &r->out_lower;
+    int size = u->n + l->n;
+    cf_smoother *sm = cf_smoother_create(size > 5 ? size : 5, err);
+    double *tmp_u = malloc(sizeof(double) * (size_t)u->n);
+    double *tmp_l = malloc(sizeof(double) * (size_t)l->n);
+    enum cf_status st = CF_OK;
+    if (!sm || !tmp_u || !tmp_l)
+        st = sm ? CF_ERROR(err, CF_ENOMEM, "cannot allocate the run")
+                : (err ? err->code : CF_ENOMEM);
+    r->all_reached = true;
+    for (int k = 0; st == CF_OK && k < recipe->n_steps; k++) {
+        const struct recipe_step *step = &recipe->steps[k];
+        struct cf_airfoil af = {u->n, u->x, u->y, l->n, l->x, l->y};
+        struct cf_step_info *info = &r->step[k];
+        r->step_surface[k] = step->surface;
+        if (step->surface == RECIPE_LE) {
+            st = cf_smoother_le(sm, &af, &step->le, tmp_u, tmp_l, info, err);
+            if (st != CF_OK)
+                break;
+            mark_changed(u->x, tmp_u, u->n, r->changed_upper);
+            mark_changed(l->x, tmp_l, l->n, r->changed_lower);
+            memcpy(u->x, tmp_u, sizeof(double) * (size_t)u->n);
+            memcpy(l->x, tmp_l, sizeof(double) * (size_t)l->n);
+        } else {
+            bool upper = step->surface == RECIPE_UPPER;
+            struct run_surface *s = upper ? u : l;
+            double *tmp = upper ? tmp_u : tmp_l;
+            st = cf_smoother_surface(sm, &af, &step->surf, tmp, info, err);
+            if (st != CF_OK)
+                break;
+            mark_changed(s->y, tmp, s->n,
+                         upper ? r->changed_upper : r->changed_lower);
+            memcpy(s->y, tmp, sizeof(double) * (size_t)s->n);
+        }
+        r->n_steps = k + 1;
+        if (!info->reached)
+            r->all_reached = false;
+    }
+    if (st != CF_OK && err && r->n_steps < recipe->n_steps) {
+        char msg[CF_ERROR_MSG_SIZE];
+        memcpy(msg, err->msg, sizeof msg);
+        CF_ERROR(err, st, "step %d: %.200s", r->n_steps + 1, msg);
+    }
+    free(tmp_u);
+    free(tmp_l);
+    cf_smoother_destroy(sm);
+    return st;
+}
+
+/* The result in the caller's frame: untouched points copied from the
+ * input, moved points mapped back. */
+static enum cf_status
+to_caller_frame(const struct airfoil_io_data *af, struct run_result *r,
+                const struct frame *fr, struct cf_error *err)
+{
+    const struct run_surface *outs[2] = {&r->out_upper, &r->out_lower};
+    struct run_surface *dst[2] = {&r->caller_upper, &r->caller_lower};
+    const unsigned char *chg[2] = {r->changed_upper, r->changed_lower};
+    const int *src[2] = {fr->src_upper, fr->src_lower};
+    int nu_in = (int)af->upper.n;
+    for (int k = 0; k < 2; k++) {
+        enum cf_status st = surface_alloc(dst[k], outs[k]->n, err);
+        if (st != CF_OK)
+            return st;
+        for (int i = 0; i < outs[k]->n; i++) {
+            if (!r->normalized) {
+                dst[k]->x[i] = outs[k]->x[i];
+                dst[k]->y[i] = outs[k]->y[i];
+            } else if (!chg[k][i]) {
+                int s = src[k][i];
+                const struct airfoil_io_surface *in =
+                    s < nu_in ? &af->upper : &af->lower;
+                int j = s < nu_in ? s : s - nu_in;
+                dst[k]->x[i] = in->x[j];
+                dst[k]->y[i] = in->y[j];
+            } else {
+                cf_normalize_inverse(&r->transform, outs[k]->x[i],
+                                     outs[k]->y[i], &dst[k]->x[i],
+                                     &dst[k]->y[i]);
+            }
+        }
+    }
+    return CF_OK;
+}
+
+enum cf_status
+run_recipe(const struct airfoil_io_data *af, bool normalize,
+           const struct recipe *recipe, struct run_result *r,
+           struct cf_error *err)
+{
+    if (!af || !recipe || !r)
+        return CF_ERROR(err, CF_EINVAL, "NULL argument");
+    struct frame fr = {NULL, NULL};
+    enum cf_status st = normalize ? normalize_input(af, r, &fr, err)
+                                  : take_input_as_is(af, r, err);
+    if (st == CF_OK)
+        st = surface_copy(&r->out_upper, r->in_upper.x, r->in_upper.y,
+                          r->in_upper.n, err);
+    if (st == CF_OK)
+        st = surface_copy(&r->out_lower, r->in_lower.x, r->in_lower.y,
+                          r->in_lower.n, err);
+    if (st == CF_OK) {
+        r->changed_upper = calloc((size_t)r->out_upper.n + 1, 1);
+        r->changed_lower = calloc((size_t)r->out_lower.n + 1, 1);
+        if (!r->changed_upper || !r->changed_lower)
+            st = CF_ERROR(err, CF_ENOMEM, "cannot allocate change flags");
+    }
+    if (st == CF_OK)
+        st = run_steps(recipe, r, err);
+    if (st == CF_OK)
+        st = to_caller_frame(af, r, &fr, err);
+    free(fr.src_upper);
+    free(fr.src_lower);
+    if (st != CF_OK)
+        run_result_clear(r);
+    return st;
+}

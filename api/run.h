@@ -1,0 +1,63 @@
+/*
+ * run.h - runs a recipe on an airfoil: normalization (method.md 1), the
+ * steps in order on one core workspace, and the result mapped back to the
+ * caller's frame, where every point no step changed is returned
+ * bit-identical to the input (copied, never transformed back and forth).
+ * Results are caller-owned (run_result_init/run_result_clear); reentrant,
+ * no I/O.
+ */
+#ifndef CFACS_API_RUN_H
+#define CFACS_API_RUN_H
+
+#include "api/airfoil_io.h"
+#include "api/recipe.h"
+#include "core/normalize.h"
+#include "core/smoother.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* Run-wide warning bits. */
+#define RUN_WARN_DUPLICATES 0x1u /* exact duplicate points were removed */
+#define RUN_WARN_ROTATED 0x2u    /* the frame had to be rotated */
+
+/* One surface, LE to TE (owned arrays). */
+struct run_surface {
+    double *x, *y; /* coordinates */
+    int n;         /* points */
+};
+
+/* Everything a run produces. */
+struct run_result {
+    struct run_surface in_upper, in_lower;  /* normalized input */
+    struct run_surface out_upper, out_lower; /* normalized result */
+    struct run_surface caller_upper, caller_lower; /* result, caller frame */
+    unsigned char *changed_upper, *changed_lower; /* 1 where a step moved */
+    struct cf_normalize_transform transform; /* caller -> normalized */
+    bool normalized;          /* normalization was applied */
+    int removed_duplicates;   /* points dropped by normalization */
+    int n_steps;              /* steps run (all of the recipe on success) */
+    enum recipe_surface step_surface[RECIPE_MAX_STEPS]; /* per step */
+    struct cf_step_info step[RECIPE_MAX_STEPS]; /* per-step diagnostics */
+    unsigned warnings;        /* RUN_WARN_* bits */
+    bool all_reached;         /* every step reached its epsilon */
+};
+
+/* Sets every member empty. NULL is a no-op. */
+void run_result_init(struct run_result *r);
+
+/* Frees what r owns and re-initializes it. NULL is a no-op. */
+void run_result_clear(struct run_result *r);
+
+/* Runs recipe on the airfoil af (caller frame, both surfaces LE to TE;
+ * borrowed). With normalize false the surfaces are used as given and must
+ * start at the same point (0, 0). Allocates r's arrays (r must be
+ * initialized or cleared). Errors: CF_EINVAL (geometry the method cannot
+ * use, message names surface and point; or a step's settings), CF_ENOMEM,
+ * CF_ENUMERIC. A step whose epsilon is not reached is an outcome
+ * (r->all_reached false), not an error. Cost: the steps' cost. */
+enum cf_status run_recipe(const struct airfoil_io_data *af, bool normalize,
+                          const struct recipe *recipe, struct run_result *r,
+                          struct cf_error *err) CF_WARN_UNUSED;
+
+#endif /* CFACS_API_RUN_H */

@@ -1,0 +1,155 @@
+/*
+ * test_run.c - recipes on every shipped airfoil file: the cleanup preset
+ * and a paper-style tailored recipe run without error, points no step
+ * moved come back bit-identical in the caller's frame, nothing is
+ * non-finite, and every step either reaches its epsilon or ends with a
+ * legitimate outcome (epsilon too large or too small, never a search
+ * failure). Also: the normalize = false contract.
+ */
+#include "../check.h"
+#include "api/run.h"
+
+#include <dirent.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void
+tailored(struct recipe *r)
+{
+    struct cf_error err;
+    cf_error_init(&err);
+    struct recipe clean;
+    CHECK(recipe_preset("cleanup", &clean, &err) == CF_OK, "preset");
+    memset(r, 0, sizeof *r);
+    for (int k = 0; k < 2; k++) {
+        struct recipe_step *s = &r->steps[k];
+        s->surface = RECIPE_UPPER;
+        s->method = RECIPE_CFACS;
+        cf_surface_settings_default(&s->surf);
+        s->surf.surface = CF_UPPER;
+        s->surf.x_start = 0.04;
+        s->surf.x_end = k == 0 ? 0.5 : 0.9;
+        s->surf.epsilon = k == 0 ? 0.02 : 0.01;
+    }
+    r->n_steps = 2;
+    for (int k = 0; k < clean.n_steps; k++)
+        r->steps[r->n_steps++] = clean.steps[k];
+}
+
+/* Untouched points bit-identical to some input point; all finite. */
+static void
+check_frame(const char *what, const struct airfoil_io_data *af,
+            const struct run_result *r)
+{
+    const struct run_surface *c[2] = {&r->caller_upper, &r->caller_lower};
+    const unsigned char *chg[2] = {r->changed_upper, r->changed_lower};
+    const struct airfoil_io_surface *in[2] = {&af->upper, &af->lower};
+    int bad = 0, nonfinite = 0, moved = 0;
+    for (int k = 0; k < 2; k++)
+        for (int i = 0; i < c[k]->n; i++) {
+            if (!isfinite(c[k]->x[i]) || !isfinite(c[k]->y[i]))
+                nonfinite++;
+            if (chg[k][i]) {
+                moved++;
+                continue;
+            }
+            bool found = false;
+            for (int s = 0; s < 2 && !found; s++)
+                for (size_t j = 0; j < in[s]->n && !found; j++)
+                    found = memcmp(&in[s]->x[j], &c[k]->x[i], 8) == 0 &&
+                            memcmp(&in[s]->y[j], &c[k]->y[i], 8) == 0;
+            bad += !found;
+        }
+    CHECK(bad == 0, "%s: %d unchanged points not bit-identical", what, bad);
+    CHECK(nonfinite == 0, "%s: %d non-finite points", what, nonfinite);
+    CHECK(moved > 0, "%s: no point moved", what);
+}
+
+static void
+check_file(const char *name)
+{
+    char path[160];
+    snprintf(path, sizeof path, "tests/data/airfoils/%.100s", name);
+    struct airfoil_io_data af;
+    airfoil_io_init(&af);
+    struct cf_error err;
+    cf_error_init(&err);
+    if (airfoil_io_load(path, AIRFOIL_IO_AUTO, &af, &err) != CF_OK) {
+        CHECK(0, "%s: %s", name, err.msg);
+        return;
+    }
+    struct recipe clean, tail;
+    CHECK(recipe_preset("cleanup", &clean, &err) == CF_OK, "preset");
+    tailored(&tail);
+    const struct recipe *recipes[2] = {&clean, &tail};
+    for (int k = 0; k < 2; k++) {
+        char what[96];
+        snprintf(what, sizeof what, "%.60s %s", name, k ? "tailored" : "cleanup");
+        struct run_result r;
+        run_result_init(&r);
+        enum cf_status st = run_recipe(&af, true, recipes[k], &r, &err);
+        CHECK(st == CF_OK, "%s: %s", what, err.msg);
+        if (st == CF_OK) {
+            check_frame(what, &af, &r);
+            int fails = 0;
+            for (int s = 0; s < r.n_steps; s++) {
+                const struct cf_step_info *in = &r.step[s];
+                bool ok = in->reached
+                              ? fabs(in->epsilon_achieved / in->epsilon_target -
+                                     1.0) <= 1e-6
+                              : in->outcome != CF_SEARCH_LIMIT;
+                fails += !ok;
+            }
+            CHECK(fails == 0, "%s: %d steps ended badly", what, fails);
+        }
+        run_result_clear(&r);
+    }
+    airfoil_io_clear(&af);
+}
+
+static void
+check_no_normalize(void)
+{
+    struct airfoil_io_data af;
+    airfoil_io_init(&af);
+    struct cf_error err;
+    cf_error_init(&err);
+    CHECK(airfoil_io_load("tests/data/airfoils/b737a_lednicer.dat",
+                          AIRFOIL_IO_AUTO, &af, &err) == CF_OK,
+          "load b737a");
+    struct recipe clean;
+    CHECK(recipe_preset("cleanup", &clean, &err) == CF_OK, "preset");
+    struct run_result r;
+    run_result_init(&r);
+    /* its LE is at y = 0.0177: not usable as given */
+    CHECK(run_recipe(&af, false, &clean, &r, &err) == CF_EINVAL &&
+              strstr(err.msg, "(0, 0)"),
+          "normalize false needs the LE at the origin: %s", err.msg);
+    /* normalized, the LE moves to the origin and the rest follows */
+    CHECK(run_recipe(&af, true, &clean, &r, &err) == CF_OK, "%s", err.msg);
+    CHECK(r.normalized && r.in_upper.x[0] == 0.0 && r.in_upper.y[0] == 0.0,
+          "normalized LE at the origin");
+    run_result_clear(&r);
+    airfoil_io_clear(&af);
+}
+
+int
+main(void)
+{
+    DIR *d = opendir("tests/data/airfoils");
+    CHECK(d != NULL, "data folder");
+    int files = 0;
+    struct dirent *e;
+    while (d && (e = readdir(d))) {
+        size_t len = strlen(e->d_name);
+        if (len > 4 && strcmp(e->d_name + len - 4, ".dat") == 0) {
+            check_file(e->d_name);
+            files++;
+        }
+    }
+    if (d)
+        closedir(d);
+    CHECK(files == 35, "%d airfoil files", files);
+    check_no_normalize();
+    return check_summary("test_run");
+}
