@@ -48,7 +48,7 @@ TEST_API_BIN  := $(TEST_API_SRC:%.c=$(BUILD)/%)
 TEST_BIN      := $(TEST_CORE_BIN) $(TEST_API_BIN)
 
 CLI_BIN   := $(BUILD)/cfacs-check
-BENCH_BIN := $(BUILD)/bench-core
+BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw
 
 .PHONY: all deps test bench asan clean check-layers format check-format
 .DEFAULT_GOAL := all
@@ -89,7 +89,13 @@ $(TEST_API_BIN): $(BUILD)/tests/api/%: $(BUILD)/tests/api/%.o $(API_LIB) $(CORE_
 $(BUILD)/cfacs-check: $(BUILD)/cli/cfacs_check.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
 
-$(BENCH_BIN): $(BUILD)/bench/bench_core.o $(API_LIB) $(CORE_LIB)
+$(BUILD)/bench-core: $(BUILD)/bench/bench_core.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
+
+$(BUILD)/bench-numfmt: $(BUILD)/bench/bench_numfmt.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
+
+$(BUILD)/bench-jsonw: $(BUILD)/bench/bench_jsonw.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
 
 # The test suite: every unit/property test program, then the reference
@@ -98,7 +104,9 @@ test: all check-layers
 	@bash scripts/run-tests.sh $(BUILD)
 
 bench: all
-	@$(BENCH_BIN) tests/data/airfoils/sc20714.dat
+	@$(BUILD)/bench-core tests/data/airfoils/sc20714.dat
+	@$(BUILD)/bench-numfmt
+	@$(BUILD)/bench-jsonw
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of everything, in its
 # own folder, running the same test suite.
