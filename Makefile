@@ -43,11 +43,13 @@ API_LINK  := $(API_LIB) $(CORE_LINK) $(CJSON_LIBS) $(DC_LIBS)
 
 TEST_CORE_SRC := $(wildcard tests/core/test_*.c)
 TEST_API_SRC  := $(wildcard tests/api/test_*.c)
+TEST_CLI_SRC  := $(wildcard tests/cli/test_*.c)
 TEST_CORE_BIN := $(TEST_CORE_SRC:%.c=$(BUILD)/%)
 TEST_API_BIN  := $(TEST_API_SRC:%.c=$(BUILD)/%)
-TEST_BIN      := $(TEST_CORE_BIN) $(TEST_API_BIN)
+TEST_CLI_BIN  := $(TEST_CLI_SRC:%.c=$(BUILD)/%)
+TEST_BIN      := $(TEST_CORE_BIN) $(TEST_API_BIN) $(TEST_CLI_BIN)
 
-CLI_BIN   := $(BUILD)/cfacs-check
+CLI_BIN   := $(BUILD)/cfacs-check $(BUILD)/cfacs
 BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw
 
 .PHONY: all deps test bench asan clean check-layers format check-format
@@ -86,8 +88,14 @@ $(TEST_CORE_BIN): $(BUILD)/tests/core/%: $(BUILD)/tests/core/%.o $(API_LIB) $(CO
 $(TEST_API_BIN): $(BUILD)/tests/api/%: $(BUILD)/tests/api/%.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
 
-$(BUILD)/cfacs-check: $(BUILD)/cli/cfacs_check.o $(API_LIB) $(CORE_LIB)
+$(TEST_CLI_BIN): $(BUILD)/tests/cli/%: $(BUILD)/tests/cli/%.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
+
+$(BUILD)/cfacs-check: $(BUILD)/cli/cfacs_check.o $(BUILD)/cli/check_cmd.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $(BUILD)/cli/cfacs_check.o $(BUILD)/cli/check_cmd.o $(API_LINK) -o $@
+
+$(BUILD)/cfacs: $(BUILD)/cli/cfacs.o $(BUILD)/cli/check_cmd.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $(BUILD)/cli/cfacs.o $(BUILD)/cli/check_cmd.o $(API_LINK) -o $@
 
 $(BUILD)/bench-core: $(BUILD)/bench/bench_core.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@

@@ -5,6 +5,7 @@
 set -u
 build=${1:-build}
 cd "$(dirname "$0")/.." || exit 2
+export CFACS_BUILD="$build" # the command-line tests run $build/cfacs
 passed=0
 failed=0
 skipped=0

@@ -1,0 +1,374 @@
+/*
+ * document.c - builds the result document from a run.
+ *
+ * Curvature arrays have one entry per point, in the normalized frame
+ * (x from 0 at the LE to about 1): three-point curvature with the LE value
+ * (lower point 2, LE, upper point 2) at index 0 and null at the TE, where
+ * no circle is defined; analytic curvature of the spline representation
+ * with null at the LE. Nothing non-finite is ever written: such values
+ * become null (jsonw_*_or_null).
+ */
+#include "document.h"
+
+#include "api/jsonw.h"
+#include "api/summary.h"
+#include "core/curvature.h"
+#include "core/smoother.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *
+document_outcome_name(enum cf_outcome outcome)
+{
+    switch (outcome) {
+    case CF_REACHED:
+        return "reached";
+    case CF_EPSILON_TOO_LARGE:
+        return "epsilon_too_large";
+    case CF_EPSILON_TOO_SMALL:
+        return "epsilon_too_small";
+    case CF_NO_FREE_POINT:
+        return "no_free_point";
+    case CF_SEARCH_LIMIT:
+        return "search_limit";
+    }
+    return "unknown";
+}
+
+static void
+write_pairs(struct jsonw *w, const double *x, const double *y, int n,
+            int from, int step)
+{
+    jsonw_begin_array(w);
+    for (int k = 0, i = from; k < n; k++, i += step) {
+        jsonw_begin_array(w);
+        jsonw_number(w, x[i]);
+        jsonw_number(w, y[i]);
+        jsonw_end_array(w);
+    }
+    jsonw_end_array(w);
+}
+
+static void
+write_geometry(struct jsonw *w, const struct run_result *r, const char *name)
+{
+    const struct run_surface *u = &r->caller_upper, *l = &r->caller_lower;
+    jsonw_key(w, "airfoil");
+    jsonw_begin_object(w);
+    jsonw_key(w, "name");
+    jsonw_string(w, name ? name : "");
+    jsonw_key(w, "upper");
+    write_pairs(w, u->x, u->y, u->n, 0, 1);
+    jsonw_key(w, "lower");
+    write_pairs(w, l->x, l->y, l->n, 0, 1);
+    /* Selig order: upper TE -> LE, then lower after the shared LE */
+    jsonw_key(w, "coordinates");
+    jsonw_begin_array(w);
+    for (int i = u->n - 1; i >= 0; i--) {
+        jsonw_begin_array(w);
+        jsonw_number(w, u->x[i]);
+        jsonw_number(w, u->y[i]);
+        jsonw_end_array(w);
+    }
+    for (int i = 1; i < l->n; i++) {
+        jsonw_begin_array(w);
+        jsonw_number(w, l->x[i]);
+        jsonw_number(w, l->y[i]);
+        jsonw_end_array(w);
+    }
+    jsonw_end_array(w);
+    jsonw_key(w, "transform");
+    jsonw_begin_object(w);
+    jsonw_key(w, "normalized");
+    jsonw_bool(w, r->normalized);
+    const struct cf_normalize_transform *t = &r->transform;
+    jsonw_key(w, "dx");
+    jsonw_number(w, r->normalized ? t->dx : 0.0);
+    jsonw_key(w, "dy");
+    jsonw_number(w, r->normalized ? t->dy : 0.0);
+    jsonw_key(w, "rotation_rad");
+    jsonw_number(w, r->normalized ? t->angle : 0.0);
+    jsonw_key(w, "scale");
+    jsonw_number(w, r->normalized ? t->scale : 1.0);
+    jsonw_end_object(w);
+    jsonw_key(w, "removed_duplicates");
+    jsonw_int(w, r->removed_duplicates);
+    jsonw_end_object(w);
+}
+
+static const char *
+surface_name(enum recipe_surface s)
+{
+    return s == RECIPE_UPPER ? "upper" : (s == RECIPE_LOWER ? "lower" : "le");
+}
+
+static void
+write_step_warnings(struct jsonw *w, unsigned bits)
+{
+    static const struct {
+        unsigned bit;    /* CF_WARN_* */
+        const char *msg; /* its sentence */
+    } table[] = {
+        {CF_WARN_ABAR_DEFAULT,
+         "alpha_bar undefined from points 2 and 3; 1/2 used."},
+        {CF_WARN_N0_NONE,
+         "knot reduction found no n0 meeting 0.05 epsilon; none used."},
+        {CF_WARN_LE_FEW_POINTS,
+         "LE section: k1 >= k2 - 4 on a surface (the paper advises "
+         "k1 < k2 - 4)."},
+        {CF_WARN_STATION_FIXED,
+         "a thickness station fell on a point that was already fixed."},
+    };
+    jsonw_key(w, "warnings");
+    jsonw_begin_array(w);
+    for (size_t k = 0; k < sizeof table / sizeof table[0]; k++)
+        if (bits & table[k].bit)
+            jsonw_string(w, table[k].msg);
+    jsonw_end_array(w);
+}
+
+static void
+num(struct jsonw *w, const char *key, double v)
+{
+    jsonw_key(w, key);
+    jsonw_number_or_null(w, v);
+}
+
+static void
+integer(struct jsonw *w, const char *key, long long v)
+{
+    jsonw_key(w, key);
+    jsonw_int(w, v);
+}
+
+static void
+write_step(struct jsonw *w, const struct cf_step_info *in,
+           enum recipe_surface surf)
+{
+    jsonw_begin_object(w);
+    jsonw_key(w, "surface");
+    jsonw_string(w, surface_name(surf));
+    jsonw_key(w, "method");
+    jsonw_string(w, "cfacs");
+    jsonw_key(w, "outcome");
+    jsonw_string(w, document_outcome_name(in->outcome));
+    jsonw_key(w, "reached");
+    jsonw_bool(w, in->reached);
+    integer(w, "n", in->n);
+    integer(w, "n1", in->n1);
+    integer(w, "n2", in->n2);
+    num(w, "alpha_bar", in->alpha_bar);
+    num(w, "theta", in->theta);
+    num(w, "one_minus_theta", in->one_minus_theta);
+    num(w, "rho", in->rho);
+    jsonw_key(w, "n0");
+    if (in->n0 > 0)
+        jsonw_int(w, in->n0);
+    else
+        jsonw_null(w);
+    num(w, "epsilon_target", in->epsilon_target);
+    num(w, "epsilon_achieved", in->epsilon_achieved);
+    num(w, "max_abs_change", in->max_abs_change);
+    num(w, "rms_change", in->rms_change);
+    num(w, "roughness_before", in->roughness_before);
+    num(w, "roughness_after", in->roughness_after);
+    integer(w, "curvature_extrema_before", in->extrema_before);
+    integer(w, "curvature_extrema_after", in->extrema_after);
+    integer(w, "curvature_sign_changes_before", in->sign_changes_before);
+    integer(w, "curvature_sign_changes_after", in->sign_changes_after);
+    integer(w, "active_bounds", in->active_bounds);
+    jsonw_key(w, "thickness");
+    jsonw_begin_array(w);
+    for (int k = 0; k < in->n_stations; k++) {
+        jsonw_begin_object(w);
+        num(w, "station", in->station[k]);
+        num(w, "before", in->thickness_before[k]);
+        num(w, "after", in->thickness_after[k]);
+        jsonw_end_object(w);
+    }
+    jsonw_end_array(w);
+    jsonw_key(w, "n0_history");
+    jsonw_begin_array(w);
+    for (int k = 0; k < in->n0_tries; k++) {
+        jsonw_begin_object(w);
+        integer(w, "n0", in->n0_history[k]);
+        num(w, "min_error", in->n0_error[k]);
+        jsonw_end_object(w);
+    }
+    jsonw_end_array(w);
+    if (surf == RECIPE_LE) {
+        integer(w, "k1_lower", in->k1_lower);
+        integer(w, "k2_lower", in->k2_lower);
+        integer(w, "k1_upper", in->k1_upper);
+        integer(w, "k2_upper", in->k2_upper);
+    }
+    integer(w, "qp_solves", in->qp_solves);
+    integer(w, "factorizations", in->factorizations);
+    num(w, "elapsed_ms", in->elapsed_ms);
+    write_step_warnings(w, in->warnings);
+    jsonw_end_object(w);
+}
+
+/* Three-point and analytic curvature of one surface (n values each). */
+static enum cf_status
+surface_curvature(cf_smoother *sm, const struct run_surface *s,
+                  enum cf_surface side, double le_kappa, double *three,
+                  double *analytic, struct cf_error *err)
+{
+    cf_curvature_three_point(s->x, s->y, s->n, side, three);
+    three[0] = le_kappa;
+    three[s->n - 1] = NAN;
+    enum cf_status st = cf_smoother_analytic_curvature(
+        sm, s->x, s->y, s->n, side, 0.0, analytic, NULL, err);
+    analytic[0] = NAN;
+    return st;
+}
+
+static enum cf_status
+write_curvature(struct jsonw *w, const struct run_result *r,
+                struct cf_error *err)
+{
+    int nmax = r->in_upper.n > r->in_lower.n ? r->in_upper.n : r->in_lower.n;
+    cf_smoother *sm = cf_smoother_create(nmax > 5 ? nmax : 5, err);
+    double *buf = malloc(sizeof(double) * 4 * (size_t)nmax);
+    if (!sm || !buf) {
+        cf_smoother_destroy(sm);
+        free(buf);
+        return err && err->code != CF_OK
+                   ? err->code
+                   : CF_ERROR(err, CF_ENOMEM, "no memory for curvature");
+    }
+    struct cf_airfoil before = {r->in_upper.n, r->in_upper.x, r->in_upper.y,
+                                r->in_lower.n, r->in_lower.x, r->in_lower.y};
+    struct cf_airfoil after = {r->out_upper.n, r->out_upper.x,
+                               r->out_upper.y, r->out_lower.n,
+                               r->out_lower.x, r->out_lower.y};
+    double le0 = cf_curvature_le(&before), le1 = cf_curvature_le(&after);
+    enum cf_status st = CF_OK;
+    jsonw_key(w, "curvature");
+    jsonw_begin_object(w);
+    for (int k = 0; k < 2 && st == CF_OK; k++) {
+        const struct run_surface *s0 = k ? &r->in_lower : &r->in_upper;
+        const struct run_surface *s1 = k ? &r->out_lower : &r->out_upper;
+        enum cf_surface side = k ? CF_LOWER : CF_UPPER;
+        int n = s0->n;
+        double *t0 = buf, *a0 = buf + nmax, *t1 = buf + 2 * nmax,
+               *a1 = buf + 3 * nmax;
+        st = surface_curvature(sm, s0, side, le0, t0, a0, err);
+        if (st == CF_OK)
+            st = surface_curvature(sm, s1, side, le1, t1, a1, err);
+        if (st != CF_OK)
+            break;
+        jsonw_key(w, k ? "lower" : "upper");
+        jsonw_begin_object(w);
+        jsonw_key(w, "x");
+        jsonw_doubles(w, s1->x, (size_t)n);
+        jsonw_key(w, "before");
+        jsonw_doubles_or_null(w, t0, (size_t)n);
+        jsonw_key(w, "after");
+        jsonw_doubles_or_null(w, t1, (size_t)n);
+        jsonw_key(w, "analytic_before");
+        jsonw_doubles_or_null(w, a0, (size_t)n);
+        jsonw_key(w, "analytic_after");
+        jsonw_doubles_or_null(w, a1, (size_t)n);
+        jsonw_end_object(w);
+    }
+    jsonw_end_object(w);
+    cf_smoother_destroy(sm);
+    free(buf);
+    return st;
+}
+
+static void
+write_one_summary(struct jsonw *w, const char *key, const struct summary *s)
+{
+    jsonw_key(w, key);
+    jsonw_begin_object(w);
+    num(w, "max_thickness", s->max_thickness);
+    num(w, "max_thickness_x", s->max_thickness_x);
+    num(w, "max_camber", s->max_camber);
+    num(w, "max_camber_x", s->max_camber_x);
+    num(w, "le_radius", s->le_radius);
+    num(w, "te_thickness", s->te_thickness);
+    num(w, "te_angle_deg", s->te_angle_deg);
+    num(w, "area", s->area);
+    jsonw_end_object(w);
+}
+
+static enum cf_status
+write_summary(struct jsonw *w, const struct run_result *r,
+              struct cf_error *err)
+{
+    struct cf_airfoil before = {r->in_upper.n, r->in_upper.x, r->in_upper.y,
+                                r->in_lower.n, r->in_lower.x, r->in_lower.y};
+    struct cf_airfoil after = {r->out_upper.n, r->out_upper.x,
+                               r->out_upper.y, r->out_lower.n,
+                               r->out_lower.x, r->out_lower.y};
+    struct summary s0, s1;
+    enum cf_status st = summary_compute(&before, &s0, err);
+    if (st == CF_OK)
+        st = summary_compute(&after, &s1, err);
+    if (st != CF_OK)
+        return st;
+    double mx = 0.0;
+    const struct run_surface *a[4] = {&r->in_upper, &r->in_lower,
+                                      &r->out_upper, &r->out_lower};
+    for (int k = 0; k < 2; k++)
+        for (int i = 0; i < a[k]->n; i++)
+            mx = fmax(mx, hypot(a[k + 2]->x[i] - a[k]->x[i],
+                                a[k + 2]->y[i] - a[k]->y[i]));
+    jsonw_key(w, "summary");
+    jsonw_begin_object(w);
+    write_one_summary(w, "before", &s0);
+    write_one_summary(w, "after", &s1);
+    num(w, "max_abs_change", mx);
+    jsonw_end_object(w);
+    return CF_OK;
+}
+
+static void
+write_run_warnings(struct jsonw *w, const struct run_result *r)
+{
+    jsonw_key(w, "warnings");
+    jsonw_begin_array(w);
+    if (r->warnings & RUN_WARN_DUPLICATES)
+        jsonw_string(w, "exact duplicate points were removed.");
+    if (r->warnings & RUN_WARN_ROTATED)
+        jsonw_string(w, "the section was rotated to put the chord on the x "
+                        "axis (twisted or drooped input).");
+    if (r->n_steps > 0 && !r->all_reached)
+        jsonw_string(w, "at least one step did not reach its epsilon.");
+    jsonw_end_array(w);
+}
+
+enum cf_status
+document_write(const struct run_result *r, const struct recipe *recipe,
+               const char *name, char **out, size_t *len,
+               struct cf_error *err)
+{
+    *out = NULL;
+    *len = 0;
+    struct jsonw w;
+    jsonw_init(&w, DOCUMENT_MAX_BYTES);
+    jsonw_begin_object(&w);
+    write_geometry(&w, r, name);
+    if (recipe) {
+        jsonw_key(&w, "steps");
+        jsonw_begin_array(&w);
+        for (int k = 0; k < r->n_steps; k++)
+            write_step(&w, &r->step[k], r->step_surface[k]);
+        jsonw_end_array(&w);
+    }
+    enum cf_status st = write_curvature(&w, r, err);
+    if (st == CF_OK)
+        st = write_summary(&w, r, err);
+    if (st != CF_OK) {
+        jsonw_clear(&w);
+        return st;
+    }
+    write_run_warnings(&w, r);
+    jsonw_end_object(&w);
+    return jsonw_take(&w, out, len, err);
+}
