@@ -50,7 +50,8 @@ TEST_CLI_BIN  := $(TEST_CLI_SRC:%.c=$(BUILD)/%)
 TEST_BIN      := $(TEST_CORE_BIN) $(TEST_API_BIN) $(TEST_CLI_BIN)
 
 CLI_BIN   := $(BUILD)/cfacs-check $(BUILD)/cfacs
-BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw
+BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw \
+             $(BUILD)/bench-document
 
 .PHONY: all deps test bench asan clean check-layers format check-format
 .DEFAULT_GOAL := all
@@ -106,6 +107,9 @@ $(BUILD)/bench-numfmt: $(BUILD)/bench/bench_numfmt.o $(API_LIB) $(CORE_LIB)
 $(BUILD)/bench-jsonw: $(BUILD)/bench/bench_jsonw.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
 
+$(BUILD)/bench-document: $(BUILD)/bench/bench_document.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
+
 # The test suite: every unit/property test program, then the reference
 # check on the shipped cases. Ends with the summed "N passed, N failed".
 test: all check-layers
@@ -115,6 +119,7 @@ bench: all
 	@$(BUILD)/bench-core tests/data/airfoils/sc20714.dat
 	@$(BUILD)/bench-numfmt
 	@$(BUILD)/bench-jsonw
+	@$(BUILD)/bench-document tests/data/airfoils/sc20714.dat
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of everything, in its
 # own folder, running the same test suite.

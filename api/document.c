@@ -1,19 +1,16 @@
 /*
  * document.c - builds the result document from a run.
  *
- * Curvature arrays have one entry per point, in the normalized frame
- * (x from 0 at the LE to about 1): three-point curvature with the LE value
- * (lower point 2, LE, upper point 2) at index 0 and null at the TE, where
- * no circle is defined; analytic curvature of the spline representation
- * with null at the LE. Nothing non-finite is ever written: such values
- * become null (jsonw_*_or_null).
+ * Only writing happens here: the curvature arrays and summaries come with
+ * the run (run.c), so the cost is that of formatting numbers. Curvature
+ * arrays have one entry per point in the normalized frame: three-point
+ * with the LE value (lower point 2, LE, upper point 2) at index 0 and null
+ * at the TE, analytic with null at the LE. Nothing non-finite is ever
+ * written: such values become null (jsonw_*_or_null).
  */
 #include "document.h"
 
 #include "api/jsonw.h"
-#include "api/summary.h"
-#include "core/curvature.h"
-#include "core/smoother.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -211,74 +208,30 @@ write_step(struct jsonw *w, const struct cf_step_info *in,
     jsonw_end_object(w);
 }
 
-/* Three-point and analytic curvature of one surface (n values each). */
-static enum cf_status
-surface_curvature(cf_smoother *sm, const struct run_surface *s,
-                  enum cf_surface side, double le_kappa, double *three,
-                  double *analytic, struct cf_error *err)
+static void
+write_curvature(struct jsonw *w, const struct run_result *r)
 {
-    cf_curvature_three_point(s->x, s->y, s->n, side, three);
-    three[0] = le_kappa;
-    three[s->n - 1] = NAN;
-    enum cf_status st = cf_smoother_analytic_curvature(
-        sm, s->x, s->y, s->n, side, 0.0, analytic, NULL, err);
-    analytic[0] = NAN;
-    return st;
-}
-
-static enum cf_status
-write_curvature(struct jsonw *w, const struct run_result *r,
-                struct cf_error *err)
-{
-    int nmax = r->in_upper.n > r->in_lower.n ? r->in_upper.n : r->in_lower.n;
-    cf_smoother *sm = cf_smoother_create(nmax > 5 ? nmax : 5, err);
-    double *buf = malloc(sizeof(double) * 4 * (size_t)nmax);
-    if (!sm || !buf) {
-        cf_smoother_destroy(sm);
-        free(buf);
-        return err && err->code != CF_OK
-                   ? err->code
-                   : CF_ERROR(err, CF_ENOMEM, "no memory for curvature");
-    }
-    struct cf_airfoil before = {r->in_upper.n, r->in_upper.x, r->in_upper.y,
-                                r->in_lower.n, r->in_lower.x, r->in_lower.y};
-    struct cf_airfoil after = {r->out_upper.n, r->out_upper.x,
-                               r->out_upper.y, r->out_lower.n,
-                               r->out_lower.x, r->out_lower.y};
-    double le0 = cf_curvature_le(&before), le1 = cf_curvature_le(&after);
-    enum cf_status st = CF_OK;
     jsonw_key(w, "curvature");
     jsonw_begin_object(w);
-    for (int k = 0; k < 2 && st == CF_OK; k++) {
-        const struct run_surface *s0 = k ? &r->in_lower : &r->in_upper;
-        const struct run_surface *s1 = k ? &r->out_lower : &r->out_upper;
-        enum cf_surface side = k ? CF_LOWER : CF_UPPER;
-        int n = s0->n;
-        double *t0 = buf, *a0 = buf + nmax, *t1 = buf + 2 * nmax,
-               *a1 = buf + 3 * nmax;
-        st = surface_curvature(sm, s0, side, le0, t0, a0, err);
-        if (st == CF_OK)
-            st = surface_curvature(sm, s1, side, le1, t1, a1, err);
-        if (st != CF_OK)
-            break;
+    for (int k = 0; k < 2; k++) {
+        const struct run_surface *s = k ? &r->out_lower : &r->out_upper;
+        const struct run_curvature *c = k ? &r->curv_lower : &r->curv_upper;
+        size_t n = (size_t)s->n;
         jsonw_key(w, k ? "lower" : "upper");
         jsonw_begin_object(w);
         jsonw_key(w, "x");
-        jsonw_doubles(w, s1->x, (size_t)n);
+        jsonw_doubles(w, s->x, n);
         jsonw_key(w, "before");
-        jsonw_doubles_or_null(w, t0, (size_t)n);
+        jsonw_doubles_or_null(w, c->three_before, n);
         jsonw_key(w, "after");
-        jsonw_doubles_or_null(w, t1, (size_t)n);
+        jsonw_doubles_or_null(w, c->three_after, n);
         jsonw_key(w, "analytic_before");
-        jsonw_doubles_or_null(w, a0, (size_t)n);
+        jsonw_doubles_or_null(w, c->analytic_before, n);
         jsonw_key(w, "analytic_after");
-        jsonw_doubles_or_null(w, a1, (size_t)n);
+        jsonw_doubles_or_null(w, c->analytic_after, n);
         jsonw_end_object(w);
     }
     jsonw_end_object(w);
-    cf_smoother_destroy(sm);
-    free(buf);
-    return st;
 }
 
 static void
@@ -297,35 +250,15 @@ write_one_summary(struct jsonw *w, const char *key, const struct summary *s)
     jsonw_end_object(w);
 }
 
-static enum cf_status
-write_summary(struct jsonw *w, const struct run_result *r,
-              struct cf_error *err)
+static void
+write_summary(struct jsonw *w, const struct run_result *r)
 {
-    struct cf_airfoil before = {r->in_upper.n, r->in_upper.x, r->in_upper.y,
-                                r->in_lower.n, r->in_lower.x, r->in_lower.y};
-    struct cf_airfoil after = {r->out_upper.n, r->out_upper.x,
-                               r->out_upper.y, r->out_lower.n,
-                               r->out_lower.x, r->out_lower.y};
-    struct summary s0, s1;
-    enum cf_status st = summary_compute(&before, &s0, err);
-    if (st == CF_OK)
-        st = summary_compute(&after, &s1, err);
-    if (st != CF_OK)
-        return st;
-    double mx = 0.0;
-    const struct run_surface *a[4] = {&r->in_upper, &r->in_lower,
-                                      &r->out_upper, &r->out_lower};
-    for (int k = 0; k < 2; k++)
-        for (int i = 0; i < a[k]->n; i++)
-            mx = fmax(mx, hypot(a[k + 2]->x[i] - a[k]->x[i],
-                                a[k + 2]->y[i] - a[k]->y[i]));
     jsonw_key(w, "summary");
     jsonw_begin_object(w);
-    write_one_summary(w, "before", &s0);
-    write_one_summary(w, "after", &s1);
-    num(w, "max_abs_change", mx);
+    write_one_summary(w, "before", &r->summary_before);
+    write_one_summary(w, "after", &r->summary_after);
+    num(w, "max_abs_change", r->max_change);
     jsonw_end_object(w);
-    return CF_OK;
 }
 
 static void
@@ -338,6 +271,10 @@ write_run_warnings(struct jsonw *w, const struct run_result *r)
     if (r->warnings & RUN_WARN_ROTATED)
         jsonw_string(w, "the section was rotated to put the chord on the x "
                         "axis (twisted or drooped input).");
+    if (r->warnings & RUN_WARN_NONMONOTONE)
+        jsonw_string(w, "the LE section step left x non-increasing next to "
+                        "the LE (points closer than the change); the "
+                        "result's analytic curvature and summary are null.");
     if (r->n_steps > 0 && !r->all_reached)
         jsonw_string(w, "at least one step did not reach its epsilon.");
     jsonw_end_array(w);
@@ -361,13 +298,8 @@ document_write(const struct run_result *r, const struct recipe *recipe,
             write_step(&w, &r->step[k], r->step_surface[k]);
         jsonw_end_array(&w);
     }
-    enum cf_status st = write_curvature(&w, r, err);
-    if (st == CF_OK)
-        st = write_summary(&w, r, err);
-    if (st != CF_OK) {
-        jsonw_clear(&w);
-        return st;
-    }
+    write_curvature(&w, r);
+    write_summary(&w, r);
     write_run_warnings(&w, r);
     jsonw_end_object(&w);
     return jsonw_take(&w, out, len, err);

@@ -26,7 +26,7 @@
  * it ran, name the airfoil's name) into a malloc'd NUL-terminated string
  * *out of *len bytes; free with free(). With recipe NULL the document is
  * the analysis of the input (no "steps"; r->out_* equal r->in_*).
- * Errors: CF_ENOMEM, CF_ELIMIT (document too large), CF_ENUMERIC. */
+ * Errors: CF_ENOMEM, CF_ELIMIT (document too large). */
 enum cf_status document_write(const struct run_result *r,
                               const struct recipe *recipe, const char *name,
                               char **out, size_t *len, struct cf_error *err)

@@ -10,6 +10,10 @@
  */
 #include "run.h"
 
+#include "core/curvature.h"
+
+#include <math.h>
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -42,6 +46,7 @@ run_result_clear(struct run_result *r)
     surface_free(&r->caller_lower);
     free(r->changed_upper);
     free(r->changed_lower);
+    free(r->curv_upper.three_before); /* one block holds all curvature */
     run_result_init(r);
 }
 
@@ -232,6 +237,95 @@ to_caller_frame(const struct airfoil_io_data *af, struct run_result *r,
     return CF_OK;
 }
 
+/* Three-point and analytic curvature of one surface into out (n). */
+static enum cf_status
+surface_curvature(cf_smoother *sm, const struct run_surface *s,
+                  enum cf_surface side, double le_kappa, double *three,
+                  double *analytic, struct cf_error *err)
+{
+    cf_curvature_three_point(s->x, s->y, s->n, side, three);
+    three[0] = le_kappa;
+    three[s->n - 1] = NAN;
+    for (int i = 0; i < s->n; i++)
+        analytic[i] = NAN;
+    /* an LE step can leave x non-increasing next to the LE on clustered
+     * grids; there is then no y = f(t) representation to differentiate */
+    if (cf_airfoil_check_surface(s->x, s->y, s->n, "surface", NULL) != CF_OK)
+        return CF_OK;
+    enum cf_status st = cf_smoother_analytic_curvature(
+        sm, s->x, s->y, s->n, side, 0.0, analytic, NULL, err);
+    analytic[0] = NAN;
+    return st;
+}
+
+/* Curvature arrays, summaries and the largest change of a finished run. */
+static enum cf_status
+analyze(struct run_result *r, struct cf_error *err)
+{
+    int nu = r->in_upper.n, nl = r->in_lower.n;
+    int nmax = nu > nl ? nu : nl;
+    double *blk = malloc(sizeof(double) * 4 * (size_t)(nu + nl));
+    cf_smoother *sm = cf_smoother_create(nmax > 5 ? nmax : 5, err);
+    if (!blk || !sm) {
+        free(blk);
+        cf_smoother_destroy(sm);
+        return err && err->code != CF_OK
+                   ? err->code
+                   : CF_ERROR(err, CF_ENOMEM, "no memory for the analysis");
+    }
+    struct run_curvature *cu = &r->curv_upper, *cl = &r->curv_lower;
+    cu->three_before = blk; /* owns the block */
+    cu->three_after = blk + nu;
+    cu->analytic_before = blk + 2 * nu;
+    cu->analytic_after = blk + 3 * nu;
+    cl->three_before = blk + 4 * nu;
+    cl->three_after = cl->three_before + nl;
+    cl->analytic_before = cl->three_before + 2 * nl;
+    cl->analytic_after = cl->three_before + 3 * nl;
+    struct cf_airfoil before = {nu, r->in_upper.x, r->in_upper.y,
+                                nl, r->in_lower.x, r->in_lower.y};
+    struct cf_airfoil after = {r->out_upper.n, r->out_upper.x,
+                               r->out_upper.y, r->out_lower.n,
+                               r->out_lower.x, r->out_lower.y};
+    double le0 = cf_curvature_le(&before), le1 = cf_curvature_le(&after);
+    enum cf_status st = surface_curvature(sm, &r->in_upper, CF_UPPER, le0,
+                                          cu->three_before,
+                                          cu->analytic_before, err);
+    if (st == CF_OK)
+        st = surface_curvature(sm, &r->out_upper, CF_UPPER, le1,
+                               cu->three_after, cu->analytic_after, err);
+    if (st == CF_OK)
+        st = surface_curvature(sm, &r->in_lower, CF_LOWER, le0,
+                               cl->three_before, cl->analytic_before, err);
+    if (st == CF_OK)
+        st = surface_curvature(sm, &r->out_lower, CF_LOWER, le1,
+                               cl->three_after, cl->analytic_after, err);
+    cf_smoother_destroy(sm);
+    if (st == CF_OK)
+        st = summary_compute(&before, &r->summary_before, err);
+    if (st == CF_OK &&
+        (cf_airfoil_check_surface(after.xu, after.yu, after.n_upper, "upper",
+                                  NULL) != CF_OK ||
+         cf_airfoil_check_surface(after.xl, after.yl, after.n_lower, "lower",
+                                  NULL) != CF_OK)) {
+        r->warnings |= RUN_WARN_NONMONOTONE;
+        struct summary none = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+        r->summary_after = none;
+    } else if (st == CF_OK) {
+        st = summary_compute(&after, &r->summary_after, err);
+    }
+    r->max_change = 0.0;
+    for (int i = 0; i < nu; i++)
+        r->max_change = fmax(r->max_change,
+                             hypot(r->out_upper.x[i] - r->in_upper.x[i],
+                                   r->out_upper.y[i] - r->in_upper.y[i]));
+    for (int i = 0; i < nl; i++)
+        r->max_change = fmax(r->max_change,
+                             hypot(r->out_lower.x[i] - r->in_lower.x[i],
+                                   r->out_lower.y[i] - r->in_lower.y[i]));
+    return st;
+}
+
 enum cf_status
 run_recipe(const struct airfoil_io_data *af, bool normalize,
            const struct recipe *recipe, struct run_result *r,
@@ -258,6 +352,8 @@ run_recipe(const struct airfoil_io_data *af, bool normalize,
         st = run_steps(recipe, r, err);
     if (st == CF_OK)
         st = to_caller_frame(af, r, &fr, err);
+    if (st == CF_OK)
+        st = analyze(r, err);
     free(fr.src_upper);
     free(fr.src_lower);
     if (st != CF_OK)

@@ -11,6 +11,7 @@
 
 #include "api/airfoil_io.h"
 #include "api/recipe.h"
+#include "api/summary.h"
 #include "core/normalize.h"
 #include "core/smoother.h"
 
@@ -20,11 +21,22 @@
 /* Run-wide warning bits. */
 #define RUN_WARN_DUPLICATES 0x1u /* exact duplicate points were removed */
 #define RUN_WARN_ROTATED 0x2u    /* the frame had to be rotated */
+#define RUN_WARN_NONMONOTONE 0x4u /* a step left x non-increasing near the
+                                   * LE: analytic curvature and summary of
+                                   * the result are not available */
 
 /* One surface, LE to TE (owned arrays). */
 struct run_surface {
     double *x, *y; /* coordinates */
     int n;         /* points */
+};
+
+/* Curvature of one surface before and after the run, one value per point
+ * (normalized frame): three-point with the LE value at 0 and NaN at the
+ * TE; analytic with NaN at the LE. */
+struct run_curvature {
+    double *three_before, *three_after;       /* three-point curvature */
+    double *analytic_before, *analytic_after; /* analytic (spline) */
 };
 
 /* Everything a run produces. */
@@ -41,6 +53,9 @@ struct run_result {
     struct cf_step_info step[RECIPE_MAX_STEPS]; /* per-step diagnostics */
     unsigned warnings;        /* RUN_WARN_* bits */
     bool all_reached;         /* every step reached its epsilon */
+    struct run_curvature curv_upper, curv_lower; /* analysis */
+    struct summary summary_before, summary_after; /* geometry summaries */
+    double max_change;        /* largest point displacement (normalized) */
 };
 
 /* Sets every member empty. NULL is a no-op. */
@@ -49,7 +64,8 @@ void run_result_init(struct run_result *r);
 /* Frees what r owns and re-initializes it. NULL is a no-op. */
 void run_result_clear(struct run_result *r);
 
-/* Runs recipe on the airfoil af (caller frame, both surfaces LE to TE;
+/* Runs recipe on the airfoil af (recipe with no steps: the analysis of
+ * the input only) (caller frame, both surfaces LE to TE;
  * borrowed). With normalize false the surfaces are used as given and must
  * start at the same point (0, 0). Allocates r's arrays (r must be
  * initialized or cleared). Errors: CF_EINVAL (geometry the method cannot
