@@ -327,6 +327,13 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
     enum cf_status st = cf__qp_solve(qp, &s, &info, err);
     sm->qp_solves++;
     sm->factorizations += info.factorizations;
+    if (st == CF_OK && info.outcome != CF__QP_SOLVED &&
+        info.primal_res > 1e-7 * scale) {
+        /* a warm start can lead every stage astray: once more from cold */
+        cf__qp_reset(qp, qp->n, qp->m);
+        st = cf__qp_solve(qp, &s, &info, err);
+        sm->factorizations += info.factorizations;
+    }
     if (st != CF_OK)
         return st;
     sm->kkt = info.dual_res;
