@@ -14,6 +14,7 @@
 
 #include "curvature.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 #include <time.h>
@@ -123,8 +124,12 @@ scatter_section(const cf_smoother *sm, const struct cf_airfoil *af, int k2l,
     memcpy(xu_out, af->xu, sizeof(double) * (size_t)af->n_upper);
     memcpy(xl_out, af->xl, sizeof(double) * (size_t)af->n_lower);
     int le = k2l - 1; /* 0-based index of the LE point in the section */
+    double noise = 0.0;
+    for (int m = 0; m < sm->n; m++)
+        noise = fabs(sm->y[m]) > noise ? fabs(sm->y[m]) : noise;
+    noise *= 8.0 * DBL_EPSILON; /* rounding-level changes are no change */
     for (int m = 0; m < sm->n; m++) {
-        if (sm->fixed[m])
+        if (sm->fixed[m] || fabs(sm->v[m] - sm->y[m]) <= noise)
             continue;
         if (m < le)
             xl_out[le - m] = sm->v[m];

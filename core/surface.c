@@ -12,9 +12,19 @@
 
 #include "curvature.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 #include <time.h>
+
+static double
+max_abs_of(const double *v, int n)
+{
+    double m = 0.0;
+    for (int i = 0; i < n; i++)
+        m = fabs(v[i]) > m ? fabs(v[i]) : m;
+    return m;
+}
 
 static double
 now_ms(void)
@@ -375,8 +385,13 @@ cf_smoother_surface(cf_smoother *sm, const struct cf_airfoil *af,
     if (st != CF_OK)
         return st;
     info->n = me.n;
+    /* a change at rounding level is no change: such points stay
+     * bit-identical (a step that cannot move anything moves nothing) */
+    double noise = 8.0 * DBL_EPSILON * max_abs_of(me.y, me.n);
     for (int i = 0; i < me.n; i++)
-        y_out[i] = sm->fixed[i] ? me.y[i] : sm->v[i];
+        y_out[i] = sm->fixed[i] || fabs(sm->v[i] - me.y[i]) <= noise
+                       ? me.y[i]
+                       : sm->v[i];
     info->reached = info->outcome == CF_REACHED;
     info->qp_solves = sm->qp_solves;
     info->factorizations = sm->factorizations;
