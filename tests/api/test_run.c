@@ -4,10 +4,14 @@
  * moved come back bit-identical in the caller's frame, nothing is
  * non-finite, and every step either reaches its epsilon or ends with a
  * legitimate outcome (epsilon too large or too small, never a search
- * failure). Also: the normalize = false contract.
+ * failure); on the files MANIFEST.md marks noisy, the paper's Step 3
+ * (raise epsilon until the curvature is satisfactory) brings the upper
+ * surface's mid-chord curvature extrema to a quarter (or 6). Also: the
+ * normalize = false contract.
  */
 #include "../check.h"
 #include "api/run.h"
+#include "core/curvature.h"
 
 #include <dirent.h>
 #include <stdlib.h>
@@ -107,6 +111,84 @@ check_file(const char *name)
     airfoil_io_clear(&af);
 }
 
+/* MANIFEST.md class "noisy" */
+static const char *const noisy[] = {
+    "whitcomb.dat",          "sc20410.dat",        "sc20412.dat",
+    "sc20414.dat",           "sc20610.dat",        "sc20612.dat",
+    "sc20710.dat",           "sc20712.dat",        "sc20714.dat",
+    "sc21010.dat",           "nasasc2-0714.dat",   "rcsc2.dat",
+    "se2a_root.dat",         "b737a_lednicer.dat", "clarky_lednicer.dat",
+    "du84132v.dat",          "fx77w343.dat",       "s1223.dat",
+    "rae2822_grid.dat",      "rae2822_cmesh_grid.dat",
+    "naca64a010_inv_grid.dat", "naca4412_grid.dat",
+};
+
+/* Extrema of the upper surface's three-point curvature in 0.05 < x <
+ * 0.95 (the MANIFEST's "mid" count). */
+static int
+mid_extrema(const struct run_surface *s)
+{
+    double *k = calloc((size_t)s->n, sizeof(double));
+    cf_curvature_three_point(s->x, s->y, s->n, CF_UPPER, k);
+    int from = -1, to = -1, ext = 0;
+    for (int i = 1; i < s->n - 1; i++)
+        if (s->x[i] > 0.05 && s->x[i] < 0.95) {
+            from = from < 0 ? i : from;
+            to = i;
+        }
+    if (from >= 0)
+        cf_curvature_counts(k, from, to, &ext, NULL);
+    free(k);
+    return ext;
+}
+
+/* The paper's Step 3 on the noisy files: the tailored recipe (upper
+ * 0.04-0.5 at 0.02, upper 0.04-0.96 at eps2, then the clean-up), with
+ * eps2 raised from 0.01 by doublings until the upper surface's mid-chord
+ * curvature extrema fall to a quarter of the input's, or to 6. It must
+ * succeed with eps2 <= 0.32 (0.32 percent of chord RMS). */
+static void
+check_noisy_tailoring(void)
+{
+    for (size_t f = 0; f < sizeof noisy / sizeof noisy[0]; f++) {
+        char path[160];
+        snprintf(path, sizeof path, "tests/data/airfoils/%.100s", noisy[f]);
+        struct airfoil_io_data af;
+        airfoil_io_init(&af);
+        struct cf_error err;
+        cf_error_init(&err);
+        if (airfoil_io_load(path, AIRFOIL_IO_AUTO, &af, &err) != CF_OK) {
+            CHECK(0, "%s: %s", noisy[f], err.msg);
+            continue;
+        }
+        struct recipe r;
+        tailored(&r);
+        r.steps[1].surf.x_end = 0.96;
+        int before = -1, after = -1;
+        double eps2 = 0.01;
+        for (; eps2 <= 0.32; eps2 *= 2.0) {
+            r.steps[1].surf.epsilon = eps2;
+            struct run_result res;
+            run_result_init(&res);
+            if (run_recipe(&af, true, &r, &res, &err) != CF_OK) {
+                CHECK(0, "%s at %g: %s", noisy[f], eps2, err.msg);
+                run_result_clear(&res);
+                break;
+            }
+            before = mid_extrema(&res.in_upper);
+            after = mid_extrema(&res.out_upper);
+            run_result_clear(&res);
+            if (after <= before / 4 || after <= 6)
+                break;
+        }
+        CHECK(eps2 <= 0.32 && after >= 0 &&
+                  (after <= before / 4 || after <= 6),
+              "%s: upper mid extrema %d -> %d (eps2 %g)", noisy[f], before,
+              after, eps2);
+        airfoil_io_clear(&af);
+    }
+}
+
 static void
 check_no_normalize(void)
 {
@@ -151,5 +233,6 @@ main(void)
         closedir(d);
     CHECK(files == 35, "%d airfoil files", files);
     check_no_normalize();
+    check_noisy_tailoring();
     return check_summary("test_run");
 }
