@@ -138,6 +138,47 @@ take_input_as_is(const struct airfoil_io_data *af, struct run_result *r,
     return st;
 }
 
+/* y of a surface at x by linear interpolation (x within its range). */
+static double
+surface_at(const struct run_surface *s, double x)
+{
+    int lo = 0, hi = s->n - 1;
+    while (hi - lo > 1) {
+        int mid = lo + (hi - lo) / 2;
+        if (s->x[mid] <= x)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double w = (x - s->x[lo]) / (s->x[hi] - s->x[lo]);
+    return s->y[lo] + w * (s->y[hi] - s->y[lo]);
+}
+
+/* Rejects surfaces that cross: the upper one below the lower one at an
+ * interior point of either (linear interpolation of the other). */
+static enum cf_status
+check_not_crossed(const struct run_result *r, struct cf_error *err)
+{
+    const struct run_surface *u = &r->in_upper, *l = &r->in_lower;
+    double x_end = u->x[u->n - 1] < l->x[l->n - 1] ? u->x[u->n - 1]
+                                                   : l->x[l->n - 1];
+    double tol = 1e-12 * (x_end > 0.0 ? x_end : 1.0);
+    for (int k = 0; k < 2; k++) {
+        const struct run_surface *s = k ? l : u, *o = k ? u : l;
+        for (int i = 1; i < s->n && s->x[i] < x_end; i++) {
+            double other = surface_at(o, s->x[i]);
+            double t = k ? other - s->y[i] : s->y[i] - other;
+            if (t < -tol)
+                return CF_ERROR(err, CF_EINVAL,
+                                "the surfaces cross: the upper surface lies "
+                                "below the lower one at x = %.6g (%s point "
+                                "%d)",
+                                s->x[i], k ? "lower" : "upper", i + 1);
+        }
+    }
+    return CF_OK;
+}
+
 /* Marks points whose coordinates differ bitwise from before. */
 static void
 mark_changed(const double *before, const double *after, int n,
@@ -336,6 +377,8 @@ run_recipe(const struct airfoil_io_data *af, bool normalize,
     struct frame fr = {NULL, NULL};
     enum cf_status st = normalize ? normalize_input(af, r, &fr, err)
                                   : take_input_as_is(af, r, err);
+    if (st == CF_OK)
+        st = check_not_crossed(r, err);
     if (st == CF_OK)
         st = surface_copy(&r->out_upper, r->in_upper.x, r->in_upper.y,
                           r->in_upper.n, err);

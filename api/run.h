@@ -69,7 +69,8 @@ void run_result_clear(struct run_result *r);
  * borrowed). With normalize false the surfaces are used as given and must
  * start at the same point (0, 0). Allocates r's arrays (r must be
  * initialized or cleared). Errors: CF_EINVAL (geometry the method cannot
- * use, message names surface and point; or a step's settings), CF_ENOMEM,
+ * use, message names surface and point: non-increasing x, crossed
+ * surfaces; or a step's settings), CF_ENOMEM,
  * CF_ENUMERIC. A step whose epsilon is not reached is an outcome
  * (r->all_reached false), not an error. Cost: the steps' cost. */
 enum cf_status run_recipe(const struct airfoil_io_data *af, bool normalize,

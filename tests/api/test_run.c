@@ -207,6 +207,19 @@ check_no_normalize(void)
     CHECK(run_recipe(&af, false, &clean, &r, &err) == CF_EINVAL &&
               strstr(err.msg, "(0, 0)"),
           "normalize false needs the LE at the origin: %s", err.msg);
+    /* crossed surfaces are refused, naming the place */
+    struct airfoil_io_data x;
+    airfoil_io_init(&x);
+    const char *crossed = "crossed\n1 -0.01\n0.5 -0.05\n0.25 -0.03\n0.1 "
+                          "-0.02\n0.02 -0.005\n0 0\n0.02 0.01\n0.1 0.02\n"
+                          "0.25 0.03\n0.5 0.04\n1 0.01\n";
+    CHECK(airfoil_io_parse(crossed, strlen(crossed), AIRFOIL_IO_SELIG, &x,
+                           &err) == CF_OK,
+          "crossed file parses: %s", err.msg);
+    CHECK(run_recipe(&x, true, &clean, &r, &err) == CF_EINVAL &&
+              strstr(err.msg, "cross"),
+          "crossed surfaces refused: %s", err.msg);
+    airfoil_io_clear(&x);
     /* normalized, the LE moves to the origin and the rest follows */
     CHECK(run_recipe(&af, true, &clean, &r, &err) == CF_OK, "%s", err.msg);
     CHECK(r.normalized && r.in_upper.x[0] == 0.0 && r.in_upper.y[0] == 0.0,
