@@ -552,12 +552,18 @@ components:
 
     N0Try:
       type: object
-      required: [n0, min_error]
+      required: [n0, min_error, lower_bound]
       properties:
         n0:
           type: integer
         min_error:
           type: [number, 'null']
+        lower_bound:
+          description: >-
+            true when min_error is the minimum of the relaxation without the
+            jump bounds (a lower bound that already exceeds 0.05 epsilon, so
+            the exact minimum was not needed); false when it is exact.
+          type: boolean
       additionalProperties: false
 
     Curvature:

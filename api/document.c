@@ -192,6 +192,8 @@ write_step(struct jsonw *w, const struct cf_step_info *in,
         jsonw_begin_object(w);
         integer(w, "n0", in->n0_history[k]);
         num(w, "min_error", in->n0_error[k]);
+        jsonw_key(w, "lower_bound");
+        jsonw_bool(w, in->n0_bound[k]);
         jsonw_end_object(w);
     }
     jsonw_end_array(w);

@@ -539,6 +539,63 @@ cf__fit_set_feasible_start(cf_smoother *sm, const double *v)
     qp->has_feas = 1;
 }
 
+/* The relaxation of the least-distance problem without the jump bounds
+ * (only knot reduction and the fixed rows): one equality-constrained
+ * solve. Its E is a lower bound on E_min(n0), and when its solution
+ * happens to satisfy the bounds it is the least-distance solution. The
+ * solver's working set and multipliers are kept aside and restored. */
+static enum cf_status
+relaxed_bound(cf_smoother *sm, double *e, bool *exact, struct cf_error *err)
+{
+    struct cf__qp *qp = &sm->qp;
+    int m = qp->m, nj = sm->nj;
+    double *lo = sm->y_save + sm->m_save, *hi = lo + sm->m_save;
+    memcpy(lo, qp->lo, sizeof(double) * (size_t)nj);
+    memcpy(hi, qp->hi, sizeof(double) * (size_t)nj);
+    memcpy(sm->y_save, qp->y, sizeof(double) * (size_t)m);
+    memcpy(sm->act_save, qp->act, (size_t)m);
+    int act_valid = qp->act_valid, act_m = qp->act_m;
+    for (int r = 0; r < nj; r++) {
+        qp->lo[r] = -HUGE_VAL;
+        qp->hi[r] = HUGE_VAL;
+    }
+    qp->act_valid = 0;
+    bool feasible = true;
+    enum cf_status st = cf__fit_least_distance(sm, e, &feasible, err);
+    memcpy(qp->lo, lo, sizeof(double) * (size_t)nj);
+    memcpy(qp->hi, hi, sizeof(double) * (size_t)nj);
+    *exact = false;
+    if (st == CF_OK && feasible) {
+        /* does the relaxed solution keep every jump bound? */
+        double scale = max_abs(sm->c, sm->n - 4), tol = 3e-13 * scale;
+        bool inside = true;
+        for (int r = 0; r < nj && inside; r++) {
+            double v = cf__qp_row_value(qp, r, qp->b);
+            inside = v <= qp->hi[r] + tol && v >= qp->lo[r] - tol;
+        }
+        *exact = inside;
+    }
+    memcpy(qp->y, sm->y_save, sizeof(double) * (size_t)m);
+    memcpy(qp->act, sm->act_save, (size_t)m);
+    qp->act_valid = act_valid;
+    qp->act_m = act_m;
+    qp->k_valid = 0;
+    if (st == CF_OK && !feasible)
+        *e = 0.0; /* no information */
+    return st;
+}
+
+static void
+record_try(struct cf_step_info *info, int n0, double e, bool bound)
+{
+    if (info->n0_tries < CF_N0_HISTORY) {
+        info->n0_history[info->n0_tries] = n0;
+        info->n0_error[info->n0_tries] = e;
+        info->n0_bound[info->n0_tries] = bound;
+        info->n0_tries++;
+    }
+}
+
 static enum cf_status
 try_n0(cf_smoother *sm, int n0, double target, bool *good,
        struct cf_step_info *info, struct cf_error *err)
@@ -547,12 +604,24 @@ try_n0(cf_smoother *sm, int n0, double target, bool *good,
     enum cf_status st = cf__fit_load_rows(sm, err);
     if (st != CF_OK)
         return st;
-    cf__fit_set_feasible_start(sm, sm->lo_ok ? sm->v_lo : NULL);
+    /* the cheap relaxation first: it often decides alone */
     double e = HUGE_VAL;
-    bool feasible = true;
-    st = cf__fit_least_distance(sm, &e, &feasible, err);
+    bool exact = false;
+    st = relaxed_bound(sm, &e, &exact, err);
     if (st != CF_OK)
         return st;
+    if (!exact && e > target) {
+        record_try(info, n0, e, true); /* bad: even the relaxation is */
+        *good = false;
+        return CF_OK;
+    }
+    bool feasible = true;
+    if (!exact) {
+        cf__fit_set_feasible_start(sm, sm->lo_ok ? sm->v_lo : NULL);
+        st = cf__fit_least_distance(sm, &e, &feasible, err);
+        if (st != CF_OK)
+            return st;
+    }
     if (!feasible)
         e = HUGE_VAL;
     else if (e <= target) {
@@ -562,11 +631,7 @@ try_n0(cf_smoother *sm, int n0, double target, bool *good,
         memcpy(sm->v_lo, sm->v, sizeof(double) * (size_t)sm->n);
         sm->lo_ok = true;
     }
-    if (info->n0_tries < CF_N0_HISTORY) {
-        info->n0_history[info->n0_tries] = n0;
-        info->n0_error[info->n0_tries] = e;
-        info->n0_tries++;
-    }
+    record_try(info, n0, e, false);
     *good = e <= target;
     return CF_OK;
 }

@@ -136,6 +136,20 @@ cf__qp_reset(struct cf__qp *qp, int n, int m)
     qp->act_m = 0;
 }
 
+double
+cf__qp_row_value(const struct cf__qp *qp, int i, const double *b)
+{
+    const double *row = qp->row + W * i;
+    const double *bi = b + qp->row_start[i];
+    int width = qp->n - qp->row_start[i];
+    if (width > W)
+        width = W;
+    double s = 0.0;
+    for (int j = 0; j < width; j++)
+        s += row[j] * bi[j];
+    return s;
+}
+
 void
 cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r)
 {

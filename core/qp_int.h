@@ -141,6 +141,9 @@ void cf__qp_band_times(const double *h, int n, const double *x, double *out);
 /* Adds w C_i' C_i to the band matrix k. */
 void cf__qp_add_row_outer(const struct cf__qp *qp, double *k, int i, double w);
 
+/* C_i b for one row. */
+double cf__qp_row_value(const struct cf__qp *qp, int i, const double *b);
+
 /* r = C b for the current rows (m values). */
 void cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r);
 

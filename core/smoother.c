@@ -85,6 +85,13 @@ layout(cf_smoother *sm, char *mem, int n_max)
         sm->fixed = (unsigned char *)(mem + off);
     off += align8(n);
     if (mem)
+        sm->y_save = (double *)(void *)(mem + off);
+    off += align8(3 * d * (size_t)m_max);
+    sm->m_save = m_max;
+    if (mem)
+        sm->act_save = (signed char *)(mem + off);
+    off += align8((size_t)m_max);
+    if (mem)
         cf__spline_bind(&sm->sp, mem + off, n_max);
     off += align8(cf__spline_size(n_max));
     if (mem)

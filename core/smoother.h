@@ -115,6 +115,8 @@ struct cf_step_info {
     int n0_tries;                   /* entries in n0_history */
     int n0_history[CF_N0_HISTORY];  /* n0 values tried, in order */
     double n0_error[CF_N0_HISTORY]; /* their minimum E (HUGE_VAL: none) */
+    bool n0_bound[CF_N0_HISTORY];   /* n0_error is only a lower bound
+                                     * (already above 0.05 epsilon) */
     int k1_lower, k2_lower, k1_upper, k2_upper; /* LE section indices */
     int qp_solves;           /* QPs solved */
     int factorizations;      /* banded Cholesky factorizations */

@@ -36,6 +36,10 @@ struct cf_smoother {
     double *v_lo, *v_hi;       /* least-distance solutions of the n0
                                 * search: largest bad n0, smallest good */
     bool lo_ok, hi_ok;         /* v_lo, v_hi hold solutions */
+    double *y_save;            /* 3 m_max: multipliers and bounds kept
+                                * aside (y, lo, hi) */
+    int m_save;                /* m_max, the stride of y_save */
+    signed char *act_save;     /* m_max: working set kept aside */
     struct cf__qp qp;          /* solver */
     struct cf__qp_settings qs; /* its stopping rules for this fit */
     void *jm_scratch;          /* row-weight scratch */
