@@ -421,7 +421,7 @@ static enum cf_status
 refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
        double fb, struct cf_step_info *info, struct cf_error *err)
 {
-    int side = 0;
+    int side = 0, cold_retry = 0;
     double s = sb, e = 0.0;
     while (sm->qp_solves < sm->max_qp) {
         double fa_c = isfinite(fa) ? fa : 50.0, fb_c = isfinite(fb) ? fb : -50.0;
@@ -438,8 +438,18 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
             info->outcome = CF_REACHED;
             return CF_OK;
         }
-        if (fabs(sb - sa) < 1e-13) /* E jumps across the bracket */
-            break;
+        if (fabs(sb - sa) < 1e-13) {
+            /* E jumps across the bracket: a warm-started QP stopped at a
+             * non-optimal working set. Once more from cold, then give up */
+            if (cold_retry++ > 0)
+                break;
+            cf__qp_reset(&sm->qp, sm->qp.n, sm->qp.m);
+            sa -= 1e-6;
+            sb += 1e-6;
+            fa = 50.0;
+            fb = -50.0;
+            continue;
+        }
         if (f > 0.0) {
             sa = s;
             fa = f;
@@ -596,32 +606,52 @@ record_try(struct cf_step_info *info, int n0, double e, bool bound)
     }
 }
 
+/* The relaxed problem at n0: *e is its minimum E (a lower bound on
+ * E_min(n0)); when *exact its solution keeps the bounds and is the
+ * least-distance solution (then it is also recorded as a feasible point). */
+static enum cf_status
+try_relaxed(cf_smoother *sm, int n0, double target, double *e, bool *exact,
+            struct cf_step_info *info, struct cf_error *err)
+{
+    sm->n0 = n0;
+    enum cf_status st = cf__fit_load_rows(sm, err);
+    if (st == CF_OK)
+        st = relaxed_bound(sm, e, exact, err);
+    if (st != CF_OK)
+        return st;
+    if (*exact) {
+        double *dst = *e <= target ? sm->v_hi : sm->v_lo;
+        memcpy(dst, sm->v, sizeof(double) * (size_t)sm->n);
+        if (*e <= target)
+            sm->hi_ok = true;
+        else
+            sm->lo_ok = true;
+    }
+    record_try(info, n0, *e, !*exact);
+    return CF_OK;
+}
+
+/* The least-distance problem at n0, exactly (the relaxation first when it
+ * already decides). */
 static enum cf_status
 try_n0(cf_smoother *sm, int n0, double target, bool *good,
        struct cf_step_info *info, struct cf_error *err)
 {
-    sm->n0 = n0;
-    enum cf_status st = cf__fit_load_rows(sm, err);
+    double e;
+    bool exact;
+    enum cf_status st = try_relaxed(sm, n0, target, &e, &exact, info, err);
     if (st != CF_OK)
         return st;
-    /* the cheap relaxation first: it often decides alone */
-    double e = HUGE_VAL;
-    bool exact = false;
-    st = relaxed_bound(sm, &e, &exact, err);
-    if (st != CF_OK)
-        return st;
-    if (!exact && e > target) {
-        record_try(info, n0, e, true); /* bad: even the relaxation is */
-        *good = false;
+    if (exact || e > target) {
+        *good = e <= target;
         return CF_OK;
     }
+    info->n0_tries--; /* replaced by the exact value below */
+    cf__fit_set_feasible_start(sm, sm->lo_ok ? sm->v_lo : NULL);
     bool feasible = true;
-    if (!exact) {
-        cf__fit_set_feasible_start(sm, sm->lo_ok ? sm->v_lo : NULL);
-        st = cf__fit_least_distance(sm, &e, &feasible, err);
-        if (st != CF_OK)
-            return st;
-    }
+    st = cf__fit_least_distance(sm, &e, &feasible, err);
+    if (st != CF_OK)
+        return st;
     if (!feasible)
         e = HUGE_VAL;
     else if (e <= target) {
@@ -646,9 +676,13 @@ cf__fit_search_n0(cf_smoother *sm, int lo, double target,
         lo = 1;
     if (lo > hi)
         lo = hi;
-    /* The smallest n0 first: its solution (a cubic when lo = 1, a tiny
-     * problem) is feasible for every larger n0 and starts the primal
-     * stage of the later solves. */
+    /* E_min(n0) falls as n0 grows (nested feasible sets), and the
+     * relaxation without jump bounds bounds it from below. So: the
+     * smallest n0 (its solution, a cubic when lo = 1, is feasible for
+     * every larger n0), then n0 = n - 4, then a bisection on the cheap
+     * relaxation finds the smallest n0 whose bound admits 0.05 epsilon,
+     * below which every n0 is bad; exact solves then step up from there
+     * to the first good one (usually at once). */
     enum cf_status st = try_n0(sm, lo, target, &good, info, err);
     if (st != CF_OK)
         return st;
@@ -663,33 +697,45 @@ cf__fit_search_n0(cf_smoother *sm, int lo, double target,
         sm->n0 = 0;
         return CF_OK;
     }
-    /* E_min falls as n0 grows (nested feasible sets), so any bracketing
-     * finds the same smallest n0. Knot reduction usually covers only the
-     * trailing-edge cluster: step down from n - 4 by doubling strides, so
-     * that the problems solved stay close to the answer and to each
-     * other (warm starts), then bisect the last stride. */
-    for (int stride = 1; hi - stride > lo; stride *= 2) {
-        int k = hi - stride;
+    int bad = lo, top = hi; /* E_LS(bad) > target or exact bad; top good */
+    while (top - bad > 1) {
+        int mid = bad + (top - bad) / 2;
+        double e;
+        bool exact;
+        st = try_relaxed(sm, mid, target, &e, &exact, info, err);
+        if (st != CF_OK)
+            return st;
+        if (e > target)
+            bad = mid;
+        else if (exact)
+            top = mid;
+        else
+            break; /* the bound admits mid: exact solves from here */
+    }
+    /* every n0 <= bad is bad; exact solves between bad and top */
+    int k = bad + (top - bad) / 2 > bad ? bad + 1 : top;
+    for (int stride = 1; k < top; stride *= 2) {
         st = try_n0(sm, k, target, &good, info, err);
         if (st != CF_OK)
             return st;
-        if (!good) {
-            lo = k;
+        if (good) {
+            top = k;
             break;
         }
-        hi = k;
+        bad = k;
+        k = bad + stride * 2 < top ? bad + stride * 2 : top;
     }
-    while (hi - lo > 1) {
-        int mid = lo + (hi - lo) / 2;
+    while (top - bad > 1) {
+        int mid = bad + (top - bad) / 2;
         st = try_n0(sm, mid, target, &good, info, err);
         if (st != CF_OK)
             return st;
         if (good)
-            hi = mid;
+            top = mid;
         else
-            lo = mid;
+            bad = mid;
     }
-    sm->n0 = hi;
+    sm->n0 = top;
     return CF_OK;
 }
 
