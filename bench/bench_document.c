@@ -94,8 +94,7 @@ main(int argc, char **argv)
     }
     qsort(t, REPS, sizeof t[0], cmp);
     printf("bench document bytes=%zu numbers=%ld median_us=%.1f "
-           "ns_per_number=%.1f (goal <= 60, includes the curvature and "
-           "summary computations)\n",
+           "ns_per_number=%.1f (goal <= 60)\n",
            bytes, numbers, t[REPS / 2] / 1e3, t[REPS / 2] / numbers);
     run_result_clear(&res);
     airfoil_io_clear(&af);
