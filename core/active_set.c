@@ -58,12 +58,7 @@ width_of(const struct cf__qp *qp, int i)
 static double
 row_dot(const struct cf__qp *qp, int i, const double *x)
 {
-    const double *row = qp->row + W * i;
-    const double *xi = x + qp->row_start[i];
-    double s = 0.0;
-    for (int a = 0; a < width_of(qp, i); a++)
-        s += row[a] * xi[a];
-    return s;
+    return cf__qp_row_value(qp, i, x);
 }
 
 static void

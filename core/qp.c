@@ -153,17 +153,8 @@ cf__qp_row_value(const struct cf__qp *qp, int i, const double *b)
 void
 cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r)
 {
-    for (int i = 0; i < qp->m; i++) {
-        const double *row = qp->row + W * i;
-        const double *bi = b + qp->row_start[i];
-        int width = qp->n - qp->row_start[i];
-        if (width > W)
-            width = W;
-        double s = 0.0;
-        for (int j = 0; j < width; j++)
-            s += row[j] * bi[j];
-        r[i] = s;
-    }
+    for (int i = 0; i < qp->m; i++)
+        r[i] = cf__qp_row_value(qp, i, b);
 }
 
 /* out = H x for the symmetric band H. */
