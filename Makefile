@@ -28,6 +28,10 @@ LAPACK_LIBS = $(shell $(PKG_CONFIG) --libs lapack 2>/dev/null || echo -llapack -
 CJSON_CFLAGS = $(shell $(PKG_CONFIG) --cflags libcjson 2>/dev/null)
 CJSON_LIBS = $(shell $(PKG_CONFIG) --libs libcjson 2>/dev/null || echo -lcjson)
 DC_LIBS =
+MHD_CFLAGS = $(shell $(PKG_CONFIG) --cflags libmicrohttpd 2>/dev/null)
+MHD_LIBS = $(shell $(PKG_CONFIG) --libs libmicrohttpd 2>/dev/null || echo -lmicrohttpd)
+SQLITE_LIBS = $(shell $(PKG_CONFIG) --libs sqlite3 2>/dev/null || echo -lsqlite3)
+CURL_LIBS = $(shell $(PKG_CONFIG) --libs libcurl 2>/dev/null || echo -lcurl)
 
 CORE_SRC := $(wildcard core/*.c)
 CORE_OBJ := $(CORE_SRC:%.c=$(BUILD)/%.o)
@@ -35,11 +39,17 @@ API_SRC  := $(wildcard api/*.c)
 API_CXX  := $(wildcard api/*.cc)
 API_OBJ  := $(API_SRC:%.c=$(BUILD)/%.o) $(API_CXX:%.cc=$(BUILD)/%.o)
 
+# server/: every file but main.c goes into libcfserver.a (tests link it).
+SERVER_SRC := $(filter-out server/main.c,$(wildcard server/*.c))
+SERVER_OBJ := $(SERVER_SRC:%.c=$(BUILD)/%.o)
+
 CORE_LIB := $(BUILD)/libcfcore.a
 API_LIB  := $(BUILD)/libcfapi.a
+SERVER_LIB := $(BUILD)/libcfserver.a
 
 CORE_LINK := $(CORE_LIB) $(LAPACK_LIBS) -lm
 API_LINK  := $(API_LIB) $(CORE_LINK) $(CJSON_LIBS) $(DC_LIBS)
+SERVER_LINK := $(SERVER_LIB) $(API_LINK) $(MHD_LIBS) $(SQLITE_LIBS) -lpthread
 
 TEST_CORE_SRC := $(wildcard tests/core/test_*.c)
 TEST_API_SRC  := $(wildcard tests/api/test_*.c)
@@ -47,9 +57,17 @@ TEST_CLI_SRC  := $(wildcard tests/cli/test_*.c)
 TEST_CORE_BIN := $(TEST_CORE_SRC:%.c=$(BUILD)/%)
 TEST_API_BIN  := $(TEST_API_SRC:%.c=$(BUILD)/%)
 TEST_CLI_BIN  := $(TEST_CLI_SRC:%.c=$(BUILD)/%)
-TEST_BIN      := $(TEST_CORE_BIN) $(TEST_API_BIN) $(TEST_CLI_BIN)
+TEST_SERVER_SRC := $(wildcard tests/server/test_*.c)
+TEST_HTTP_SRC   := $(wildcard tests/http/test_*.c)
+TEST_SERVER_BIN := $(TEST_SERVER_SRC:%.c=$(BUILD)/%)
+TEST_HTTP_BIN   := $(TEST_HTTP_SRC:%.c=$(BUILD)/%)
+# shared helpers of the HTTP tests (tests/http/*.c other than test_*.c)
+HTTP_HELPER_SRC := $(filter-out tests/http/test_%.c,$(wildcard tests/http/*.c))
+HTTP_HELPER_OBJ := $(HTTP_HELPER_SRC:%.c=$(BUILD)/%.o)
+TEST_BIN      := $(TEST_CORE_BIN) $(TEST_API_BIN) $(TEST_CLI_BIN) \
+                 $(TEST_SERVER_BIN) $(TEST_HTTP_BIN)
 
-CLI_BIN   := $(BUILD)/cfacs-check $(BUILD)/cfacs
+CLI_BIN   := $(BUILD)/cfacs-check $(BUILD)/cfacs $(BUILD)/cfacsd
 BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw \
              $(BUILD)/bench-document
 
@@ -60,14 +78,14 @@ all: deps
 	@$(MAKE) --no-print-directory build-all
 
 .PHONY: build-all
-build-all: $(CORE_LIB) $(API_LIB) $(CLI_BIN) $(TEST_BIN) $(BENCH_BIN)
+build-all: $(CORE_LIB) $(API_LIB) $(SERVER_LIB) $(CLI_BIN) $(TEST_BIN) $(BENCH_BIN)
 
 deps:
 	@bash scripts/deps.sh
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) $(CJSON_CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS_ALL) $(CJSON_CFLAGS) $(MHD_CFLAGS) -c $< -o $@
 
 $(BUILD)/%.o: %.cc
 	@mkdir -p $(dir $@)
@@ -80,6 +98,21 @@ $(CORE_LIB): $(CORE_OBJ)
 $(API_LIB): $(API_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
+
+$(SERVER_LIB): $(SERVER_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@ && ar rcs $@ $^
+
+$(BUILD)/cfacsd: $(BUILD)/server/main.o $(SERVER_LIB) $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(SERVER_LINK) -o $@
+
+$(TEST_SERVER_BIN): $(BUILD)/tests/server/%: $(BUILD)/tests/server/%.o $(SERVER_LIB) $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(SERVER_LINK) -o $@
+
+# HTTP tests drive a real build/cfacsd over loopback with libcurl; they link
+# api/ only to read and check documents, never the server library.
+$(TEST_HTTP_BIN): $(BUILD)/tests/http/%: $(BUILD)/tests/http/%.o $(HTTP_HELPER_OBJ) $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(HTTP_HELPER_OBJ) $(API_LINK) $(CURL_LIBS) -lpthread -o $@
 
 # Core tests read real airfoil files through api/ (the core itself never
 # does I/O), so they link both libraries.
