@@ -41,7 +41,7 @@ API_OBJ  := $(API_SRC:%.c=$(BUILD)/%.o) $(API_CXX:%.cc=$(BUILD)/%.o)
 
 # server/: every file but main.c goes into libcfserver.a (tests link it).
 SERVER_SRC := $(filter-out server/main.c,$(wildcard server/*.c))
-SERVER_OBJ := $(SERVER_SRC:%.c=$(BUILD)/%.o)
+SERVER_OBJ := $(SERVER_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/openapi_spec.o
 
 CORE_LIB := $(BUILD)/libcfcore.a
 API_LIB  := $(BUILD)/libcfapi.a
@@ -69,9 +69,9 @@ TEST_BIN      := $(TEST_CORE_BIN) $(TEST_API_BIN) $(TEST_CLI_BIN) \
 
 CLI_BIN   := $(BUILD)/cfacs-check $(BUILD)/cfacs $(BUILD)/cfacsd
 BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw \
-             $(BUILD)/bench-document
+             $(BUILD)/bench-document $(BUILD)/bench-inproc
 
-.PHONY: all deps test bench asan clean check-layers format check-format
+.PHONY: all deps test bench asan clean check-layers format check-format run
 .DEFAULT_GOAL := all
 
 all: deps
@@ -98,6 +98,13 @@ $(CORE_LIB): $(CORE_OBJ)
 $(API_LIB): $(API_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
+
+$(BUILD)/gen/openapi_spec.c: openapi.yaml scripts/embed.sh
+	@mkdir -p $(dir $@)
+	bash scripts/embed.sh openapi.yaml server_openapi_yaml $@
+
+$(BUILD)/gen/openapi_spec.o: $(BUILD)/gen/openapi_spec.c
+	$(CC) -std=c11 $(OPT) $(SANITIZE) -c $< -o $@
 
 $(SERVER_LIB): $(SERVER_OBJ)
 	@mkdir -p $(dir $@)
@@ -143,6 +150,15 @@ $(BUILD)/bench-jsonw: $(BUILD)/bench/bench_jsonw.o $(API_LIB) $(CORE_LIB)
 $(BUILD)/bench-document: $(BUILD)/bench/bench_document.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
 
+$(BUILD)/bench-inproc: $(BUILD)/bench/bench_inproc.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -lpthread -o $@
+
+# The daemon with its embedded defaults: 127.0.0.1:8080, one worker per
+# core, the SQLite job store in data/ (created on first start). Flags go in
+# ARGS, e.g. make run ARGS="--listen 127.0.0.1:9000 --workers 4".
+run: all
+	./$(BUILD)/cfacsd --db data/cfacs.db $(ARGS)
+
 # The test suite: every unit/property test program, then the reference
 # check on the shipped cases. Ends with the summed "N passed, N failed".
 test: all check-layers
@@ -153,6 +169,13 @@ bench: all
 	@$(BUILD)/bench-numfmt
 	@$(BUILD)/bench-jsonw
 	@$(BUILD)/bench-document tests/data/airfoils/sc20714.dat
+
+# HTTP overhead: wrk against a real cfacsd (2 workers) on /v1/smooth, next
+# to the same request's work in-process (build/bench-inproc); see
+# scripts/bench-http.sh. Installs wrk with apt-get when it is missing.
+.PHONY: bench-http
+bench-http: all
+	@bash scripts/bench-http.sh $(BUILD)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of everything, in its
 # own folder, running the same test suite.

@@ -1,13 +1,28 @@
 # cfacs API description (OpenAPI 3.1, JSON Schema 2020-12).
 #
-# This file documents the JSON documents of the api/ layer under
-# components/schemas: the airfoil input (api/airfoil_json.c), the smoothing
-# recipe (api/recipe.c) and the result document (api/document.c). Every
-# field is taken from that code; tests/api/test_openapi.c checks that the
-# result schemas list exactly the members `cfacs smooth` writes.
+# The machine-readable form of docs/http-api.md, the contract of the daemon
+# build/cfacsd: every route and method under `paths`, with its parameters,
+# request body, and every status it answers (the error ones as RFC 9457
+# problem documents), their headers and bodies. components/schemas holds
+# the JSON documents of the api/ layer, each field taken from that code:
+# the airfoil input (api/airfoil_json.c), the smoothing recipe
+# (api/recipe.c), the result document (api/document.c), and the daemon's
+# own documents (requests, jobs, result tables, problems).
 #
-# `paths` is empty on purpose: the daemon issue adds the paths (and the
-# error responses).
+# Checked by: tests/api/test_openapi.c (the result schemas list exactly
+# the members `cfacs smooth` writes); scripts/check-openapi.sh DIR
+# (`redocly lint`, configured in redocly.yaml, then
+# tests/openapi/validate.mjs, which validates responses recorded by the
+# integration tests against this file).
+#
+# Each normative behaviour carries `x-req: R-<AREA>-<NNN>` (one id, or a
+# list when one object states several), unique in this file, so that the
+# tests can cite it in a comment (style.md rule 15). Ids are never reused.
+#
+# Responses no path lists: a request to a path not listed here is answered
+# as components/responses/NotFound, one to a listed path with a method it
+# does not list as components/responses/MethodNotAllowed (see
+# `x-unrouted-responses`; validate.mjs reads it).
 #
 # Layout rule kept for the test's line reader: schema names at indent 4,
 # their keywords at 6, property names at 8; nested objects of the result
@@ -22,8 +37,668 @@ info:
     read from JSON or a coordinate file, smoothed step by step with a
     recipe, and reported as one result document: the smoothed geometry,
     the diagnostics of every step, curvature before and after, and a
-    geometry summary.
-paths: {}
+    geometry summary. The daemon `cfacsd` serves the same documents over
+    HTTP, synchronously (`/v1/smooth`, `/v1/curvature`) or as durable jobs
+    of many variants (`/v1/jobs`).
+
+
+    All bodies are UTF-8 JSON unless said otherwise. Times are RFC 3339 UTC
+    strings with milliseconds (`2026-12-13T15:20:31.042Z`). Every response
+    carries `X-Request-Id` and `Cache-Control: no-store`. CORS: the
+    daemon's `--cors-origins a,b` (default none; `*` allows any origin)
+    lists the allowed origins; a request whose `Origin` is in the list
+    gets `Access-Control-Allow-Origin: <origin>` and `Vary: Origin` on its
+    response, whatever the route.
+# No authentication: the daemon has none (it listens on 127.0.0.1 by
+# default), so no operation has a security requirement.
+security: []
+servers:
+  - url: /
+    description: The daemon's own address (`cfacsd --listen`).
+tags:
+  - name: smoothing
+    description: Synchronous runs.
+  - name: jobs
+    description: Durable jobs of one or many variants.
+  - name: service
+    description: Presets, this description, health and metrics.
+x-unrouted-responses:
+  description: >-
+    The answers to requests that no operation below matches, by case, as a
+    map from status to the reference of a response under
+    components/responses. unknown-path: a path not listed under `paths`
+    (any method); other-method: a listed path with a method it does not
+    list, whose Allow header names exactly the methods listed for it.
+  unknown-path:
+    '404': '#/components/responses/NotFound'
+  other-method:
+    '405': '#/components/responses/MethodNotAllowed'
+paths:
+  /v1/smooth:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      operationId: smooth
+      tags: [smoothing]
+      summary: Smooth an airfoil
+      description: >-
+        Runs the recipe on the airfoil and answers with the result document
+        (exactly what `cfacs smooth` writes), or with the smoothed airfoil
+        as a Selig file when the request's `Accept` prefers `text/plain`.
+        A step that does not reach its epsilon is an outcome reported in
+        the document (status 200), not an error.
+      x-req: R-SMOOTH-001
+      requestBody:
+        $ref: '#/components/requestBodies/Smooth'
+      responses:
+        '200':
+          description: The run succeeded.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              x-req: R-SMOOTH-002
+              schema:
+                description: A result document with "steps".
+                allOf:
+                  - $ref: '#/components/schemas/ResultDocument'
+                  - required: [steps]
+            text/plain:
+              x-req: R-SMOOTH-003
+              schema:
+                $ref: '#/components/schemas/SeligText'
+        '400':
+          $ref: '#/components/responses/BadBody'
+        '406':
+          description: >-
+            The request's `Accept` allows neither `application/json` nor
+            `text/plain` (nor `*/*`).
+          x-req: R-SMOOTH-004
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/problem+json:
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/HttpProblem'
+                  - properties:
+                      type:
+                        const: urn:cfacs:problem:not-acceptable
+                      status:
+                        const: 406
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/RunUnprocessable'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightSmooth
+      tags: [smoothing]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /v1/curvature:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      operationId: curvature
+      tags: [smoothing]
+      summary: Analyse an airfoil
+      description: >-
+        Analyses the airfoil without smoothing it and answers with the
+        analysis document (what `cfacs curvature` writes): a result
+        document without "steps", whose "after" values equal the "before"
+        ones.
+      x-req: R-CURV-001
+      requestBody:
+        $ref: '#/components/requestBodies/Curvature'
+      responses:
+        '200':
+          description: The analysis document.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                description: A result document without "steps".
+                allOf:
+                  - $ref: '#/components/schemas/ResultDocument'
+                  - not:
+                      required: [steps]
+        '400':
+          $ref: '#/components/responses/BadBody'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/RunUnprocessable'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightCurvature
+      tags: [smoothing]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /v1/jobs:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      operationId: createJob
+      tags: [jobs]
+      summary: Submit a job
+      description: >-
+        Stores the job and its variants durably and answers at once; the
+        variants run on the worker pool. Poll the `Location`, no sooner
+        than `Retry-After` seconds. Checks of the geometry and the
+        numerical run happen per variant: a variant that fails is reported
+        in the result table, not here.
+      x-req: R-JOB-001
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
+      requestBody:
+        $ref: '#/components/requestBodies/Job'
+      responses:
+        '202':
+          description: >-
+            The job was accepted (or, for a replayed `Idempotency-Key`, the
+            job the first request created, with `Idempotent-Replayed`).
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+            Location:
+              $ref: '#/components/headers/Location'
+            Retry-After:
+              $ref: '#/components/headers/Retry-After-Poll'
+            Idempotent-Replayed:
+              $ref: '#/components/headers/Idempotent-Replayed'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Job'
+        '400':
+          description: >-
+            The body is not one JSON value, nests deeper than 32, or the
+            `Idempotency-Key` is not 1 to 128 printable ASCII characters.
+          x-req: R-JOB-005
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/problem+json:
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/HttpProblem'
+                  - properties:
+                      type:
+                        enum:
+                          - urn:cfacs:problem:invalid-json
+                          - urn:cfacs:problem:too-deep
+                          - urn:cfacs:problem:invalid-parameter
+                      status:
+                        const: 400
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          description: >-
+            Field errors (`invalid-field`, with `errors`), or an
+            `Idempotency-Key` already used with another body
+            (`idempotency-key-reuse`).
+          x-req: R-JOB-006
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/problem+json:
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/HttpProblem'
+                  - properties:
+                      type:
+                        enum:
+                          - urn:cfacs:problem:invalid-field
+                          - urn:cfacs:problem:idempotency-key-reuse
+                      status:
+                        const: 422
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    get:
+      operationId: listJobs
+      tags: [jobs]
+      summary: List jobs
+      description: >-
+        The jobs, newest first, one page at a time: follow `next_cursor`
+        (passed back as `cursor`) until it is null.
+      x-req: R-LIST-001
+      parameters:
+        - $ref: '#/components/parameters/Limit'
+        - $ref: '#/components/parameters/Cursor'
+        - $ref: '#/components/parameters/StateFilter'
+      responses:
+        '200':
+          description: One page of jobs.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JobList'
+        '400':
+          $ref: '#/components/responses/BadParameter'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightJobs
+      tags: [jobs]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /v1/jobs/{id}:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+      - $ref: '#/components/parameters/JobId'
+    get:
+      operationId: getJob
+      tags: [jobs]
+      summary: Get a job
+      x-req: R-JOB-010
+      responses:
+        '200':
+          description: The job.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Job'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    delete:
+      operationId: cancelJob
+      tags: [jobs]
+      summary: Cancel a job
+      description: >-
+        Cancels a job that has not finished: variants not yet finished
+        become `cancelled` and are not run; finished variants keep their
+        results.
+      x-req: R-CANCEL-001
+      responses:
+        '200':
+          description: The job, now `cancelled`.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/Job'
+                  - properties:
+                      state:
+                        const: cancelled
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          description: >-
+            The job had already finished (`succeeded`, `failed` or
+            `cancelled`); it is left unchanged.
+          x-req: R-CANCEL-002
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/ConflictProblem'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightJob
+      tags: [jobs]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /v1/jobs/{id}/result:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+      - $ref: '#/components/parameters/JobId'
+    get:
+      operationId: getJobResult
+      tags: [jobs]
+      summary: Get a job's result table
+      description: >-
+        One row per variant, in variant order, available at any time: rows
+        of succeeded variants carry their numbers, the others show their
+        state (and, for a failed variant, its error).
+      x-req: R-RESULT-001
+      responses:
+        '200':
+          description: The result table.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ResultTable'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightJobResult
+      tags: [jobs]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /v1/jobs/{id}/variants/{k}:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+      - $ref: '#/components/parameters/JobId'
+      - $ref: '#/components/parameters/VariantIndex'
+    get:
+      operationId: getVariantDocument
+      tags: [jobs]
+      summary: Get a variant's result document
+      x-req: R-VARIANT-001
+      responses:
+        '200':
+          description: >-
+            The variant's result document, as POST /v1/smooth would have
+            answered for its recipe.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                description: A result document with "steps".
+                allOf:
+                  - $ref: '#/components/schemas/ResultDocument'
+                  - required: [steps]
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          description: >-
+            The variant has not succeeded (it is queued, running, failed or
+            cancelled), so it has no document; its row in the result table
+            says why.
+          x-req: R-VARIANT-002
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/ConflictProblem'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightVariant
+      tags: [jobs]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /v1/presets:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      operationId: listPresets
+      tags: [service]
+      summary: List the recipe presets
+      description: >-
+        Every name a recipe's "preset" accepts, with the steps it stands
+        for, each step written in full (defaults included).
+      x-req: R-PRESET-001
+      responses:
+        '200':
+          description: The presets.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Presets'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightPresets
+      tags: [service]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /openapi.yaml:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      operationId: getOpenapi
+      tags: [service]
+      summary: This interface description
+      description: This file, as shipped with the daemon.
+      x-req: R-SPEC-001
+      responses:
+        '200':
+          description: The OpenAPI description.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/yaml:
+              schema:
+                type: string
+                minLength: 1
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightOpenapi
+      tags: [service]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /livez:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      operationId: livez
+      tags: [service]
+      summary: Liveness
+      description: Answers 200 for as long as the process serves, draining or not.
+      x-req: R-HEALTH-001
+      responses:
+        '200':
+          description: The process serves.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/Health'
+                  - properties:
+                      status:
+                        const: ok
+    options:
+      operationId: preflightLivez
+      tags: [service]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /readyz:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      operationId: readyz
+      tags: [service]
+      summary: Readiness
+      description: Whether the daemon takes new work.
+      responses:
+        '200':
+          description: Ready.
+          x-req: R-HEALTH-002
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/Health'
+                  - properties:
+                      status:
+                        const: ready
+        '503':
+          description: >-
+            Not ready: `draining` from SIGTERM on, `store_unavailable` while
+            the job store fails. A Health document, not a problem.
+          x-req: R-HEALTH-003
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/Health'
+                  - properties:
+                      status:
+                        enum: [draining, store_unavailable]
+    options:
+      operationId: preflightReadyz
+      tags: [service]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /metrics:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      operationId: metrics
+      tags: [service]
+      summary: Prometheus metrics
+      description: >-
+        Prometheus text exposition format 0.0.4 (`text/plain;
+        version=0.0.4`). Families: `cfacs_http_requests_total{route,method,status}`
+        (counter), `cfacs_http_request_duration_seconds` (histogram by
+        route; buckets 0.5 ms to 10 s), `cfacs_queue_depth` (sync tasks
+        waiting), `cfacs_queue_capacity`, `cfacs_jobs{state}` and
+        `cfacs_variants{state}` (from the store), `cfacs_workers`,
+        `cfacs_workers_busy`, `cfacs_rejected_total{reason}`,
+        `cfacs_variant_attempts_total`.
+      x-req: R-METRICS-001
+      responses:
+        '200':
+          description: The metrics.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            text/plain:
+              schema:
+                type: string
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightMetrics
+      tags: [service]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
 components:
   schemas:
     Point:
@@ -669,3 +1344,1000 @@ components:
           description: Shoelace area of the closed contour.
           type: [number, 'null']
       additionalProperties: false
+
+    SeligText:
+      description: >-
+        The smoothed airfoil as a Selig file (`text/plain; charset=utf-8`):
+        a title line holding the airfoil's name (left out when the name is
+        empty; a name that would read back as numbers is written as a `# `
+        comment), then one "x y" line per point, upper TE -> LE then lower
+        LE -> TE, the LE point once. Numbers are in shortest round-trip
+        form, as in the result document ("1", "0.99", "-0.0062999047799045926",
+        "1.5e-07"), so the text reads back to the same doubles. Lines end
+        in "\n".
+      type: string
+      pattern: '^([^\n]*\n)?(-?(0|[1-9][0-9]*)(\.[0-9]*[1-9])?(e[-+][0-9]{2,3})? -?(0|[1-9][0-9]*)(\.[0-9]*[1-9])?(e[-+][0-9]{2,3})?\n)+$'
+
+    SmoothRequest:
+      description: >-
+        The body of POST /v1/smooth. Unknown and repeated members are
+        field errors.
+      x-req: R-SMOOTH-005
+      type: object
+      required: [airfoil]
+      properties:
+        airfoil:
+          $ref: '#/components/schemas/AirfoilInput'
+        recipe:
+          description: 'The recipe; {"preset": "cleanup"} when left out.'
+          $ref: '#/components/schemas/Recipe'
+      additionalProperties: false
+
+    CurvatureRequest:
+      description: >-
+        The body of POST /v1/curvature: the airfoil only ("recipe" too is
+        a field error). Unknown and repeated members are field errors.
+      x-req: R-CURV-002
+      type: object
+      required: [airfoil]
+      properties:
+        airfoil:
+          $ref: '#/components/schemas/AirfoilInput'
+      additionalProperties: false
+
+    JobRequest:
+      description: >-
+        The body of POST /v1/jobs, in one of three forms: one recipe (one
+        variant); "variants", a trade study of one variant per recipe (1 to
+        1000); or a base "recipe" with a "sweep" (see JobSweep). "name" is
+        an optional label in all three. Unknown and repeated members are
+        field errors; more than 1000 variants in all is 413
+        limit-exceeded.
+      x-req: R-JOB-002
+      type: object
+      properties:
+        airfoil:
+          $ref: '#/components/schemas/AirfoilInput'
+        recipe:
+          $ref: '#/components/schemas/Recipe'
+        variants:
+          description: One variant per recipe, in this order.
+          type: array
+          minItems: 1
+          maxItems: 1000
+          items:
+            $ref: '#/components/schemas/Recipe'
+        sweep:
+          $ref: '#/components/schemas/JobSweep'
+        name:
+          description: A label for the job; at most 200 bytes of UTF-8.
+          type: string
+          maxLength: 200
+      additionalProperties: false
+      oneOf:
+        - title: one recipe
+          required: [airfoil, recipe]
+          not:
+            anyOf:
+              - required: [variants]
+              - required: [sweep]
+        - title: variants
+          required: [airfoil, variants]
+          not:
+            anyOf:
+              - required: [recipe]
+              - required: [sweep]
+        - title: sweep
+          required: [airfoil, recipe, sweep]
+          not:
+            required: [variants]
+
+    JobSweep:
+      description: >-
+        A sweep over the base recipe. Each key is an RFC 6901 pointer into
+        the recipe ("/steps/0/epsilon") that names an existing member or
+        array element of the base recipe, or a member to add to an existing
+        object; each value is the non-empty list of values to put there.
+        The variants are the Cartesian product of the lists, the first key
+        varying slowest (keys in document order); each variant's recipe
+        must then be valid. At most 16 keys and 1000 variants in all.
+      x-req: R-JOB-003
+      type: object
+      maxProperties: 16
+      propertyNames:
+        $ref: '#/components/schemas/JsonPointer'
+      additionalProperties:
+        type: array
+        minItems: 1
+
+    JsonPointer:
+      description: A non-empty RFC 6901 JSON pointer.
+      type: string
+      pattern: '^(/([^~/]|~[01])*)+$'
+
+    JobState:
+      description: >-
+        queued: no variant started; running: some variant started, not all
+        finished; succeeded: every variant finished and at least one
+        succeeded; failed: every variant failed; cancelled: cancelled
+        before every variant finished.
+      x-req: R-JOB-011
+      type: string
+      enum: [queued, running, succeeded, failed, cancelled]
+
+    VariantState:
+      description: >-
+        queued: waiting for a worker; running: being run; succeeded: its
+        result document is stored; failed: its error is stored; cancelled:
+        its job was cancelled before it finished.
+      type: string
+      enum: [queued, running, succeeded, failed, cancelled]
+
+    Timestamp:
+      description: An RFC 3339 UTC time with milliseconds.
+      type: string
+      format: date-time
+      pattern: '^[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}\.[0-9]{3}Z$'
+
+    Job:
+      description: >-
+        A job: one request, one or more variants (one recipe each). The
+        times are null until set: started_at when the first variant is
+        claimed, finished_at when the last one finishes or the job is
+        cancelled, expires_at (finished_at plus the retention time,
+        `--retention`, default 7 days) at the same moment; after
+        expires_at the job is purged and its routes answer 404.
+      x-req: R-JOB-012
+      type: object
+      required:
+        - id
+        - name
+        - state
+        - progress
+        - created_at
+        - started_at
+        - finished_at
+        - expires_at
+        - links
+      properties:
+        id:
+          description: '"j-" and 32 lower-case hex digits.'
+          type: string
+          pattern: '^j-[0-9a-f]{32}$'
+        name:
+          description: The request's "name"; "" when none.
+          type: string
+          maxLength: 200
+        state:
+          $ref: '#/components/schemas/JobState'
+        progress:
+          $ref: '#/components/schemas/JobProgress'
+        created_at:
+          $ref: '#/components/schemas/Timestamp'
+        started_at:
+          oneOf:
+            - $ref: '#/components/schemas/Timestamp'
+            - type: 'null'
+        finished_at:
+          oneOf:
+            - $ref: '#/components/schemas/Timestamp'
+            - type: 'null'
+        expires_at:
+          oneOf:
+            - $ref: '#/components/schemas/Timestamp'
+            - type: 'null'
+        links:
+          $ref: '#/components/schemas/JobLinks'
+      additionalProperties: false
+      allOf:
+        - if:
+            properties:
+              state:
+                const: queued
+          then:
+            properties:
+              started_at:
+                type: 'null'
+        - if:
+            properties:
+              state:
+                enum: [queued, running]
+          then:
+            properties:
+              finished_at:
+                type: 'null'
+              expires_at:
+                type: 'null'
+          else:
+            properties:
+              finished_at:
+                type: string
+              expires_at:
+                type: string
+        - if:
+            properties:
+              state:
+                enum: [running, succeeded, failed]
+          then:
+            properties:
+              started_at:
+                type: string
+
+    JobProgress:
+      description: Variant counts; done counts every end state (cancelled too).
+      type: object
+      required: [total, done, succeeded, failed]
+      properties:
+        total:
+          description: Variants of the job.
+          type: integer
+          minimum: 1
+          maximum: 1000
+        done:
+          description: Variants finished, in any end state.
+          type: integer
+          minimum: 0
+          maximum: 1000
+        succeeded:
+          description: Of those, succeeded.
+          type: integer
+          minimum: 0
+          maximum: 1000
+        failed:
+          description: Of those, failed.
+          type: integer
+          minimum: 0
+          maximum: 1000
+      additionalProperties: false
+
+    JobLinks:
+      type: object
+      required: [self, result]
+      properties:
+        self:
+          description: The job, "/v1/jobs/ID".
+          type: string
+          pattern: '^/v1/jobs/j-[0-9a-f]{32}$'
+        result:
+          description: Its result table, "/v1/jobs/ID/result".
+          type: string
+          pattern: '^/v1/jobs/j-[0-9a-f]{32}/result$'
+      additionalProperties: false
+
+    JobList:
+      description: >-
+        One page of jobs, newest first (by created_at). next_cursor is the
+        `cursor` of the next page, null on the last one.
+      x-req: R-LIST-002
+      type: object
+      required: [jobs, next_cursor]
+      properties:
+        jobs:
+          type: array
+          maxItems: 200
+          items:
+            $ref: '#/components/schemas/Job'
+        next_cursor:
+          type: [string, 'null']
+          minLength: 1
+      additionalProperties: false
+
+    ResultTable:
+      description: >-
+        A job and one row per variant, in variant order (row i is variant
+        i), at any stage of the job.
+      x-req: R-RESULT-002
+      type: object
+      required: [job, rows]
+      properties:
+        job:
+          $ref: '#/components/schemas/Job'
+        rows:
+          type: array
+          minItems: 1
+          maxItems: 1000
+          items:
+            $ref: '#/components/schemas/ResultRow'
+      additionalProperties: false
+
+    ResultRow:
+      description: >-
+        One variant. A succeeded row has every member; any other row has
+        only variant, state, parameters, document and error (its numbers
+        are absent), and error is a Problem exactly when the variant
+        failed.
+      x-req: R-RESULT-003
+      type: object
+      required: [variant, state, parameters, document, error]
+      properties:
+        variant:
+          description: 0-based index of the variant.
+          type: integer
+          minimum: 0
+          maximum: 999
+        state:
+          $ref: '#/components/schemas/VariantState'
+        parameters:
+          description: >-
+            The swept values of this variant, by pointer; an empty object
+            for "variants" and single-recipe jobs.
+          type: object
+          propertyNames:
+            $ref: '#/components/schemas/JsonPointer'
+        all_reached:
+          description: Every step reached its epsilon.
+          type: boolean
+        max_change:
+          description: Largest point displacement (normalized frame).
+          type: [number, 'null']
+        steps:
+          description: The main diagnostics of each step, in order.
+          type: array
+          items:
+            $ref: '#/components/schemas/ResultRowStep'
+        document:
+          description: The variant's result document, "/v1/jobs/ID/variants/K".
+          type: string
+          pattern: '^/v1/jobs/j-[0-9a-f]{32}/variants/[0-9]+$'
+        error:
+          description: The failed variant's error; null otherwise.
+          oneOf:
+            - $ref: '#/components/schemas/Problem'
+            - type: 'null'
+      additionalProperties: false
+      if:
+        properties:
+          state:
+            const: succeeded
+      then:
+        required: [all_reached, max_change, steps]
+        properties:
+          error:
+            type: 'null'
+      else:
+        not:
+          anyOf:
+            - required: [all_reached]
+            - required: [max_change]
+            - required: [steps]
+        if:
+          properties:
+            state:
+              const: failed
+        then:
+          properties:
+            error:
+              type: object
+        else:
+          properties:
+            error:
+              type: 'null'
+
+    ResultRowStep:
+      description: The main diagnostics of one step (all of them are in Step).
+      type: object
+      required:
+        - surface
+        - outcome
+        - epsilon_target
+        - epsilon_achieved
+        - max_abs_change
+        - roughness_before
+        - roughness_after
+        - thickness
+      properties:
+        surface:
+          type: string
+          enum: [upper, lower, le]
+        outcome:
+          type: string
+          enum: [reached, epsilon_too_large, epsilon_too_small, no_free_point, search_limit]
+        epsilon_target:
+          type: [number, 'null']
+        epsilon_achieved:
+          type: [number, 'null']
+        max_abs_change:
+          type: [number, 'null']
+        roughness_before:
+          type: [number, 'null']
+        roughness_after:
+          type: [number, 'null']
+        thickness:
+          description: The thickness stations held by the step.
+          type: array
+          maxItems: 17
+          items:
+            $ref: '#/components/schemas/ResultRowThickness'
+      additionalProperties: false
+
+    ResultRowThickness:
+      type: object
+      required: [x, before, after]
+      properties:
+        x:
+          description: The station's x.
+          type: [number, 'null']
+        before:
+          description: Thickness there before the step.
+          type: [number, 'null']
+        after:
+          description: Thickness there after the step.
+          type: [number, 'null']
+      additionalProperties: false
+
+    Preset:
+      type: object
+      required: [name, description, steps]
+      properties:
+        name:
+          description: The name a recipe's "preset" takes.
+          type: string
+          minLength: 1
+        description:
+          description: One sentence.
+          type: string
+        steps:
+          description: The steps it stands for, every member written.
+          type: array
+          minItems: 1
+          maxItems: 64
+          items:
+            $ref: '#/components/schemas/RecipeStep'
+      additionalProperties: false
+
+    Presets:
+      description: Every preset, "cleanup" among them.
+      x-req: R-PRESET-002
+      type: object
+      required: [presets]
+      properties:
+        presets:
+          type: array
+          minItems: 1
+          contains:
+            properties:
+              name:
+                const: cleanup
+          items:
+            $ref: '#/components/schemas/Preset'
+      additionalProperties: false
+
+    Health:
+      description: >-
+        A probe's answer: "ok" (live), "ready", "draining" (after SIGTERM)
+        or "store_unavailable" (the job store fails).
+      type: object
+      required: [status]
+      properties:
+        status:
+          type: string
+          enum: [ok, ready, draining, store_unavailable]
+      additionalProperties: false
+
+    Problem:
+      description: >-
+        An RFC 9457 problem document (`application/problem+json`), the
+        body of every error and the error of a failed variant. "type" is
+        "urn:cfacs:problem:" and the kind; "title" is fixed per kind;
+        "status" is the HTTP status of the kind (that of the response).
+        "errors" is present (possibly empty) only for field errors: always
+        for invalid-field, and for limit-exceeded when the limit was met
+        in a field; it lists at most 64, and "errors_more", present with
+        it, counts those left out.
+      x-req: [R-ERR-001, R-ERR-003]
+      type: object
+      required: [type, title, status]
+      properties:
+        type:
+          description: The kind of problem.
+          type: string
+          enum:
+            - urn:cfacs:problem:invalid-json
+            - urn:cfacs:problem:too-deep
+            - urn:cfacs:problem:invalid-parameter
+            - urn:cfacs:problem:not-found
+            - urn:cfacs:problem:method-not-allowed
+            - urn:cfacs:problem:not-acceptable
+            - urn:cfacs:problem:conflict
+            - urn:cfacs:problem:body-too-large
+            - urn:cfacs:problem:limit-exceeded
+            - urn:cfacs:problem:unsupported-media-type
+            - urn:cfacs:problem:invalid-field
+            - urn:cfacs:problem:unusable-geometry
+            - urn:cfacs:problem:numerical-failure
+            - urn:cfacs:problem:idempotency-key-reuse
+            - urn:cfacs:problem:internal
+            - urn:cfacs:problem:overloaded
+            - urn:cfacs:problem:deadline-exceeded
+            - urn:cfacs:problem:out-of-memory
+            - urn:cfacs:problem:unavailable
+        title:
+          description: Short, fixed per kind ("Invalid field").
+          type: string
+          minLength: 1
+        status:
+          description: The HTTP status of the kind.
+          type: integer
+          minimum: 400
+          maximum: 599
+        detail:
+          description: What went wrong in this case ("2 fields are invalid.").
+          type: string
+        instance:
+          description: The path of the request ("/v1/smooth").
+          type: string
+        request_id:
+          description: The request's id, as in its X-Request-Id header.
+          type: string
+          pattern: '^[A-Za-z0-9._-]{1,64}$'
+        errors:
+          description: The field errors, at most 64.
+          type: array
+          maxItems: 64
+          items:
+            $ref: '#/components/schemas/FieldError'
+        errors_more:
+          description: Field errors left out past the first 64.
+          type: integer
+          minimum: 0
+      additionalProperties: false
+      dependentRequired:
+        errors: [errors_more]
+        errors_more: [errors]
+      allOf:
+        - if:
+            properties:
+              type:
+                const: urn:cfacs:problem:invalid-field
+          then:
+            required: [errors]
+        - if:
+            properties:
+              type:
+                not:
+                  enum:
+                    - urn:cfacs:problem:invalid-field
+                    - urn:cfacs:problem:limit-exceeded
+          then:
+            not:
+              required: [errors]
+
+    FieldError:
+      description: >-
+        One field error of a request body. Every POST reports unknown and
+        repeated members, and members of the wrong type or out of range,
+        as field errors (422 invalid-field), all of them, not only the
+        first.
+      x-req: R-BODY-006
+      type: object
+      required: [pointer, message]
+      properties:
+        pointer:
+          description: >-
+            RFC 6901 pointer to the offending member in the request body
+            ("/recipe/steps/0/epsilon"); "" for the body itself.
+          type: string
+        message:
+          description: What is wrong with it ("must be a number greater than 0").
+          type: string
+      additionalProperties: false
+
+    HttpProblem:
+      description: >-
+        A Problem as an error response carries it: with "instance" (the
+        request's path) and "request_id" (the same as the response's
+        X-Request-Id).
+      x-req: R-ERR-002
+      allOf:
+        - $ref: '#/components/schemas/Problem'
+      required: [instance, request_id]
+
+    ConflictProblem:
+      allOf:
+        - $ref: '#/components/schemas/HttpProblem'
+        - properties:
+            type:
+              const: urn:cfacs:problem:conflict
+            status:
+              const: 409
+
+  requestBodies:
+    Smooth:
+      required: true
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/SmoothRequest'
+    Curvature:
+      required: true
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/CurvatureRequest'
+    Job:
+      required: true
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/JobRequest'
+
+  parameters:
+    RequestId:
+      name: X-Request-Id
+      in: header
+      required: false
+      description: >-
+        The caller's id for the request, echoed in the response's
+        X-Request-Id and in problem documents when it is 1 to 64 characters
+        of [A-Za-z0-9._-]; any other value is not an error, it is replaced
+        by a generated id.
+      schema:
+        type: string
+    IdempotencyKey:
+      name: Idempotency-Key
+      in: header
+      required: false
+      description: >-
+        1 to 128 printable ASCII characters (anything else is 400
+        invalid-parameter). A repeated POST with the same key and the same
+        body (compared after parsing, as canonical compact JSON, so
+        whitespace does not matter) answers with the job the first one
+        created: 202, the same Location, and `Idempotent-Replayed: true`;
+        no new job is made. The same key with another body is 422
+        idempotency-key-reuse. A key is kept as long as its job.
+      x-req: R-JOB-004
+      schema:
+        type: string
+        pattern: '^[\x20-\x7E]{1,128}$'
+    JobId:
+      name: id
+      in: path
+      required: true
+      description: >-
+        A job id as POST /v1/jobs returned it. An id of no stored job
+        (never made, or purged after its retention) is 404 not-found.
+      x-req: R-JOB-013
+      schema:
+        type: string
+        pattern: '^j-[0-9a-f]{32}$'
+    VariantIndex:
+      name: k
+      in: path
+      required: true
+      description: >-
+        The 0-based index of a variant of the job; one that is not (out of
+        range, not a number) is 404 not-found.
+      x-req: R-VARIANT-003
+      schema:
+        type: integer
+        minimum: 0
+        maximum: 999
+    Limit:
+      name: limit
+      in: query
+      required: false
+      description: Jobs per page, 1 to 200; anything else is 400 invalid-parameter.
+      x-req: R-LIST-003
+      schema:
+        type: integer
+        minimum: 1
+        maximum: 200
+        default: 20
+    Cursor:
+      name: cursor
+      in: query
+      required: false
+      description: >-
+        The opaque next_cursor of the previous page; one the daemon did not
+        write is 400 invalid-parameter.
+      x-req: R-LIST-004
+      schema:
+        type: string
+        minLength: 1
+    StateFilter:
+      name: state
+      in: query
+      required: false
+      description: >-
+        Only jobs in this state; a value that is not a job state is 400
+        invalid-parameter.
+      x-req: R-LIST-005
+      schema:
+        $ref: '#/components/schemas/JobState'
+
+  headers:
+    X-Request-Id:
+      description: >-
+        The request's own X-Request-Id when it sent a valid one (1 to 64
+        characters of [A-Za-z0-9._-]), otherwise a generated id of 32 hex
+        digits. On every response.
+      x-req: R-HTTP-001
+      required: true
+      schema:
+        type: string
+        pattern: '^[A-Za-z0-9._-]{1,64}$'
+    Cache-Control:
+      description: '`no-store`, on every response.'
+      x-req: R-HTTP-002
+      required: true
+      schema:
+        type: string
+        const: no-store
+    Location:
+      description: The job's path, "/v1/jobs/ID" (its links.self).
+      required: true
+      schema:
+        type: string
+        pattern: '^/v1/jobs/j-[0-9a-f]{32}$'
+    Retry-After-Poll:
+      description: Seconds to wait before polling the job; always 1.
+      required: true
+      schema:
+        type: integer
+        const: 1
+    Retry-After:
+      description: Seconds to wait before trying again.
+      required: true
+      schema:
+        type: integer
+        minimum: 0
+    Idempotent-Replayed:
+      description: >-
+        `true` when the answer is the job of an earlier request with the
+        same Idempotency-Key and body; absent otherwise.
+      schema:
+        type: string
+        const: 'true'
+    Allow:
+      description: The methods the path has, comma-separated ("GET, DELETE, OPTIONS").
+      required: true
+      schema:
+        type: string
+        pattern: '^[A-Z]+(, *[A-Z]+)*$'
+    Access-Control-Allow-Origin:
+      description: >-
+        The request's Origin, when it is in `--cors-origins` (or that list
+        is `*`); absent otherwise. Sent on every response, with
+        `Vary: Origin`.
+      x-req: R-CORS-001
+      schema:
+        type: string
+        minLength: 1
+    Vary:
+      description: '`Origin`, with Access-Control-Allow-Origin.'
+      schema:
+        type: string
+    Access-Control-Allow-Methods:
+      description: The methods of the path, for an allowed Origin.
+      schema:
+        type: string
+    Access-Control-Allow-Headers:
+      description: '`Content-Type, Idempotency-Key, X-Request-Id`, for an allowed Origin.'
+      schema:
+        type: string
+    Access-Control-Max-Age:
+      description: '`600`, for an allowed Origin.'
+      schema:
+        type: integer
+        const: 600
+
+  responses:
+    Preflight:
+      description: >-
+        A CORS preflight: OPTIONS on any path listed here answers 204 with
+        no body. For an allowed Origin it also carries the allowed methods
+        and headers (Content-Type, Idempotency-Key, X-Request-Id) and
+        Access-Control-Max-Age: 600.
+      x-req: [R-HTTP-005, R-CORS-002]
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Vary:
+          $ref: '#/components/headers/Vary'
+        Access-Control-Allow-Methods:
+          $ref: '#/components/headers/Access-Control-Allow-Methods'
+        Access-Control-Allow-Headers:
+          $ref: '#/components/headers/Access-Control-Allow-Headers'
+        Access-Control-Max-Age:
+          $ref: '#/components/headers/Access-Control-Max-Age'
+    BadBody:
+      description: >-
+        The body is not one JSON value (invalid-json), or its nesting is
+        deeper than 32 (too-deep, checked before parsing).
+      x-req: [R-BODY-004, R-BODY-005]
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:cfacs:problem:invalid-json
+                      - urn:cfacs:problem:too-deep
+                  status:
+                    const: 400
+    BadParameter:
+      description: A bad query parameter (invalid-parameter).
+      x-req: R-LIST-006
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    const: urn:cfacs:problem:invalid-parameter
+                  status:
+                    const: 400
+    NotFound:
+      description: >-
+        No such job or variant, or (for any method) a path this file does
+        not list.
+      x-req: R-HTTP-003
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    const: urn:cfacs:problem:not-found
+                  status:
+                    const: 404
+    MethodNotAllowed:
+      description: >-
+        A path this file lists, with a method it does not list for it;
+        Allow names the methods it has.
+      x-req: R-HTTP-004
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+        Allow:
+          $ref: '#/components/headers/Allow'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    const: urn:cfacs:problem:method-not-allowed
+                  status:
+                    const: 405
+    PayloadTooLarge:
+      description: >-
+        body-too-large: a Content-Length above the body limit (default 16
+        MiB) is refused before the body is read, and a chunked body is cut
+        off as soon as it passes the limit. limit-exceeded: a count limit
+        (points, steps, variants) was exceeded.
+      x-req: [R-BODY-002, R-BODY-003]
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:cfacs:problem:body-too-large
+                      - urn:cfacs:problem:limit-exceeded
+                  status:
+                    const: 413
+    UnsupportedMediaType:
+      description: >-
+        A POST whose Content-Type is not application/json (parameters such
+        as charset are allowed).
+      x-req: R-BODY-001
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    const: urn:cfacs:problem:unsupported-media-type
+                  status:
+                    const: 415
+    RunUnprocessable:
+      description: >-
+        invalid-field: field errors, unknown and repeated members included,
+        each in "errors" with its pointer; unusable-geometry: the method
+        cannot use the airfoil (crossed surfaces, non-increasing x, ...);
+        numerical-failure: the solver failed on this input.
+      x-req: R-RUN-001
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:cfacs:problem:invalid-field
+                      - urn:cfacs:problem:unusable-geometry
+                      - urn:cfacs:problem:numerical-failure
+                  status:
+                    const: 422
+    Internal:
+      description: A bug; the daemon's log has the request id.
+      x-req: R-HTTP-006
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    const: urn:cfacs:problem:internal
+                  status:
+                    const: 500
+    ServiceUnavailable:
+      description: >-
+        overloaded: the work queue is full; deadline-exceeded: the request
+        waited or ran past its deadline; out-of-memory: an allocation
+        failed; unavailable: draining after SIGTERM, or the job store
+        failed. Retry-After says when to try again.
+      x-req: R-HTTP-007
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+        Retry-After:
+          $ref: '#/components/headers/Retry-After'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:cfacs:problem:overloaded
+                      - urn:cfacs:problem:deadline-exceeded
+                      - urn:cfacs:problem:out-of-memory
+                      - urn:cfacs:problem:unavailable
+                  status:
+                    const: 503

@@ -710,6 +710,35 @@ recipe_parse(const cJSON *json, const char *prefix, struct recipe *out,
 
 /* ----------------------------------------------------------- presets */
 
+/* The presets recipe_preset expands, for listing (GET /v1/presets). */
+static const struct {
+    const char *name;        /* as recipe_preset takes it */
+    const char *description; /* one sentence */
+} preset_table[] = {
+    {"cleanup", "The paper's final clean-up: an upper full-chord step with "
+                "epsilon 0.001, a lower full-chord step with 0.01 and an LE "
+                "section step with 0.001, all else default."},
+};
+
+int
+recipe_preset_count(void)
+{
+    return (int)(sizeof preset_table / sizeof preset_table[0]);
+}
+
+const char *
+recipe_preset_name(int i)
+{
+    return i >= 0 && i < recipe_preset_count() ? preset_table[i].name : NULL;
+}
+
+const char *
+recipe_preset_description(int i)
+{
+    return i >= 0 && i < recipe_preset_count() ? preset_table[i].description
+                                               : NULL;
+}
+
 /* Appends a full-chord step with default settings. */
 static void
 add_step(struct recipe *r, enum recipe_surface surface, double epsilon)

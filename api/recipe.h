@@ -105,6 +105,16 @@ enum cf_status recipe_parse(const cJSON *json, const char *prefix,
 enum cf_status recipe_preset(const char *name, struct recipe *out,
                              struct cf_error *err) CF_WARN_UNUSED;
 
+/* Number of presets recipe_preset knows (at least 1). */
+int recipe_preset_count(void);
+
+/* Name of preset i (0 <= i < recipe_preset_count(), in a fixed order),
+ * as recipe_preset takes it; NULL out of range. Static string. */
+const char *recipe_preset_name(int i);
+
+/* One sentence describing preset i; NULL out of range. Static string. */
+const char *recipe_preset_description(int i);
+
 /* "upper", "lower" or "le"; "unknown" out of range. Static string. */
 const char *recipe_surface_name(enum recipe_surface surface);
 

@@ -16,6 +16,7 @@
 
 #include <math.h>
 #include <string.h>
+#include <time.h>
 
 #define LD CF__QP_LDAB
 #define LOG_RHO_MIN (-20.7) /* rho ~ 1e-9: theta -> 0 */
@@ -399,6 +400,23 @@ record_theta(struct cf_step_info *info, double s)
     info->one_minus_theta = 1.0 / (1.0 + rho);
 }
 
+/* Whether the step may solve another QP: the QP budget and, when set,
+ * the wall-time deadline (checked between solves, so a step overruns it by
+ * at most one QP). */
+static bool
+budget_left(const cf_smoother *sm)
+{
+    if (sm->qp_solves >= sm->max_qp)
+        return false;
+    if (sm->deadline_ms > 0.0) {
+        struct timespec ts;
+        clock_gettime(CLOCK_MONOTONIC, &ts);
+        if (ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6 >= sm->deadline_ms)
+            return false;
+    }
+    return true;
+}
+
 /* Evaluates f(s) = ln(E(e^s) / epsilon); the budget check is the
  * caller's. */
 static enum cf_status
@@ -423,7 +441,7 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
 {
     int side = 0, cold_retry = 0;
     double s = sb, e = 0.0;
-    while (sm->qp_solves < sm->max_qp) {
+    while (budget_left(sm)) {
         double fa_c = isfinite(fa) ? fa : 50.0, fb_c = isfinite(fb) ? fb : -50.0;
         s = sb - fb_c * (sb - sa) / (fb_c - fa_c);
         if (!(s > fmin(sa, sb) && s < fmax(sa, sb)))
@@ -486,7 +504,7 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
     }
     double step = f > 0.0 ? 2.302585092994046 : -2.302585092994046;
     double sp = s, fp = f;
-    while (sm->qp_solves < sm->max_qp) {
+    while (budget_left(sm)) {
         double sn = sp + step;
         if (sn > LOG_RHO_MAX || sn < LOG_RHO_MIN) {
             sn = step > 0.0 ? LOG_RHO_MAX : LOG_RHO_MIN;

@@ -76,6 +76,8 @@ struct cf_surface_settings {
     enum cf_tau_mode tau;        /* paper or uniform weights */
     double alpha_bar;            /* > 0 to override; 0 = from data */
     int max_qp_solves;           /* budget of QP solves for the step */
+    double time_limit_ms;        /* wall-time budget of the epsilon
+                                  * search, ms; 0 = none */
 };
 
 /* One LE section step (paper Steps 4-6). */
@@ -85,6 +87,8 @@ struct cf_le_settings {
     double delta;       /* minimum y increase for k2 (default 0.001) */
     bool fix_le_point;  /* keep the LE point itself */
     int max_qp_solves;  /* budget of QP solves for the step */
+    double time_limit_ms; /* wall-time budget of the epsilon search, ms;
+                           * 0 = none */
 };
 
 /* Everything a step reports (method.md 4). Indices are 1-based. */

@@ -60,6 +60,8 @@ struct cf_smoother {
     int n0;                    /* first reduced row, 1-based; 0 = none */
     int qp_solves, factorizations; /* counters of the current step */
     int max_qp;                /* budget of the current step */
+    double deadline_ms;        /* CLOCK_MONOTONIC ms the epsilon search
+                                * stops at (CF_SEARCH_LIMIT); 0 = none */
     double kkt;                /* last QP's dual residual */
 };
 

@@ -70,6 +70,8 @@ check_settings(const struct cf_surface_settings *s, struct cf_error *err)
         return CF_ERROR(err, CF_EINVAL, "unknown knot reduction mode");
     if (s->max_qp_solves < 1)
         return CF_ERROR(err, CF_EINVAL, "max_qp_solves must be >= 1");
+    if (!isfinite(s->time_limit_ms) || s->time_limit_ms < 0.0)
+        return CF_ERROR(err, CF_EINVAL, "time_limit_ms must be >= 0");
     return CF_OK;
 }
 
@@ -380,6 +382,7 @@ cf_smoother_surface(cf_smoother *sm, const struct cf_airfoil *af,
     info->epsilon_target = s->epsilon;
     sm->qp_solves = sm->factorizations = 0;
     sm->max_qp = s->max_qp_solves;
+    sm->deadline_ms = s->time_limit_ms > 0.0 ? t0 + s->time_limit_ms : 0.0;
     struct side me;
     st = run_surface(sm, af, s, info, &me, err);
     if (st != CF_OK)

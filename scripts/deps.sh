@@ -21,6 +21,12 @@ for p in "${packages[@]}"; do
     fi
 done
 
+# Node.js and npm run the OpenAPI checks (scripts/check-openapi.sh). They
+# are looked up as commands, not as packages, so that a Node.js installed
+# another way (NodeSource's nodejs package carries npm) counts as present.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
+
 if [ "${#missing[@]}" -eq 0 ]; then
     exit 0
 fi

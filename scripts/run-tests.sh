@@ -6,6 +6,11 @@ set -u
 build=${1:-build}
 cd "$(dirname "$0")/.." || exit 2
 export CFACS_BUILD="$build" # the command-line tests run $build/cfacs
+# The HTTP tests record every response here; check-openapi validates them
+# against openapi.yaml at the end.
+export CFACS_RECORD_DIR="$PWD/$build/http-records"
+rm -rf "$CFACS_RECORD_DIR"
+mkdir -p "$CFACS_RECORD_DIR"
 passed=0
 failed=0
 skipped=0
@@ -40,6 +45,7 @@ for t in $(find "$build/tests" -type f -perm -u+x -name 'test_*' | sort); do
     run_one "$t" "$t"
 done
 run_one cfacs-check "$build/cfacs-check" tests/data/reference/cases.json
+run_one check-openapi bash scripts/check-openapi.sh --require-coverage "$CFACS_RECORD_DIR"
 echo
 echo "total: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ] || status=1

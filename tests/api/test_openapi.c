@@ -236,7 +236,7 @@ read_spec(void)
     bool has_openapi = false, has_paths = false, has_dialect = false;
     for (int i = 0; i < n_lines; i++) {
         has_openapi |= strcmp(lines[i], "openapi: 3.1.0") == 0;
-        has_paths |= strcmp(lines[i], "paths: {}") == 0;
+        has_paths |= key_at(lines[i], 0, k) && strcmp(k, "paths") == 0;
         has_dialect |= strcmp(lines[i], "jsonSchemaDialect: "
                                         "https://json-schema.org/draft/"
                                         "2020-12/schema") == 0;
@@ -247,7 +247,7 @@ read_spec(void)
             sch = i;
     }
     CHECK(has_openapi, "%s", "no line 'openapi: 3.1.0'");
-    CHECK(has_paths, "%s", "no line 'paths: {}'");
+    CHECK(has_paths, "%s", "no top-level 'paths:' key");
     CHECK(has_dialect, "%s", "no 2020-12 jsonSchemaDialect line");
     CHECK(sch >= 0, "%s", "no components/schemas block");
     if (sch < 0)

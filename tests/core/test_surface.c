@@ -495,6 +495,48 @@ check_threads(void)
     tu_airfoil_free(&af);
 }
 
+/* The wall-time budget: a budget too small for one more QP ends the
+ * epsilon search with CF_SEARCH_LIMIT (an outcome, the result still a
+ * valid fit), a negative one is refused, and a generous one changes
+ * nothing. */
+static void
+check_time_limit(void)
+{
+    struct tu_airfoil af;
+    if (tu_load_normalized("sc20714.dat", &af) != 0) {
+        CHECK(0, "load sc20714");
+        tu_airfoil_free(&af);
+        return;
+    }
+    struct cf_airfoil a = af.view;
+    struct cf_surface_settings s;
+    cf_surface_settings_default(&s);
+    s.epsilon = 0.01;
+    int n = a.n_upper;
+    double *ref = malloc(sizeof(double) * n), *v = malloc(sizeof(double) * n);
+    struct cf_step_info info;
+    struct cf_error err;
+    CHECK(cf_smoother_surface(sm, &a, &s, ref, &info, &err) == CF_OK &&
+              info.outcome == CF_REACHED,
+          "no limit: reached");
+    s.time_limit_ms = 1e6;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_OK &&
+              info.outcome == CF_REACHED &&
+              memcmp(v, ref, sizeof(double) * n) == 0,
+          "a generous limit changes nothing");
+    s.time_limit_ms = 1e-6;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_OK &&
+              info.outcome == CF_SEARCH_LIMIT,
+          "a tiny limit stops the search (outcome %d)", (int)info.outcome);
+    s.time_limit_ms = -1.0;
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_EINVAL &&
+              strstr(err.msg, "time_limit_ms"),
+          "negative limit refused: %s", err.msg);
+    free(ref);
+    free(v);
+    tu_airfoil_free(&af);
+}
+
 int
 main(void)
 {
@@ -519,6 +561,7 @@ main(void)
     check_thickness_and_knots();
     check_alloc_failures();
     check_threads();
+    check_time_limit();
     cf_smoother_destroy(sm);
     return check_summary("test_surface");
 }

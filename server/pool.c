@@ -1,0 +1,225 @@
+/*
+ * pool.c - worker threads over one queue of synchronous tasks plus job
+ * variants pulled on demand (see pool.h).
+ *
+ * The job hint is a generation counter: pool_notify_jobs bumps it, and a
+ * worker whose pull found nothing records the generation it saw, so a
+ * notification arriving during the pull is never lost. The queue itself
+ * is an intrusive singly linked FIFO; reservations count toward its
+ * capacity so admission is decided before a connection is suspended.
+ */
+#include "server/pool.h"
+
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct pool {
+    /* lock guards every member below except threads/n_threads (written
+     * before the threads start, read after they are joined) */
+    pthread_mutex_t lock;
+    pthread_cond_t wake;          /* work arrived or stopping */
+    struct pool_task *head, *tail; /* queued tasks, FIFO */
+    int queued;                   /* tasks in the queue + reservations */
+    int queue_max;                /* capacity */
+    int busy;                     /* workers inside a task or job_fn */
+    int in_jobs;                  /* workers inside job_fn */
+    int job_workers;              /* most in job_fn at once */
+    unsigned long job_gen;        /* bumped by pool_notify_jobs */
+    unsigned long job_seen;       /* newest generation found empty */
+    bool jobs_stopped;            /* pool_stop_jobs was called */
+    bool stopping;                /* pool_destroy: drain, then exit */
+    long long tasks_run;          /* synchronous tasks completed */
+    pool_job_fn job_fn;           /* pulls one variant; NULL: none */
+    void *job_ctx;                /* its argument */
+    pthread_t *threads;           /* the workers */
+    int n_threads;                /* started */
+};
+
+/* Whether a worker may pull a job variant now (lock held). */
+static bool
+job_work_due(const struct pool *p)
+{
+    return p->job_fn && !p->jobs_stopped && !p->stopping &&
+           p->job_gen != p->job_seen && p->in_jobs < p->job_workers;
+}
+
+static void
+run_job(struct pool *p)
+{
+    unsigned long gen = p->job_gen;
+    p->in_jobs++;
+    p->busy++;
+    pthread_mutex_unlock(&p->lock);
+    bool ran = p->job_fn(p->job_ctx);
+    pthread_mutex_lock(&p->lock);
+    p->in_jobs--;
+    p->busy--;
+    if (!ran && p->job_gen == gen)
+        p->job_seen = gen; /* nothing waiting as of this generation */
+    if (ran)
+        pthread_cond_signal(&p->wake); /* there may be more: pass it on */
+}
+
+static void *
+worker_main(void *arg)
+{
+    struct pool *p = arg;
+    pthread_mutex_lock(&p->lock);
+    for (;;) {
+        if (p->head) {
+            struct pool_task *t = p->head;
+            p->head = t->next;
+            if (!p->head)
+                p->tail = NULL;
+            p->queued--;
+            p->busy++;
+            pthread_mutex_unlock(&p->lock);
+            t->run(t);
+            pthread_mutex_lock(&p->lock);
+            p->busy--;
+            p->tasks_run++;
+            continue;
+        }
+        if (job_work_due(p)) {
+            run_job(p);
+            continue;
+        }
+        if (p->stopping && p->queued == 0)
+            break;
+        pthread_cond_wait(&p->wake, &p->lock);
+    }
+    pthread_mutex_unlock(&p->lock);
+    return NULL;
+}
+
+pool *
+pool_create(const struct pool_settings *s, struct cf_error *err)
+{
+    if (!s || s->workers < 1 || s->queue_max < 0 || s->job_workers < 0 ||
+        s->job_workers > s->workers) {
+        CF_ERROR(err, CF_EINVAL, "pool: bad settings");
+        return NULL;
+    }
+    struct pool *p = calloc(1, sizeof *p);
+    if (!p) {
+        CF_ERROR(err, CF_ENOMEM, "pool: out of memory");
+        return NULL;
+    }
+    p->threads = calloc((size_t)s->workers, sizeof *p->threads);
+    if (!p->threads) {
+        free(p);
+        CF_ERROR(err, CF_ENOMEM, "pool: out of memory");
+        return NULL;
+    }
+    pthread_mutex_init(&p->lock, NULL);
+    pthread_cond_init(&p->wake, NULL);
+    p->queue_max = s->queue_max;
+    p->job_workers = s->job_workers ? s->job_workers : s->workers;
+    p->job_fn = s->job_fn;
+    p->job_ctx = s->job_ctx;
+    pthread_attr_t attr;
+    pthread_attr_init(&attr);
+    if (pthread_attr_setstacksize(&attr, s->stack_bytes) != 0) {
+        pthread_attr_destroy(&attr);
+        pool_destroy(p);
+        CF_ERROR(err, CF_EINVAL, "pool: stack size %zu refused",
+                 s->stack_bytes);
+        return NULL;
+    }
+    for (int k = 0; k < s->workers; k++) {
+        if (pthread_create(&p->threads[k], &attr, worker_main, p) != 0) {
+            pthread_attr_destroy(&attr);
+            pool_destroy(p);
+            CF_ERROR(err, CF_EIO, "pool: cannot start worker %d", k);
+            return NULL;
+        }
+        p->n_threads++;
+    }
+    pthread_attr_destroy(&attr);
+    return p;
+}
+
+enum cf_status
+pool_reserve(pool *p)
+{
+    enum cf_status st = CF_OK;
+    pthread_mutex_lock(&p->lock);
+    if (p->stopping)
+        st = CF_EINVAL;
+    else if (p->queued >= p->queue_max + (p->n_threads - p->busy))
+        st = CF_ELIMIT; /* idle workers take tasks at once: they count */
+    else
+        p->queued++;
+    pthread_mutex_unlock(&p->lock);
+    return st;
+}
+
+void
+pool_submit_reserved(pool *p, struct pool_task *t)
+{
+    t->next = NULL;
+    pthread_mutex_lock(&p->lock);
+    if (p->tail)
+        p->tail->next = t;
+    else
+        p->head = t;
+    p->tail = t;
+    pthread_cond_signal(&p->wake);
+    pthread_mutex_unlock(&p->lock);
+}
+
+void
+pool_unreserve(pool *p)
+{
+    pthread_mutex_lock(&p->lock);
+    p->queued--;
+    pthread_cond_broadcast(&p->wake);
+    pthread_mutex_unlock(&p->lock);
+}
+
+void
+pool_notify_jobs(pool *p)
+{
+    pthread_mutex_lock(&p->lock);
+    p->job_gen++;
+    pthread_cond_broadcast(&p->wake);
+    pthread_mutex_unlock(&p->lock);
+}
+
+void
+pool_stop_jobs(pool *p)
+{
+    pthread_mutex_lock(&p->lock);
+    p->jobs_stopped = true;
+    pthread_mutex_unlock(&p->lock);
+}
+
+void
+pool_get_stats(pool *p, struct pool_stats *out)
+{
+    pthread_mutex_lock(&p->lock);
+    out->workers = p->n_threads;
+    out->busy = p->busy;
+    out->queued = p->queued;
+    out->queue_max = p->queue_max;
+    out->tasks_run = p->tasks_run;
+    pthread_mutex_unlock(&p->lock);
+}
+
+void
+pool_destroy(pool *p)
+{
+    if (!p)
+        return;
+    pthread_mutex_lock(&p->lock);
+    p->stopping = true;
+    pthread_cond_broadcast(&p->wake);
+    pthread_mutex_unlock(&p->lock);
+    for (int k = 0; k < p->n_threads; k++)
+        pthread_join(p->threads[k], NULL);
+    pthread_cond_destroy(&p->wake);
+    pthread_mutex_destroy(&p->lock);
+    free(p->threads);
+    free(p);
+}

@@ -1,0 +1,289 @@
+/*
+ * work.c - the synchronous routes and the execution of one recipe, on
+ * worker threads (see work.h).
+ *
+ * The body is checked for nesting depth before cJSON sees it, then parsed
+ * and validated by api/ (every field error collected), run with the
+ * steps' wall-time budget set from the request's deadline, and rendered.
+ * The deadline is a bound, not a promise: a step checks it between QP
+ * solves, so a request ends at most one QP past it, then answers 503
+ * deadline-exceeded.
+ */
+#include "server/work.h"
+
+#include "api/airfoil_io.h"
+#include "api/document.h"
+#include "api/jobspec.h"
+#include "api/request.h"
+#include "api/run.h"
+#include "server/http.h"
+#include "server/jobview.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void
+work_output_clear(struct work_output *out)
+{
+    free(out->body);
+    free(out->summary);
+    memset(out, 0, sizeof *out);
+}
+
+static void
+fail(struct work_output *out, enum problem_kind kind, const char *msg)
+{
+    out->ok = false;
+    out->kind = kind;
+    snprintf(out->detail, sizeof out->detail, "%s", msg);
+}
+
+/* Sets every step's wall-time budget to what is left before deadline. */
+static void
+set_time_limits(struct recipe *recipe, int64_t deadline_ms)
+{
+    double left = (double)(deadline_ms - server_now_ms());
+    if (left < 1.0)
+        left = 1.0;
+    for (int k = 0; k < recipe->n_steps; k++) {
+        if (recipe->steps[k].surface == RECIPE_LE)
+            recipe->steps[k].le.time_limit_ms = left;
+        else
+            recipe->steps[k].surf.time_limit_ms = left;
+    }
+}
+
+static bool
+hit_deadline(const struct run_result *r, int64_t deadline_ms)
+{
+    if (server_now_ms() < deadline_ms)
+        return false;
+    for (int k = 0; k < r->n_steps; k++)
+        if (r->step[k].outcome == CF_SEARCH_LIMIT)
+            return true;
+    return false;
+}
+
+static void
+render(const struct run_result *r, const struct recipe *recipe,
+       const char *name, enum work_mode mode, struct work_output *out)
+{
+    struct cf_error err;
+    cf_error_init(&err);
+    enum cf_status st;
+    if (mode == WORK_SELIG) {
+        struct airfoil_io_view v = {
+            name, r->caller_upper.x, r->caller_upper.y,
+            (size_t)r->caller_upper.n, r->caller_lower.x, r->caller_lower.y,
+            (size_t)r->caller_lower.n};
+        st = airfoil_io_write(&v, AIRFOIL_IO_SELIG, -1, 0, &out->body,
+                              &out->len, &err);
+    } else {
+        st = document_write(r, mode == WORK_ANALYSIS ? NULL : recipe, name,
+                            &out->body, &out->len, &err);
+    }
+    if (st == CF_OK && mode == WORK_VARIANT)
+        st = jobspec_summary_row(r, recipe, &out->summary,
+                                 &out->summary_len, &err);
+    if (st != CF_OK) {
+        fail(out, problem_kind_for_run(st), err.msg);
+        return;
+    }
+    out->ok = true;
+}
+
+void
+work_execute(const struct airfoil_json_airfoil *af, struct recipe *recipe,
+             enum work_mode mode, int64_t deadline_ms,
+             struct work_output *out)
+{
+    memset(out, 0, sizeof *out);
+    struct recipe none;
+    memset(&none, 0, sizeof none);
+    struct recipe *use = mode == WORK_ANALYSIS ? &none : recipe;
+    set_time_limits(use, deadline_ms);
+    struct run_result r;
+    run_result_init(&r);
+    struct cf_error err;
+    cf_error_init(&err);
+    enum cf_status st = run_recipe(&af->data, af->normalize, use, &r, &err);
+    if (st != CF_OK) {
+        fail(out, problem_kind_for_run(st), err.msg);
+    } else if (hit_deadline(&r, deadline_ms)) {
+        fail(out, PROBLEM_DEADLINE_EXCEEDED,
+             "the recipe ran past the request's deadline");
+    } else {
+        render(&r, use, af->data.name ? af->data.name : "", mode, out);
+    }
+    run_result_clear(&r);
+}
+
+/* Parses rq's body into *doc, or replies with the problem. */
+static bool
+parse_body(struct request *rq, cJSON **doc)
+{
+    struct cf_error err;
+    cf_error_init(&err);
+    *doc = NULL;
+    if (rq->len == 0) {
+        reply_problem(rq, PROBLEM_INVALID_JSON, NULL, "the body is empty");
+        return false;
+    }
+    if (airfoil_json_check_depth(rq->body, rq->len, AIRFOIL_JSON_MAX_DEPTH,
+                                 &err) != CF_OK) {
+        reply_problem(rq, PROBLEM_TOO_DEEP, NULL, "%s", err.msg);
+        return false;
+    }
+    enum cf_status st = airfoil_json_doc_parse(rq->body, rq->len, doc, &err);
+    if (st != CF_OK) {
+        reply_problem(rq, st == CF_EPARSE ? PROBLEM_INVALID_JSON
+                                          : problem_kind_for_parse(st),
+                      NULL, "%s", err.msg);
+        return false;
+    }
+    return true;
+}
+
+static void
+reply_field_errors(struct request *rq, enum cf_status st,
+                   const struct recipe_errors *errs)
+{
+    int n = recipe_errors_total(errs);
+    reply_problem(rq, problem_kind_for_parse(st), errs,
+                  n == 1 ? "1 field is invalid" : "%d fields are invalid", n);
+}
+
+static void
+run_sync(struct request *rq, bool analysis)
+{
+    cJSON *doc = NULL;
+    if (!parse_body(rq, &doc))
+        return;
+    struct request_smooth req;
+    request_smooth_init(&req);
+    struct recipe_errors errs;
+    recipe_errors_init(&errs);
+    enum cf_status st = request_smooth_parse(doc, analysis, &req, &errs);
+    cJSON_Delete(doc);
+    if (st != CF_OK) {
+        reply_field_errors(rq, st, &errs);
+        request_smooth_clear(&req);
+        return;
+    }
+    enum work_mode mode = analysis       ? WORK_ANALYSIS
+                          : rq->want_text ? WORK_SELIG
+                                          : WORK_DOCUMENT;
+    struct work_output out;
+    work_execute(&req.airfoil, &req.recipe, mode, rq->deadline_ms, &out);
+    request_smooth_clear(&req);
+    if (!out.ok) {
+        reply_problem(rq, out.kind, NULL, "%s", out.detail);
+    } else {
+        reply_owned(rq, 200, mode == WORK_SELIG ? "text/plain; charset=utf-8"
+                                                : "application/json",
+                    out.body, out.len);
+        out.body = NULL;
+    }
+    work_output_clear(&out);
+}
+
+void
+work_smooth(struct request *rq)
+{
+    run_sync(rq, false);
+}
+
+void
+work_curvature(struct request *rq)
+{
+    run_sync(rq, true);
+}
+
+/* Whether the store can take n more queued variants. */
+static bool
+admit_variants(struct request *rq, int n)
+{
+    struct server *srv = rq->srv;
+    struct store_counts c;
+    struct cf_error err;
+    cf_error_init(&err);
+    if (srv->ops->counts(srv->store, &c, &err) != CF_OK) {
+        atomic_store(&srv->store_failed, true);
+        reply_problem(rq, PROBLEM_UNAVAILABLE, NULL, "job store: %s",
+                      err.msg);
+        return false;
+    }
+    long waiting = c.variants[STORE_VARIANT_QUEUED];
+    if (waiting + n > srv->cfg.job_queue_max) {
+        metrics_reject(&srv->metrics, METRICS_REJECT_QUEUE_FULL);
+        reply_problem(rq, PROBLEM_OVERLOADED, NULL,
+                      "%ld job variants wait; %d more would pass the limit "
+                      "of %ld", waiting, n, srv->cfg.job_queue_max);
+        return false;
+    }
+    return true;
+}
+
+static void
+store_job(struct request *rq, const struct jobspec *js)
+{
+    struct server *srv = rq->srv;
+    char id[STORE_ID_SIZE] = "j-";
+    server_random_hex(id + 2);
+    struct store_new_job nj = {
+        id, js->name ? js->name : "", rq->idem_key, js->canonical,
+        js->airfoil, js->n_variants, (const char *const *)js->recipes,
+        (const char *const *)js->parameters, server_wall_ms()};
+    struct store_job job;
+    bool replayed = false, conflict = false;
+    struct cf_error err;
+    cf_error_init(&err);
+    enum cf_status st = srv->ops->put_job(srv->store, &nj, &job, &replayed,
+                                          &conflict, &err);
+    if (conflict) {
+        reply_problem(rq, PROBLEM_IDEMPOTENCY_KEY_REUSE, NULL,
+                      "Idempotency-Key %s was used with another body",
+                      rq->idem_key);
+        return;
+    }
+    if (st != CF_OK) {
+        atomic_store(&srv->store_failed, true);
+        reply_problem(rq, PROBLEM_UNAVAILABLE, NULL, "job store: %s",
+                      err.msg);
+        return;
+    }
+    atomic_store(&srv->store_failed, false);
+    char *doc = NULL;
+    size_t len = 0;
+    if (jobview_job_doc(&job, &doc, &len, &err) != CF_OK) {
+        reply_problem(rq, PROBLEM_OUT_OF_MEMORY, NULL, "%s", err.msg);
+        return;
+    }
+    reply_owned(rq, 202, "application/json", doc, len);
+    snprintf(rq->reply.location, sizeof rq->reply.location, "/v1/jobs/%s",
+             job.id);
+    rq->reply.retry_after = 1;
+    rq->reply.replayed = replayed;
+    if (!replayed)
+        pool_notify_jobs(srv->pool);
+}
+
+void
+work_submit_job(struct request *rq)
+{
+    cJSON *doc = NULL;
+    if (!parse_body(rq, &doc))
+        return;
+    struct jobspec js;
+    jobspec_init(&js);
+    struct recipe_errors errs;
+    recipe_errors_init(&errs);
+    enum cf_status st = jobspec_parse(doc, &js, &errs);
+    cJSON_Delete(doc);
+    if (st != CF_OK)
+        reply_field_errors(rq, st, &errs);
+    else if (admit_variants(rq, js.n_variants))
+        store_job(rq, &js);
+    jobspec_clear(&js);
+}
