@@ -13,8 +13,9 @@
  *       second, the p50 and p99 of the per-call wall time and the CPU time
  *       per call are printed as a table line and as one machine-readable
  *       "bench-http mode=inproc threads=T rps=... p50_ms=... p99_ms=..."
- *       line. --doc-out writes the result document of one call (to compare
- *       with the daemon's answer). --process-loop runs `CFACS smooth
+ *       line (--threads none: no thread setting). --doc-out writes the
+ *       result document of one call (to compare with the daemon's
+ *       answer). --process-loop runs `CFACS smooth
  *       --preset NAME AIRFOIL -o /dev/null` back to back for S seconds as
  *       a reference (that measures exec and start-up too, not the work).
  *
@@ -32,6 +33,7 @@
 #include <cJSON.h>
 #include <errno.h>
 #include <pthread.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -432,7 +434,8 @@ static int
 usage(void)
 {
     fputs("usage: bench-inproc --body-out FILE [--preset NAME] AIRFOIL\n"
-          "       bench-inproc --body FILE [--threads 1,2|none] [--seconds S]\n"
+          "       bench-inproc --body FILE [--threads 1,2|none] "
+          "[--seconds S]\n"
           "                    [--doc-out FILE] [--process-loop CFACS "
           "--airfoil FILE [--preset NAME]]\n",
           stderr);

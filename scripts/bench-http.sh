@@ -16,8 +16,11 @@
 #   bench-http mode=http workers=2 conns=4 rps=... p50_ms=... p99_ms=...
 #   bench-http mode=inproc threads=2 rps=... p50_ms=... p99_ms=...
 #   bench-http target=throughput conns=4 ratio=... want=0.80 met=yes|no
-#   bench-http target=tail conns=4 ratio=... want=3 met=yes|no
-# and a table of the same.
+#       cpu_ratio=... quiet_rounds=N quiet_ratio=...
+#   bench-http target=tail conns=4 ratio=... want=3 met=yes|no ...
+# and a table of the same. ratio and met come from the medians over all
+# rounds; quiet_ratio is the median of the per-round ratios of the rounds
+# in which other processes used at most 10% of the CPUs.
 #
 # Targets (the issue): the daemon at 4 and at 32 connections reaches >= 80%
 # of the requests/s of 2 in-process threads, and p99 <= 3 x p50 at 4
@@ -30,17 +33,19 @@
 # share of all CPUs that other processes used (other_cpu%). cpu_ms/req of
 # the daemon next to that of the in-process work is the HTTP overhead
 # that wrk does not distort; other_cpu% above a few percent means the
-# machine was not quiet and the req/s figures are low by about that much.
-# No CPU pinning: on a 2-CPU machine any taskset split would leave the
-# daemon fewer CPUs than the in-process run has.
+# machine was not quiet and the req/s figures are low by about that much
+# (a neighbour on the host is not seen: it shows only as a higher CPU
+# time per request, of the in-process work too). No CPU pinning: on a
+# 2-CPU machine any taskset split would leave the daemon fewer CPUs than
+# the in-process run has.
 #
 # Settings (environment): BENCH_SECONDS (each wrk run, 10),
-# BENCH_INPROC_SECONDS (each in-process setting, 5), BENCH_ROUNDS (1;
-# rounds alternate the order http/in-process, and the summary takes
-# medians), BENCH_CONNECTIONS ("1 4 32"), BENCH_WORKERS (2),
-# BENCH_IO_THREADS (the daemon's default when unset), BENCH_AIRFOIL,
-# BENCH_PRESET (cleanup), BENCH_PROCESS_LOOP (1: also time `cfacs smooth`
-# processes; 0: skip).
+# BENCH_INPROC_SECONDS (each in-process setting, 5), BENCH_ROUNDS (3:
+# rounds alternate the order http/in-process, and the summary takes the
+# medians; about 45 s a round), BENCH_CONNECTIONS ("1 4 32"),
+# BENCH_WORKERS (2), BENCH_IO_THREADS (the daemon's default when unset),
+# BENCH_AIRFOIL, BENCH_PRESET (cleanup), BENCH_PROCESS_LOOP (1: also time
+# `cfacs smooth` processes; 0: skip).
 set -eu
 
 build=${1:-build}
@@ -51,7 +56,7 @@ airfoil=${BENCH_AIRFOIL:-tests/data/airfoils/sc20714.dat}
 preset=${BENCH_PRESET:-cleanup}
 seconds=${BENCH_SECONDS:-10}
 inproc_seconds=${BENCH_INPROC_SECONDS:-5}
-rounds=${BENCH_ROUNDS:-1}
+rounds=${BENCH_ROUNDS:-3}
 connections=${BENCH_CONNECTIONS:-"1 4 32"}
 workers=${BENCH_WORKERS:-2}
 io_threads=${BENCH_IO_THREADS:-}
@@ -113,6 +118,12 @@ calc() {
     awk "BEGIN { v = $1; printf \"${2:-%.3f}\", v }"
 }
 
+# pct EXPR: a CPU share in percent, whole, at least 0 (the ticks of /proc
+# are 10 ms, so a share near 0 can come out slightly negative).
+pct() {
+    awk "BEGIN { v = $1; printf \"%.0f\", v < 0.5 ? 0 : v }"
+}
+
 # yesno EXPR: "yes" when the awk condition holds.
 yesno() {
     awk "BEGIN { print ($1) ? \"yes\" : \"no\" }"
@@ -125,17 +136,20 @@ proc_cpu() {
     sed 's/^.*) //' "/proc/$1/stat" | awk '{ print $12 + $13 }'
 }
 
-# sys_busy: busy ticks of the whole machine (every CPU, all processes).
+# sys_busy: ticks the whole machine (every CPU) spent in processes (user,
+# nice, system), then in interrupts (irq, softirq: mostly the loopback
+# network work, not charged to a process when it runs on an idle CPU).
 sys_busy() {
-    awk '/^cpu / { print $2 + $3 + $4 + $7 + $8 + $9; exit }' /proc/stat
+    awk '/^cpu / { print $2 + $3 + $4, $7 + $8; exit }' /proc/stat
 }
 
 # http_raw PORT REQUEST_FILE OUT: sends the bytes of REQUEST_FILE on one
-# connection and stores all the daemon answers until it closes.
+# connection and stores all the daemon answers until it closes (30 s at
+# most).
 http_raw() {
     exec 3<>"/dev/tcp/127.0.0.1/$1"
     cat "$2" >&3
-    cat <&3 >"$3"
+    timeout 30 cat <&3 >"$3" || true
     exec 3<&-
 }
 
@@ -162,7 +176,7 @@ body_len=$(wc -c <"$body" | tr -d ' ')
     --doc-out "$tmp/inproc-doc.json" >/dev/null
 
 # rows: one line per measurement,
-#   round kind setting rps p50 p99 cpu_ms wrk_cpu_ms other_cpu_pct
+#   round kind setting rps p50 p99 cpu_ms wrk_cpu_ms other_cpu_pct irq_pct
 rows="$tmp/rows"
 : >"$rows"
 
@@ -179,7 +193,8 @@ start_daemon() {
     daemon_pid=$!
     port=""
     for _ in $(seq 1 100); do
-        port=$(sed -n 's|^listening http://127\.0\.0\.1:\([0-9][0-9]*\)$|\1|p' \
+        port=$(sed -n \
+            's|^listening http://127\.0\.0\.1:\([0-9][0-9]*\)$|\1|p' \
             "$tmp/daemon.out")
         if [ -n "$port" ] || ! kill -0 "$daemon_pid" 2>/dev/null; then
             break
@@ -250,16 +265,17 @@ http_round() { # ROUND
     if [ "$1" = 1 ]; then
         check_daemon
     fi
-    local c t d0 d1 s0 s1 line wall wu ws n rps p50 p99 bad dcpu wcpu other
+    local c t d0 d1 s0 s1 i0 i1 line wall wu ws n rps p50 p99 bad dcpu wcpu
+    local other irq
     for c in $connections; do
         t=$((c < 2 ? c : 2))
         d0=$(proc_cpu "$daemon_pid")
-        s0=$(sys_busy)
+        read -r s0 i0 < <(sys_busy)
         { time wrk -t "$t" -c "$c" -d "${seconds}s" --timeout 10s --latency \
             -s "$lua" "http://127.0.0.1:$port/v1/smooth" -- "$body" \
             >"$tmp/wrk.txt" 2>&1; } 2>"$tmp/time.txt"
         d1=$(proc_cpu "$daemon_pid")
-        s1=$(sys_busy)
+        read -r s1 i1 < <(sys_busy)
         line=$(grep '^wrk-result ' "$tmp/wrk.txt" || true)
         if [ -z "$line" ]; then
             echo "bench-http: wrk at $c connections printed no result:" >&2
@@ -277,14 +293,16 @@ http_round() { # ROUND
         [ "$n" -gt 0 ] || n=1
         dcpu=$(calc "($d1 - $d0) * 1000 / $clk_tck / $n")
         wcpu=$(calc "($wu + $ws) * 1000 / $n")
-        other=$(calc "(($s1 - $s0 - $d1 + $d0) / $clk_tck - $wu - $ws) \
-            * 100 / ($wall * $ncpu)" "%.0f")
-        echo "$1 http conns=$c $rps $p50 $p99 $dcpu $wcpu $other" >>"$rows"
+        other=$(pct "(($s1 - $s0 - $d1 + $d0) / $clk_tck - $wu - $ws) \
+            * 100 / ($wall * $ncpu)")
+        irq=$(pct "($i1 - $i0) / $clk_tck * 100 / ($wall * $ncpu)")
+        echo "$1 http conns=$c $rps $p50 $p99 $dcpu $wcpu $other $irq" \
+            >>"$rows"
         echo "bench-http-round round=$1 mode=http workers=$workers conns=$c" \
              "threads=$t requests=$n rps=$rps p50_ms=$p50 p99_ms=$p99" \
              "p90_ms=$(kv "$line" p90_ms) max_ms=$(kv "$line" max_ms)" \
              "daemon_cpu_ms_per_req=$dcpu wrk_cpu_ms_per_req=$wcpu" \
-             "other_cpu_pct=$other errors=$bad"
+             "other_cpu_pct=$other irq_pct=$irq errors=$bad"
         if [ "$bad" -ne 0 ]; then
             echo "bench-http: $bad requests at $c connections failed (not" \
                  "2xx, or socket errors):" >&2
@@ -305,24 +323,27 @@ inproc_run() { # ROUND THREADS|process
     else
         args+=(--threads "$2")
     fi
-    local s0 s1 out line n cpu secs other
-    s0=$(sys_busy)
+    local s0 s1 i0 i1 out line n cpu secs other irq
+    read -r s0 i0 < <(sys_busy)
     out=$("$build/bench-inproc" "${args[@]}")
-    s1=$(sys_busy)
+    read -r s1 i1 < <(sys_busy)
     line=$(printf '%s\n' "$out" | grep "^bench-http mode=$mode ")
     n=$(kv "$line" calls)
     cpu=$(kv "$line" cpu_ms_per_call)
     secs=$(kv "$line" seconds)
-    other=$(calc "(($s1 - $s0) / $clk_tck - $n * $cpu / 1000) * 100 / \
-        ($secs * $ncpu)" "%.0f")
+    other=$(pct "(($s1 - $s0) / $clk_tck - $n * $cpu / 1000) * 100 / \
+        ($secs * $ncpu)")
+    irq=$(pct "($i1 - $i0) / $clk_tck * 100 / ($secs * $ncpu)")
     if [ "$mode" = process ]; then
         printf '%s process loop' "$1" >>"$rows"
     else
         printf '%s inproc threads=%s' "$1" "$2" >>"$rows"
     fi
-    printf ' %s %s %s %s - %s\n' "$(kv "$line" rps)" "$(kv "$line" p50_ms)" \
-        "$(kv "$line" p99_ms)" "$cpu" "$other" >>"$rows"
-    echo "bench-http-round round=$1 ${line#bench-http } other_cpu_pct=$other"
+    printf ' %s %s %s %s - %s %s\n' "$(kv "$line" rps)" \
+        "$(kv "$line" p50_ms)" "$(kv "$line" p99_ms)" "$cpu" "$other" "$irq" \
+        >>"$rows"
+    echo "bench-http-round round=$1 ${line#bench-http }" \
+         "other_cpu_pct=$other irq_pct=$irq"
 }
 
 inproc_round() { # ROUND
@@ -349,7 +370,8 @@ echo "bench-http: load average after: $(cut -d ' ' -f 1-3 /proc/loadavg)"
 
 # --- summary: medians over the rounds -------------------------------------
 
-# summary lines: kind setting rps p50 p99 cpu wcpu other rps_min rps_max n
+# summary lines: kind setting rps p50 p99 cpu wcpu other irq rps_min
+# rps_max n
 awk '
 function median(key, col,    n, i, j, v, t) {
     n = cnt[key]
@@ -359,13 +381,15 @@ function median(key, col,    n, i, j, v, t) {
         for (j = i; j > 1 && v[j - 1] + 0 > v[j] + 0; j--) {
             t = v[j]; v[j] = v[j - 1]; v[j - 1] = t
         }
-    return n % 2 ? v[(n + 1) / 2] : sprintf("%.3f", (v[n / 2] + v[n / 2 + 1]) / 2)
+    if (n % 2) return v[(n + 1) / 2]
+    return sprintf(col == 4 ? "%.1f" : col >= 9 ? "%.0f" : "%.3f",
+                   (v[n / 2] + v[n / 2 + 1]) / 2)
 }
 {
     key = $2 " " $3
     if (!(key in cnt)) { order[++nkeys] = key; cnt[key] = 0 }
     n = ++cnt[key]
-    for (c = 4; c <= 9; c++) val[key, n, c] = $c
+    for (c = 4; c <= 10; c++) val[key, n, c] = $c
     if (n == 1 || $4 + 0 < lo[key]) lo[key] = $4 + 0
     if (n == 1 || $4 + 0 > hi[key]) hi[key] = $4 + 0
 }
@@ -373,21 +397,21 @@ END {
     for (k = 1; k <= nkeys; k++) {
         key = order[k]
         printf "%s", key
-        for (c = 4; c <= 9; c++) printf " %s", median(key, c)
+        for (c = 4; c <= 10; c++) printf " %s", median(key, c)
         printf " %s %s %d\n", lo[key], hi[key], cnt[key]
     }
 }' "$rows" >"$tmp/summary"
 
 echo
-printf '%-20s %9s %9s %9s %11s %11s %10s' setting req/s p50_ms p99_ms \
-    cpu_ms/req wrk_cpu_ms other_cpu%
+printf '%-20s %9s %9s %9s %11s %11s %10s %5s' setting req/s p50_ms p99_ms \
+    cpu_ms/req wrk_cpu_ms other_cpu% irq%
 if [ "$rounds" -gt 1 ]; then
     printf ' %17s' "req/s min-max"
 fi
 echo
-while read -r kind setting rps p50 p99 cpu wcpu other lo hi n; do
-    printf '%-20s %9s %9s %9s %11s %11s %10s' "$kind $setting" "$rps" \
-        "$p50" "$p99" "$cpu" "$wcpu" "$other"
+while read -r kind setting rps p50 p99 cpu wcpu other irq lo hi n; do
+    printf '%-20s %9s %9s %9s %11s %11s %10s %5s' "$kind $setting" "$rps" \
+        "$p50" "$p99" "$cpu" "$wcpu" "$other" "$irq"
     if [ "$rounds" -gt 1 ]; then
         printf ' %17s' "$lo-$hi"
     fi
@@ -395,21 +419,24 @@ while read -r kind setting rps p50 p99 cpu wcpu other lo hi n; do
     case "$kind" in
     http) echo "bench-http mode=http workers=$workers $setting rps=$rps" \
                "p50_ms=$p50 p99_ms=$p99 daemon_cpu_ms_per_req=$cpu" \
-               "wrk_cpu_ms_per_req=$wcpu other_cpu_pct=$other rounds=$n" \
+               "wrk_cpu_ms_per_req=$wcpu other_cpu_pct=$other irq_pct=$irq" \
+               "rounds=$n" \
                >>"$tmp/lines" ;;
     inproc) echo "bench-http mode=inproc $setting rps=$rps p50_ms=$p50" \
                  "p99_ms=$p99 cpu_ms_per_call=$cpu other_cpu_pct=$other" \
-                 "rounds=$n" >>"$tmp/lines" ;;
+                 "irq_pct=$irq rounds=$n" >>"$tmp/lines" ;;
     process) echo "bench-http mode=process procs=1 rps=$rps p50_ms=$p50" \
                   "p99_ms=$p99 cpu_ms_per_call=$cpu other_cpu_pct=$other" \
-                  >>"$tmp/lines" ;;
+                  "irq_pct=$irq" >>"$tmp/lines" ;;
     esac
 done <"$tmp/summary"
 echo "(medians over $rounds round(s). cpu_ms/req: CPU time of the daemon"
 echo " (all threads) or of the in-process work, per request; wrk_cpu_ms:"
 echo " wrk's own CPU per request; other_cpu%: share of all $ncpu CPUs that"
-echo " other processes used during the run; process loop: one \`cfacs"
-echo " smooth\` process after another, exec and start-up included)"
+echo " other processes used during the run; irq%: share spent in interrupts"
+echo " (mostly loopback networking on an otherwise idle CPU, charged to no"
+echo " process); process loop: one \`cfacs smooth\` process after another,"
+echo " exec and start-up included)"
 echo
 cat "$tmp/lines"
 
@@ -418,6 +445,22 @@ sfield() { srow "$1" | awk -v k="$2" '{ print $k }'; }
 
 ip2=$(sfield "inproc threads=2" 3)
 ip2cpu=$(sfield "inproc threads=2" 6)
+
+# quiet_median RATIO...: the median of the given ratios ("-" for none).
+quiet_median() {
+    if [ "$#" -eq 0 ]; then
+        echo -
+        return
+    fi
+    printf '%s\n' "$@" | sort -g | awk '{ v[++n] = $1 } END {
+        if (!n) print "-"
+        else if (n % 2) print v[(n + 1) / 2]
+        else printf "%.3f\n", (v[n / 2] + v[n / 2 + 1]) / 2 }'
+}
+
+# Throughput: ratio of the medians; with several rounds also each round's
+# own ratio, marked * when other processes used more than 10% of the CPUs
+# in either of its two runs, and the median over the other (quiet) rounds.
 for c in 4 32; do
     if [ -z "$(srow "http conns=$c")" ]; then
         continue
@@ -427,31 +470,53 @@ for c in 4 32; do
     ratio=$(calc "$h / $ip2")
     eff=$(calc "$ip2cpu / $hcpu")
     per_round=""
-    if [ "$rounds" -gt 1 ]; then
-        per_round=" per round:"
-        for r in $(seq 1 "$rounds"); do
-            a=$(awk -v r="$r" -v s="conns=$c" \
-                '$1 == r && $2 == "http" && $3 == s { print $4 }' "$rows")
-            b=$(awk -v r="$r" \
-                '$1 == r && $3 == "threads=2" { print $4 }' "$rows")
-            per_round="$per_round $(calc "$a / $b" "%.2f")"
-        done
-        per_round=";$per_round"
-    fi
+    quiet=()
+    for r in $(seq 1 "$rounds"); do
+        read -r a ao < <(awk -v r="$r" -v s="conns=$c" \
+            '$1 == r && $2 == "http" && $3 == s { print $4, $9 }' "$rows")
+        read -r b bo < <(awk -v r="$r" \
+            '$1 == r && $3 == "threads=2" { print $4, $9 }' "$rows")
+        q=$(calc "$a / $b" "%.3f")
+        if [ "$(yesno "$ao > 10 || $bo > 10")" = yes ]; then
+            per_round="$per_round $q*"
+        else
+            per_round="$per_round $q"
+            quiet+=("$q")
+        fi
+    done
+    qratio=$(quiet_median ${quiet[@]+"${quiet[@]}"})
     echo "bench-http target=throughput conns=$c ratio=$ratio want=0.80" \
-         "met=$(yesno "$ratio >= 0.80") cpu_ratio=$eff"
+         "met=$(yesno "$ratio >= 0.80") cpu_ratio=$eff" \
+         "quiet_rounds=${#quiet[@]} quiet_ratio=$qratio"
     echo "  daemon at $c connections $h req/s / in-process 2 threads $ip2" \
-         "req/s = $ratio (target >= 0.80)$per_round; CPU per request," \
+         "req/s = $ratio (target >= 0.80); per round:$per_round" \
+         "(* disturbed), quiet rounds' median $qratio; CPU per request," \
          "in-process / daemon = $eff"
 done
 if [ -n "$(srow "http conns=4")" ]; then
     p50=$(sfield "http conns=4" 4)
     p99=$(sfield "http conns=4" 5)
     ratio=$(calc "$p99 / $p50")
+    per_round=""
+    quiet=()
+    for r in $(seq 1 "$rounds"); do
+        read -r a b ao < <(awk -v r="$r" '$1 == r && $2 == "http" &&
+            $3 == "conns=4" { print $5, $6, $9 }' "$rows")
+        q=$(calc "$b / $a" "%.3f")
+        if [ "$(yesno "$ao > 10")" = yes ]; then
+            per_round="$per_round $q*"
+        else
+            per_round="$per_round $q"
+            quiet+=("$q")
+        fi
+    done
+    qratio=$(quiet_median ${quiet[@]+"${quiet[@]}"})
     echo "bench-http target=tail conns=4 ratio=$ratio want=3" \
-         "met=$(yesno "$ratio <= 3")"
+         "met=$(yesno "$ratio <= 3") quiet_rounds=${#quiet[@]}" \
+         "quiet_ratio=$qratio"
     echo "  daemon at 4 connections: p99 $p99 ms / p50 $p50 ms = $ratio" \
-         "(target <= 3)"
+         "(target <= 3); per round:$per_round (* disturbed), quiet rounds'" \
+         "median $qratio"
 fi
 noisy=$(awk '$9 != "-" && $9 + 0 > 10 { n++ } END { print n + 0 }' "$rows")
 if [ "$noisy" -gt 0 ]; then

@@ -165,8 +165,9 @@ pool_submit_reserved(pool *p, struct pool_task *t)
     else
         p->head = t;
     p->tail = t;
-    pthread_cond_signal(&p->wake);
     pthread_mutex_unlock(&p->lock);
+    pthread_cond_signal(&p->wake); /* after unlocking: the woken worker
+                                    * need not wait for the mutex */
 }
 
 void
