@@ -9,6 +9,7 @@
  */
 #include "refcheck.h"
 
+#include "core/baseline.h"
 #include "core/smoother.h"
 
 #include <cJSON.h>
@@ -18,6 +19,7 @@
 #include <string.h>
 
 #define REFCHECK_NESTING 64
+#define CDISC_TOL 1e-9 /* cdisc: deterministic, agreement near rounding */
 
 /* Reads a numeric array member into a malloc'd buffer. */
 static double *
@@ -82,6 +84,23 @@ n0_tie(const cJSON *c, int ours, double target)
     return false;
 }
 
+/* The thickness_x option (a number or an array) into stations. */
+static int
+read_stations(const cJSON *opt, double *stations)
+{
+    int ns = 0;
+    const cJSON *th = cJSON_GetObjectItemCaseSensitive(opt, "thickness_x");
+    const cJSON *it;
+    cJSON_ArrayForEach(it, th)
+    {
+        if (cJSON_IsNumber(it) && ns < CF_MAX_STATIONS)
+            stations[ns++] = it->valuedouble;
+    }
+    if (cJSON_IsNumber(th))
+        stations[ns++] = th->valuedouble;
+    return ns;
+}
+
 static void
 settings_from_options(const cJSON *opt, struct cf_surface_settings *s)
 {
@@ -97,15 +116,7 @@ settings_from_options(const cJSON *opt, struct cf_surface_settings *s)
         s->n0 = kr->valueint;
     } else if (cJSON_IsFalse(kr) || cJSON_IsNull(kr))
         s->knot_reduction = CF_KNOTS_OFF;
-    const cJSON *th = cJSON_GetObjectItemCaseSensitive(opt, "thickness_x");
-    const cJSON *it;
-    cJSON_ArrayForEach(it, th)
-    {
-        if (cJSON_IsNumber(it) && s->n_stations < CF_MAX_STATIONS)
-            s->stations[s->n_stations++] = it->valuedouble;
-    }
-    if (cJSON_IsNumber(th))
-        s->stations[s->n_stations++] = th->valuedouble;
+    s->n_stations = read_stations(opt, s->stations);
 }
 
 /* max|v - ref| / max|y - ref| over n points. */
@@ -120,37 +131,71 @@ deviation(const double *v, const double *y, const double *ref, int n)
     return den > 0.0 ? num / den : (num > 0.0 ? HUGE_VAL : 0.0);
 }
 
+/* A surface case's data (x, y, ybar, options) and an output array. */
+struct surface_case {
+    int n;               /* points */
+    double *x, *y, *ref; /* the case's arrays (malloc'd) */
+    double *v;           /* our result */
+    bool lower;          /* surface is "lower" */
+    const cJSON *opt;    /* options object (borrowed) */
+    struct cf_airfoil af; /* view with the treated surface only */
+};
+
+static void
+surface_case_free(struct surface_case *sc)
+{
+    free(sc->x);
+    free(sc->y);
+    free(sc->ref);
+    free(sc->v);
+}
+
+/* Reads the fields every surface kind has; false (with a note) when one
+ * is missing or malformed. */
+static bool
+surface_case_load(const cJSON *c, struct surface_case *sc,
+                  struct refcheck_result *r)
+{
+    int ny = 0, nr = 0;
+    memset(sc, 0, sizeof *sc);
+    sc->x = read_array(c, "x", &sc->n);
+    sc->y = read_array(c, "y", &ny);
+    sc->ref = read_array(c, "ybar", &nr);
+    sc->v = malloc(sizeof(double) * (size_t)(sc->n > 0 ? sc->n : 1));
+    const cJSON *surf = cJSON_GetObjectItemCaseSensitive(c, "surface");
+    sc->opt = cJSON_GetObjectItemCaseSensitive(c, "options");
+    if (!sc->x || !sc->y || !sc->ref || !sc->v || sc->n != ny ||
+        sc->n != nr || !cJSON_IsObject(sc->opt)) {
+        snprintf(r->note, sizeof r->note, "case lacks x, y, ybar or options");
+        return false;
+    }
+    sc->lower =
+        cJSON_IsString(surf) && strcmp(surf->valuestring, "lower") == 0;
+    if (sc->lower) {
+        sc->af.n_lower = sc->n, sc->af.xl = sc->x, sc->af.yl = sc->y;
+    } else {
+        sc->af.n_upper = sc->n, sc->af.xu = sc->x, sc->af.yu = sc->y;
+    }
+    return true;
+}
+
 static void
 run_surface_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
 {
-    int n = 0, ny = 0, nr = 0;
-    double *x = read_array(c, "x", &n), *y = read_array(c, "y", &ny);
-    double *ref = read_array(c, "ybar", &nr);
-    double *v = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1));
-    const cJSON *surf = cJSON_GetObjectItemCaseSensitive(c, "surface");
-    const cJSON *opt = cJSON_GetObjectItemCaseSensitive(c, "options");
-    if (!x || !y || !ref || !v || n != ny || n != nr || !cJSON_IsObject(opt)) {
-        snprintf(r->note, sizeof r->note, "case lacks x, y, ybar or options");
+    struct surface_case sc;
+    if (!surface_case_load(c, &sc, r))
         goto done;
-    }
     struct cf_surface_settings s;
-    settings_from_options(opt, &s);
-    bool lower = cJSON_IsString(surf) && strcmp(surf->valuestring, "lower") == 0;
-    s.surface = lower ? CF_LOWER : CF_UPPER;
-    struct cf_airfoil af = {0};
-    if (lower) {
-        af.n_lower = n, af.xl = x, af.yl = y;
-    } else {
-        af.n_upper = n, af.xu = x, af.yu = y;
-    }
+    settings_from_options(sc.opt, &s);
+    s.surface = sc.lower ? CF_LOWER : CF_UPPER;
     struct cf_step_info info;
     struct cf_error err;
     cf_error_init(&err);
-    if (cf_smoother_surface(sm, &af, &s, v, &info, &err) != CF_OK) {
+    if (cf_smoother_surface(sm, &sc.af, &s, sc.v, &info, &err) != CF_OK) {
         snprintf(r->note, sizeof r->note, "core error: %s", err.msg);
         goto done;
     }
-    r->max_dev_rel = deviation(v, y, ref, n);
+    r->max_dev_rel = deviation(sc.v, sc.y, sc.ref, sc.n);
     r->n0 = info.n0;
     r->n0_ref = ref_n0(c);
     bool n0_ok = r->n0 == r->n0_ref ||
@@ -162,10 +207,95 @@ run_surface_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
                  r->max_dev_rel > 1e-4 ? "deviation above 1e-4 " : "",
                  n0_ok ? "" : "n0 differs");
 done:
-    free(x);
-    free(y);
-    free(ref);
-    free(v);
+    surface_case_free(&sc);
+}
+
+/* The smoothing spline (method.md 6): eps, xstart/xend; thickness_x are
+ * held stations. Agreement as for CFACS (equal epsilon), and the outcome
+ * must be "reached" unless the case says otherwise. */
+static void
+run_spline_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
+{
+    struct surface_case sc;
+    r->n0 = r->n0_ref = -1;
+    if (!surface_case_load(c, &sc, r))
+        goto done;
+    struct cf_smoothing_spline_settings s;
+    cf_smoothing_spline_settings_default(&s);
+    s.surface = sc.lower ? CF_LOWER : CF_UPPER;
+    s.epsilon = num_or(sc.opt, "eps", 0.0);
+    s.x_start = num_or(sc.opt, "xstart", 0.0);
+    s.x_end = num_or(sc.opt, "xend", 1.0);
+    s.n_stations = read_stations(sc.opt, s.stations);
+    s.hold_stations = s.n_stations > 0;
+    struct cf_step_info info;
+    struct cf_error err;
+    cf_error_init(&err);
+    if (cf_smoother_smoothing_spline(sm, &sc.af, &s, sc.v, &info, &err) !=
+        CF_OK) {
+        snprintf(r->note, sizeof r->note, "core error: %s", err.msg);
+        goto done;
+    }
+    const cJSON *reached = cJSON_GetObjectItemCaseSensitive(c, "reached");
+    bool want = cJSON_IsBool(reached) ? cJSON_IsTrue(reached) : true;
+    r->max_dev_rel = deviation(sc.v, sc.y, sc.ref, sc.n);
+    r->ok = r->max_dev_rel <= 1e-4 && info.reached == want;
+    if (!r->ok)
+        snprintf(r->note, sizeof r->note, "%s%s",
+                 r->max_dev_rel > 1e-4 ? "deviation above 1e-4 " : "",
+                 info.reached == want ? "" : "reached differs");
+done:
+    surface_case_free(&sc);
+}
+
+/* CDISC (method.md 6): lam, iters, xstart/xend, param ("x"; "t" for t =
+ * x^abar; "sqrt" for Campbell's t = sqrt(x)), eps (stop at the first
+ * sweep reaching it), thickness_x (rescaling stations). Deterministic, no
+ * search: agreement to CDISC_TOL, near rounding level. */
+static void
+run_cdisc_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
+{
+    struct surface_case sc;
+    r->n0 = r->n0_ref = -1;
+    if (!surface_case_load(c, &sc, r))
+        goto done;
+    struct cf_cdisc_settings s;
+    cf_cdisc_settings_default(&s);
+    s.surface = sc.lower ? CF_LOWER : CF_UPPER;
+    s.lambda = num_or(sc.opt, "lam", s.lambda);
+    double iters = num_or(sc.opt, "iters", s.sweeps);
+    /* out of range (or not finite) becomes a count the core refuses */
+    s.sweeps = iters >= 1.0 && iters <= CF_CDISC_MAX_SWEEPS ? (int)iters : 0;
+    s.x_start = num_or(sc.opt, "xstart", 0.0);
+    s.x_end = num_or(sc.opt, "xend", 1.0);
+    s.epsilon = num_or(sc.opt, "eps", 0.0);
+    s.n_stations = read_stations(sc.opt, s.stations);
+    s.rescale_thickness = s.n_stations > 0;
+    const cJSON *param = cJSON_GetObjectItemCaseSensitive(sc.opt, "param");
+    if (cJSON_IsString(param) && strcmp(param->valuestring, "t") == 0) {
+        s.param = CF_CDISC_PARAM_T;
+    } else if (cJSON_IsString(param) &&
+               strcmp(param->valuestring, "sqrt") == 0) {
+        s.param = CF_CDISC_PARAM_T;
+        s.alpha_bar = 0.5;
+    } else if (param && !(cJSON_IsString(param) &&
+                          strcmp(param->valuestring, "x") == 0)) {
+        snprintf(r->note, sizeof r->note, "unknown cdisc param");
+        goto done;
+    }
+    struct cf_step_info info;
+    struct cf_error err;
+    cf_error_init(&err);
+    if (cf_smoother_cdisc(sm, &sc.af, &s, sc.v, &info, NULL, &err) != CF_OK) {
+        snprintf(r->note, sizeof r->note, "core error: %s", err.msg);
+        goto done;
+    }
+    r->max_dev_rel = deviation(sc.v, sc.y, sc.ref, sc.n);
+    r->ok = r->max_dev_rel <= CDISC_TOL;
+    if (!r->ok)
+        snprintf(r->note, sizeof r->note, "deviation above %g", CDISC_TOL);
+done:
+    surface_case_free(&sc);
 }
 
 static void
@@ -245,6 +375,10 @@ run_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
         run_surface_case(c, sm, r);
     else if (strcmp(r->kind, "le_section") == 0)
         run_le_case(c, sm, r);
+    else if (strcmp(r->kind, "smoothing_spline") == 0)
+        run_spline_case(c, sm, r);
+    else if (strcmp(r->kind, "cdisc") == 0)
+        run_cdisc_case(c, sm, r);
     else {
         r->skipped = true;
         r->n0 = r->n0_ref = -1;

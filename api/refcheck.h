@@ -5,8 +5,11 @@
  * Agreement: max|v - ref| <= 1e-4 * max|y - ref| at the case's epsilon,
  * and n0 equal to the reference's (or adjacent when the reference's own
  * n0 history shows a minimum error within 1e-6 relative of 0.05 epsilon,
- * i.e. the choice is a tie at rounding level). Kinds the core does not
- * implement yet are reported as skipped. No I/O: results are returned.
+ * i.e. the choice is a tie at rounding level). The baselines of
+ * method.md 6: `smoothing_spline` by the same deviation rule (and the
+ * reference's outcome); `cdisc`, deterministic with no search, to 1e-9
+ * (rounding level). Unknown kinds are reported as skipped. No I/O:
+ * results are returned.
  */
 #ifndef CFACS_API_REFCHECK_H
 #define CFACS_API_REFCHECK_H

@@ -163,10 +163,10 @@ drain(struct server *srv, int sig)
 static void
 shutdown_server(struct server *srv)
 {
+    jobs_janitor_stop(srv); /* first: its tick calls pool_notify_jobs */
     pool_destroy(srv->pool); /* runs what is queued; resumes connections */
     srv->pool = NULL;
     http_stop(srv);
-    jobs_janitor_stop(srv);
     if (srv->store)
         srv->ops->close_store(srv->store);
     free(srv->presets);

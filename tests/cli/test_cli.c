@@ -158,7 +158,8 @@ check_curvature_and_check(void)
     free(out);
     free(err);
     rc = run("check tests/data/reference/cases.json", &out, &err);
-    CHECK(rc == 0 && strstr(out, "5 passed, 0 failed, 2 skipped"),
+    CHECK(rc == 0 && strstr(out, "7 passed, 0 failed") &&
+              !strstr(out, "skipped"),
           "check: exit %d: %s", rc, out);
     free(out);
     free(err);
