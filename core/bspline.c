@@ -70,12 +70,12 @@ find_span(const struct cf__spline *sp, double x)
     return lo;
 }
 
-/* Basis derivatives on span l at x: d[k][j] for basis l - 3 + j. */
+/* The Cox-de Boor triangle on span l at x: val[k][i] = N_{l-k+i,k}(x),
+ * i = 0..k, for degrees k = 0..3. */
 static void
-basis_on_span(const double *kn, int l, double x, double d[4][4])
+basis_triangle(const double *kn, int l, double x, double val[4][4])
 {
-    /* val[k][i]: N_{l-k+i, k}(x), i = 0..k. */
-    double val[4][4] = {{0}};
+    memset(val, 0, sizeof(double) * 16);
     val[0][0] = 1.0;
     for (int k = 1; k <= 3; k++) {
         for (int i = 0; i <= k; i++) {
@@ -94,6 +94,30 @@ basis_on_span(const double *kn, int l, double x, double d[4][4])
             val[k][i] = s;
         }
     }
+}
+
+/* The four cubic basis values at x (the collocation rows need no
+ * derivatives; this skips their propagation). Returns the first basis
+ * index. */
+static int
+basis_values(const struct cf__spline *sp, double x, double v[4])
+{
+    double lo = sp->knots[0], hi = sp->knots[sp->n + 3];
+    x = x < lo ? lo : (x > hi ? hi : x);
+    int l = find_span(sp, x);
+    double val[4][4];
+    basis_triangle(sp->knots, l, x, val);
+    for (int j = 0; j < 4; j++)
+        v[j] = val[3][j];
+    return l - 3;
+}
+
+/* Basis derivatives on span l at x: d[k][j] for basis l - 3 + j. */
+static void
+basis_on_span(const double *kn, int l, double x, double d[4][4])
+{
+    double val[4][4];
+    basis_triangle(kn, l, x, val);
     for (int jj = 0; jj < 4; jj++) {
         /* coefficients of derivative r of N_{l-3+jj,3} over the degree
          * 3-r basis functions l-(3-r)..l, propagated one order at a time */
@@ -196,11 +220,11 @@ cf__spline_setup(struct cf__spline *sp, const double *t, int n,
     const int bw = CF__SPLINE_BAND, ldab = CF__SPLINE_LDAB;
     memset(sp->lu, 0, sizeof(double) * (size_t)ldab * (size_t)n);
     for (int i = 0; i < n; i++) {
-        double d[4][4];
-        int first = cf__spline_basis(sp, t[i], d);
+        double vals[4];
+        int first = basis_values(sp, t[i], vals);
         sp->col_start[i] = first;
         for (int j = 0; j < 4; j++) {
-            double v = d[0][j];
+            double v = vals[j];
             sp->col[4 * i + j] = v;
             int c = first + j;
             if (v == 0.0)
@@ -245,10 +269,7 @@ cf__spline_setup_reduced(struct cf__spline *sp, const struct cf__spline *full,
             memcpy(sp->col + 4 * i, full->col + 4 * i, 4 * sizeof(double));
             continue;
         }
-        double d[4][4];
-        sp->col_start[i] = cf__spline_basis(sp, t[i], d);
-        for (int j = 0; j < 4; j++)
-            sp->col[4 * i + j] = d[0][j];
+        sp->col_start[i] = basis_values(sp, t[i], sp->col + 4 * i);
     }
     int copied = full ? kept - 4 : 0; /* jump rows over shared functions */
     if (copied > 0)

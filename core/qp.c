@@ -157,18 +157,32 @@ cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r)
         r[i] = cf__qp_row_value(qp, i, b);
 }
 
-/* out = H x for the symmetric band H. */
+/* out = H x for the symmetric band H. Row i gathers the column entries
+ * H(i, i-4..i+4) in a fixed order, so the result does not depend on how
+ * the loop is split; the interior rows have all nine and run unrolled
+ * (this product is called about ten times per factorization). */
+_Static_assert(LD == 5, "band_times is unrolled for half-bandwidth 4");
 void
 cf__qp_band_times(const double *h, int n, const double *x, double *out)
 {
-    for (int i = 0; i < n; i++)
-        out[i] = h[LD * i] * x[i];
-    for (int j = 0; j < n; j++) {
-        for (int k = 1; k < LD && j + k < n; k++) {
-            double a = h[k + LD * j]; /* H(j + k, j) */
-            out[j + k] += a * x[j];
-            out[j] += a * x[j + k];
+    for (int i = 0; i < n; i++) {
+        double s = 0.0;
+        if (i >= 4 && i + 4 < n) {
+            const double *c = h + LD * i;
+            s = h[4 + LD * (i - 4)] * x[i - 4] + h[3 + LD * (i - 3)] * x[i - 3] +
+                h[2 + LD * (i - 2)] * x[i - 2] + h[1 + LD * (i - 1)] * x[i - 1] +
+                c[0] * x[i] + c[1] * x[i + 1] + c[2] * x[i + 2] +
+                c[3] * x[i + 3] + c[4] * x[i + 4];
+        } else {
+            for (int k = 4; k >= 1; k--)
+                if (i - k >= 0)
+                    s += h[k + LD * (i - k)] * x[i - k]; /* H(i, i-k) */
+            s += h[LD * i] * x[i];
+            for (int k = 1; k <= 4; k++)
+                if (i + k < n)
+                    s += h[k + LD * i] * x[i + k]; /* H(i+k, i) */
         }
+        out[i] = s;
     }
 }
 

@@ -5,7 +5,10 @@
  * request state, match the route and answer at once when the answer is
  * already known: 404, 405, 415, and 413 for a Content-Length above the
  * limit, before any body byte is read), then once per body chunk (kept up
- * to the limit; a chunked body past it is discarded, then answered 413),
+ * to the limit; a chunked body past it is discarded, then answered 413
+ * when it ends, or cut off by closing the connection once it passes
+ * DISCARD_FACTOR times the limit: libmicrohttpd 0.9.75 refuses to queue
+ * an answer while a request body is still arriving),
  * and last with no data: the route runs. Work that smooths is deferred to
  * the pool: the connection is suspended first, then the task queued, and
  * the worker resumes it when the reply is filled; libmicrohttpd then
@@ -239,6 +242,7 @@ request_create(struct server *srv, struct MHD_Connection *conn,
              strlen(method) < sizeof rq->method ? method : "other");
     set_request_id(rq);
     rq->route = routes_match(rq, url);
+    atomic_fetch_add(&srv->live, 1);
     return rq;
 }
 
@@ -284,7 +288,8 @@ add_cors(struct request *rq, struct MHD_Response *resp)
                             "Idempotent-Replayed");
     if (!strcmp(rq->method, "OPTIONS")) {
         MHD_add_response_header(resp, "Access-Control-Allow-Methods",
-                                "GET, POST, DELETE, OPTIONS");
+                                rq->reply.allow ? rq->reply.allow
+                                                : "OPTIONS");
         MHD_add_response_header(resp, "Access-Control-Allow-Headers",
                                 "Content-Type, Idempotency-Key, "
                                 "X-Request-Id");
@@ -393,6 +398,7 @@ completed(void *cls, struct MHD_Connection *conn, void **con_cls,
     free(rq->body);
     free(rq->reply.body);
     free(rq);
+    atomic_fetch_sub(&srv->live, 1);
 }
 
 static void

@@ -154,7 +154,7 @@ janitor_tick(struct server *srv, int64_t *next_purge)
         st = srv->ops->reclaim_expired(srv->store, now, &reclaimed, &err);
     if (st == CF_OK && now >= *next_purge) {
         st = srv->ops->purge_expired(srv->store, now, &purged, &err);
-        *next_purge = now + 60000;
+        *next_purge = now; /* every tick: an indexed delete of few rows */
     }
     if (st != CF_OK) {
         atomic_store(&srv->store_failed, true);

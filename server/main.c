@@ -132,6 +132,12 @@ no_inflight(struct server *srv)
 }
 
 static bool
+no_live_requests(struct server *srv)
+{
+    return atomic_load(&srv->live) == 0;
+}
+
+static bool
 pool_idle(struct server *srv)
 {
     struct pool_stats st;
@@ -151,6 +157,8 @@ drain(struct server *srv, int sig)
     bool synced = wait_until(srv, no_inflight, end);
     pool_stop_jobs(srv->pool);
     bool idle = wait_until(srv, pool_idle, end);
+    /* answers still being written (a slow reader) are delivered too */
+    synced = wait_until(srv, no_live_requests, end) && synced;
     struct cf_error err;
     cf_error_init(&err);
     if (srv->ops->release_owner(srv->store, srv->owner, &err) != CF_OK)
@@ -164,9 +172,11 @@ static void
 shutdown_server(struct server *srv)
 {
     jobs_janitor_stop(srv); /* first: its tick calls pool_notify_jobs */
-    pool_destroy(srv->pool); /* runs what is queued; resumes connections */
+    if (srv->pool)
+        pool_shutdown(srv->pool); /* runs what is queued; resumes them */
+    http_stop(srv); /* no handler runs after this: the pool may go */
+    pool_destroy(srv->pool);
     srv->pool = NULL;
-    http_stop(srv);
     if (srv->store)
         srv->ops->close_store(srv->store);
     free(srv->presets);

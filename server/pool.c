@@ -209,16 +209,23 @@ pool_get_stats(pool *p, struct pool_stats *out)
 }
 
 void
-pool_destroy(pool *p)
+pool_shutdown(pool *p)
 {
-    if (!p)
-        return;
     pthread_mutex_lock(&p->lock);
     p->stopping = true;
     pthread_cond_broadcast(&p->wake);
     pthread_mutex_unlock(&p->lock);
     for (int k = 0; k < p->n_threads; k++)
         pthread_join(p->threads[k], NULL);
+    p->n_threads = 0; /* joined: a second shutdown has nothing to wait for */
+}
+
+void
+pool_destroy(pool *p)
+{
+    if (!p)
+        return;
+    pool_shutdown(p);
     pthread_cond_destroy(&p->wake);
     pthread_mutex_destroy(&p->lock);
     free(p->threads);

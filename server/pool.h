@@ -79,8 +79,12 @@ void pool_stop_jobs(pool *p);
 /* A snapshot of the counters. */
 void pool_get_stats(pool *p, struct pool_stats *out);
 
-/* Refuses new work, runs every queued task, waits for running ones and
- * joins the threads, then frees. NULL is a no-op. */
+/* Refuses new work (pool_reserve then fails with CF_EINVAL), runs every
+ * queued task, waits for running ones and joins the threads. The pool
+ * stays readable (pool_get_stats) until pool_destroy. Idempotent. */
+void pool_shutdown(pool *p);
+
+/* pool_shutdown, then frees. NULL is a no-op. */
 void pool_destroy(pool *p);
 
 #endif /* CFACS_SERVER_POOL_H */

@@ -41,6 +41,7 @@ static const struct route table[ROUTE_COUNT] = {
     [ROUTE_LIVEZ] = {"/livez", M_GET, "GET, OPTIONS"},
     [ROUTE_READYZ] = {"/readyz", M_GET, "GET, OPTIONS"},
     [ROUTE_METRICS] = {"/metrics", M_GET, "GET, OPTIONS"},
+    [ROUTE_COMPARE] = {"/v1/compare", M_POST, "POST, OPTIONS"},
     [ROUTE_UNKNOWN] = {"other", 0, ""},
 };
 
@@ -50,7 +51,8 @@ static const char *const names[ROUTE_COUNT] = {
     "/v1/jobs/{id}/result", "/v1/jobs/{id}/variants/{k}",
     "/v1/presets",   "/openapi.yaml",
     "/livez",        "/readyz",
-    "/metrics",      "other"};
+    "/metrics",      "/v1/compare",
+    "other"};
 
 const char *const *
 routes_names(void)
@@ -62,10 +64,12 @@ void
 routes_print(void *out)
 {
     static const char *const mnames[] = {"GET", "POST", "DELETE"};
-    for (int r = 0; r < ROUTE_UNKNOWN; r++)
+    for (int r = 0; r < ROUTE_UNKNOWN; r++) {
         for (int m = 0; m < 3; m++)
             if (table[r].methods & (1u << m))
                 fprintf((FILE *)out, "%s %s\n", mnames[m], table[r].path);
+        fprintf((FILE *)out, "OPTIONS %s\n", table[r].path);
+    }
 }
 
 /* Copies the path segment at *p (up to '/' or the end) into buf. */
@@ -152,6 +156,14 @@ reply_store_error(struct request *rq, const struct cf_error *err)
     reply_problem(rq, PROBLEM_UNAVAILABLE, NULL, "job store: %s", err->msg);
 }
 
+/* Whether a finished job is past its retention (the janitor deletes it
+ * within a second; until then it is already gone for readers). */
+static bool
+is_expired(const struct store_job *job)
+{
+    return job->expires_ms > 0 && job->expires_ms <= server_wall_ms();
+}
+
 /* Looks the path's job up; replies 404 / 503 itself when it cannot. */
 static bool
 load_job(struct request *rq, struct store_job *job)
@@ -166,7 +178,7 @@ load_job(struct request *rq, struct store_job *job)
         reply_store_error(rq, &err);
         return false;
     }
-    if (!found) {
+    if (!found || is_expired(job)) {
         reply_problem(rq, PROBLEM_NOT_FOUND, NULL, "no job %s", rq->job_id);
         return false;
     }
@@ -247,6 +259,9 @@ static void
 get_variant(struct request *rq)
 {
     struct server *srv = rq->srv;
+    struct store_job job;
+    if (!load_job(rq, &job))
+        return;
     struct store_variant v;
     store_variant_init(&v);
     bool found = false;
@@ -329,14 +344,22 @@ list_jobs(struct request *rq)
     bool more = false;
     struct cf_error err;
     cf_error_init(&err);
-    if (srv->ops->list_jobs(srv->store, cursor, state, limit, jobs, &count,
-                            &more, &err) != CF_OK) {
+    enum cf_status st = srv->ops->list_jobs(srv->store, cursor, state, limit,
+                                            jobs, &count, &more, &err);
+    if (st == CF_EINVAL) {
+        reply_problem(rq, PROBLEM_INVALID_PARAMETER, NULL,
+                      "cursor is not one this daemon made (or its job was "
+                      "purged)");
+    } else if (st != CF_OK) {
         reply_store_error(rq, &err);
     } else {
         char *doc = NULL;
         size_t len = 0;
-        enum cf_status st = jobview_list_doc(jobs, count, more, &doc, &len,
-                                             &err);
+        int kept = 0; /* expired jobs are gone for readers */
+        for (int k = 0; k < count; k++)
+            if (!is_expired(&jobs[k]))
+                jobs[kept++] = jobs[k];
+        st = jobview_list_doc(jobs, kept, more, &doc, &len, &err);
         reply_doc(rq, 200, st, doc, len, &err);
     }
     free(jobs);
@@ -430,7 +453,7 @@ post_jobs(struct request *rq)
         size_t n = strlen(key);
         bool ok = n >= 1 && n <= STORE_IDEM_KEY_MAX;
         for (size_t k = 0; ok && k < n; k++)
-            ok = key[k] >= 0x21 && key[k] <= 0x7e;
+            ok = key[k] >= 0x20 && key[k] <= 0x7e;
         if (!ok) {
             reply_problem(rq, PROBLEM_INVALID_PARAMETER, NULL,
                           "Idempotency-Key must be 1-%d printable ASCII "
@@ -497,6 +520,8 @@ routes_dispatch(struct request *rq)
             post_smooth(rq);
         else if (rq->route == ROUTE_CURVATURE)
             defer_post(rq, work_curvature);
+        else if (rq->route == ROUTE_COMPARE)
+            defer_post(rq, work_compare);
         else
             post_jobs(rq);
     } else if (m == M_DELETE) {

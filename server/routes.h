@@ -22,6 +22,7 @@ enum route_id {
     ROUTE_LIVEZ,
     ROUTE_READYZ,
     ROUTE_METRICS,
+    ROUTE_COMPARE,
     ROUTE_UNKNOWN, /* no route matched (404) */
     ROUTE_COUNT
 };

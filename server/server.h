@@ -39,6 +39,8 @@ struct server {
     char owner[STORE_OWNER_SIZE]; /* this instance's lease owner id */
     atomic_bool draining;         /* SIGTERM seen: no new work */
     atomic_int inflight;          /* synchronous requests queued/running */
+    atomic_int live;              /* requests between their first byte and
+                                   * libmicrohttpd's completion callback */
     atomic_bool store_failed;     /* the last store call failed */
     char *presets;                /* GET /v1/presets body */
     size_t presets_len;           /* its length */

@@ -185,8 +185,9 @@ struct store_ops {
                                      int64_t now_ms, bool *written,
                                      struct cf_error *err);
 
-    /* Cancels a job: queued and running variants become cancelled, the job
-     * cancelled with finished_ms/expires_ms set. *found false when no such
+    /* Cancels a job: queued and running variants become cancelled and
+     * count as done (done = total), the job cancelled with finished_ms/
+     * expires_ms set. *found false when no such
      * job; *was_finished true (nothing changed) when it had already ended.
      * *out is the job afterwards. */
     enum cf_status (*cancel_job)(struct store *st, const char *id,

@@ -171,7 +171,8 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
                            " lease_owner = NULL, lease_expires_ms = 0"
                            " WHERE job_id = ?1 AND state IN (0, 1)",
                            "cancel variants"},
-    [S_CANCEL_JOB] = {"UPDATE jobs SET state = 4, finished_ms = ?2,"
+    [S_CANCEL_JOB] = {"UPDATE jobs SET state = 4, done = total,"
+                      " finished_ms = ?2,"
                       " expires_ms = ?3 WHERE id = ?1",
                       "cancel job"},
     [S_VARIANT_GET] = {"SELECT state, attempts, parameters, summary,"

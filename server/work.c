@@ -12,6 +12,8 @@
 #include "server/work.h"
 
 #include "api/airfoil_io.h"
+#include "api/compare.h"
+#include "api/compare_request.h"
 #include "api/document.h"
 #include "api/jobspec.h"
 #include "api/request.h"
@@ -39,19 +41,13 @@ fail(struct work_output *out, enum problem_kind kind, const char *msg)
     snprintf(out->detail, sizeof out->detail, "%s", msg);
 }
 
-/* Sets every step's wall-time budget to what is left before deadline. */
+/* Sets every step's wall-time budget to what is left before deadline
+ * (CDISC steps have none: their sweep count bounds them). */
 static void
 set_time_limits(struct recipe *recipe, int64_t deadline_ms)
 {
     double left = (double)(deadline_ms - server_now_ms());
-    if (left < 1.0)
-        left = 1.0;
-    for (int k = 0; k < recipe->n_steps; k++) {
-        if (recipe->steps[k].surface == RECIPE_LE)
-            recipe->steps[k].le.time_limit_ms = left;
-        else
-            recipe->steps[k].surf.time_limit_ms = left;
-    }
+    recipe_set_time_limit(recipe, left < 1.0 ? 1.0 : left);
 }
 
 static bool
@@ -198,6 +194,77 @@ void
 work_curvature(struct request *rq)
 {
     run_sync(rq, true);
+}
+
+/* Whether a comparison ran into the request's deadline: some step
+ * stopped on its time limit, or the clock is past it. */
+static bool
+compare_hit_deadline(const struct compare_result *r, int64_t deadline_ms)
+{
+    for (int k = 0; k < r->n_methods; k++)
+        if (hit_deadline(&r->m[k].run, deadline_ms))
+            return true;
+    return false;
+}
+
+/* Runs a decoded comparison and answers with its document. The methods
+ * run one after the other on this worker; their results live on the
+ * heap (compare_run), not on the worker's stack. */
+static void
+reply_compare(struct request *rq, const struct compare_request *req)
+{
+    struct compare_result r;
+    compare_result_init(&r);
+    struct cf_error err;
+    cf_error_init(&err);
+    struct compare_spec spec = req->spec;
+    double left = (double)(rq->deadline_ms - server_now_ms());
+    spec.time_limit_ms = left < 1.0 ? 1.0 : left;
+    const struct airfoil_json_airfoil *af = &req->airfoil;
+    enum cf_status st = compare_run(&af->data, af->normalize, &spec, &r,
+                                    &err);
+    char *doc = NULL;
+    size_t len = 0;
+    if (st != CF_OK) {
+        reply_problem(rq, problem_kind_for_run(st), NULL, "%s", err.msg);
+    } else if (compare_hit_deadline(&r, rq->deadline_ms)) {
+        reply_problem(rq, PROBLEM_DEADLINE_EXCEEDED, NULL,
+                      "the comparison ran past the request's deadline");
+    } else if (compare_document_write(&r, af->data.name ? af->data.name : "",
+                                      &doc, &len, &err) != CF_OK) {
+        reply_problem(rq, problem_kind_for_run(err.code), NULL, "%s",
+                      err.msg);
+    } else {
+        reply_owned(rq, 200, "application/json", doc, len);
+    }
+    compare_result_clear(&r);
+}
+
+void
+work_compare(struct request *rq)
+{
+    cJSON *doc = NULL;
+    if (!parse_body(rq, &doc))
+        return;
+    struct compare_request *req = malloc(sizeof *req);
+    struct recipe_errors *errs = malloc(sizeof *errs);
+    if (!req || !errs) {
+        cJSON_Delete(doc);
+        free(req);
+        free(errs);
+        reply_problem(rq, PROBLEM_OUT_OF_MEMORY, NULL, "decoding the body");
+        return;
+    }
+    recipe_errors_init(errs);
+    enum cf_status st = compare_request_parse(doc, false, req, errs);
+    cJSON_Delete(doc);
+    if (st != CF_OK)
+        reply_field_errors(rq, st, errs);
+    else
+        reply_compare(rq, req);
+    compare_request_clear(req);
+    free(req);
+    free(errs);
 }
 
 /* Whether the store can take n more queued variants. */

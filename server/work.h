@@ -1,7 +1,7 @@
 /*
  * work.h - the smoothing work of the daemon, run on worker threads only:
- * the synchronous routes (POST /v1/smooth, /v1/curvature, /v1/jobs) and
- * one job variant, all over api/ (request parsing, run_recipe, the result
+ * the synchronous routes (POST /v1/smooth, /v1/curvature, /v1/compare,
+ * /v1/jobs) and one job variant, all over api/ (request parsing, run_recipe, the result
  * document). Every failure becomes a problem kind and a detail; nothing
  * here can bring the daemon down on bad input.
  */
@@ -43,6 +43,7 @@ void work_execute(const struct airfoil_json_airfoil *af,
 /* Route workers (request_work_fn). */
 void work_smooth(struct request *rq);
 void work_curvature(struct request *rq);
+void work_compare(struct request *rq);
 void work_submit_job(struct request *rq);
 
 #endif /* CFACS_SERVER_WORK_H */

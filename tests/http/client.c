@@ -12,10 +12,12 @@
 #include <errno.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <pthread.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -156,7 +158,7 @@ static void
 record(const struct hreq *rq, const struct hresp *r)
 {
     const char *dir = getenv("CFACS_RECORD_DIR");
-    if (!dir || !*dir || r->status <= 0)
+    if (!dir || !*dir || r->status <= 0 || rq->no_record)
         return;
     mkdir(dir, 0755);
     cJSON *o = cJSON_CreateObject();
@@ -200,6 +202,37 @@ record(const struct hreq *rq, const struct hresp *r)
         fprintf(stderr, "harness: cannot write %s\n", path);
     }
     free(text);
+}
+
+/* ------------------------------------------------ common headers */
+
+static atomic_int missing_common;
+static pthread_mutex_t missing_lock = PTHREAD_MUTEX_INITIALIZER;
+static char missing_last[256];
+
+static void
+check_common(const struct hreq *rq, const struct hresp *r)
+{
+    const char *id = hc_header(r, "x-request-id");
+    const char *cc = hc_header(r, "cache-control");
+    if (r->status <= 0 || (id && *id && cc && !strcmp(cc, "no-store")))
+        return;
+    atomic_fetch_add(&missing_common, 1);
+    pthread_mutex_lock(&missing_lock);
+    h_detail(missing_last, sizeof missing_last,
+             "%s %.100s -> %ld: X-Request-Id %s, Cache-Control %s",
+             effective_method(rq), rq->path, r->status, id ? id : "(none)",
+             cc ? cc : "(none)");
+    pthread_mutex_unlock(&missing_lock);
+}
+
+int
+hc_missing_common_headers(char *last, size_t size)
+{
+    pthread_mutex_lock(&missing_lock);
+    snprintf(last, size, "%s", missing_last);
+    pthread_mutex_unlock(&missing_lock);
+    return atomic_load(&missing_common);
 }
 
 /* ------------------------------------------------------------- libcurl */
@@ -283,7 +316,7 @@ hc_do(const struct hdaemon *d, const struct hreq *rq, struct hresp *out)
     out->seconds = h_now() - t0;
     out->curl_code = (int)cc;
     if (cc != CURLE_OK)
-        snprintf(out->error, sizeof out->error, "%s: %s",
+        h_detail(out->error, sizeof out->error, "%s: %s",
                  curl_easy_strerror(cc), errbuf);
     curl_easy_getinfo(c, CURLINFO_RESPONSE_CODE, &out->status);
     curl_easy_cleanup(c);
@@ -292,6 +325,7 @@ hc_do(const struct hdaemon *d, const struct hreq *rq, struct hresp *out)
     out->len = body.len;
     if (cc != CURLE_OK && out->status == 0)
         return -1;
+    check_common(rq, out);
     record(rq, out);
     return out->status > 0 ? 0 : -1;
 }
@@ -344,9 +378,17 @@ hc_clear(struct hresp *r)
 int
 raw_connect(const struct hdaemon *d)
 {
+    return raw_connect_rcvbuf(d, 0);
+}
+
+int
+raw_connect_rcvbuf(const struct hdaemon *d, int rcvbuf)
+{
     int fd = socket(AF_INET, SOCK_STREAM, 0);
     if (fd < 0)
         return -1;
+    if (rcvbuf > 0)
+        setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
     struct sockaddr_in a;
     memset(&a, 0, sizeof a);
     a.sin_family = AF_INET;
@@ -409,4 +451,81 @@ raw_read(int fd, char *buf, size_t cap, int timeout_ms, bool *closed,
     buf[got] = '\0';
     *seconds = h_now() - t0;
     return got;
+}
+
+/* ------------------------------------------------------------ batches */
+
+struct hc_call {
+    struct hc_batch *batch;
+    const struct hreq *rq;
+    struct hresp *resp;
+};
+
+struct hc_batch {
+    const struct hdaemon *d;
+    pthread_barrier_t go;
+    int n, started;
+    pthread_t *threads;
+    struct hc_call *calls;
+};
+
+static void *
+call_main(void *arg)
+{
+    struct hc_call *c = arg;
+    pthread_barrier_wait(&c->batch->go);
+    hc_do(c->batch->d, c->rq, c->resp);
+    return NULL;
+}
+
+struct hc_batch *
+hc_start(const struct hdaemon *d, const struct hreq *reqs,
+         struct hresp *resps, int n)
+{
+    struct hc_batch *b = calloc(1, sizeof *b);
+    if (!b)
+        return NULL;
+    b->d = d;
+    b->n = n;
+    b->threads = calloc((size_t)n, sizeof *b->threads);
+    b->calls = calloc((size_t)n, sizeof *b->calls);
+    if (!b->threads || !b->calls ||
+        pthread_barrier_init(&b->go, NULL, (unsigned)n + 1) != 0) {
+        free(b->threads);
+        free(b->calls);
+        free(b);
+        return NULL;
+    }
+    for (int k = 0; k < n; k++) {
+        memset(&resps[k], 0, sizeof resps[k]);
+        b->calls[k] = (struct hc_call){b, &reqs[k], &resps[k]};
+        if (pthread_create(&b->threads[k], NULL, call_main, &b->calls[k]) !=
+            0) {
+            fprintf(stderr, "harness: pthread_create failed\n");
+            abort();
+        }
+        b->started++;
+    }
+    pthread_barrier_wait(&b->go);
+    return b;
+}
+
+void
+hc_join(struct hc_batch *b)
+{
+    if (!b)
+        return;
+    for (int k = 0; k < b->started; k++)
+        pthread_join(b->threads[k], NULL);
+    pthread_barrier_destroy(&b->go);
+    free(b->threads);
+    free(b->calls);
+    free(b);
+}
+
+void
+hc_parallel(const struct hdaemon *d, const struct hreq *reqs,
+            struct hresp *resps, int n)
+{
+    hc_join(hc_start(d, reqs, resps, n));
 }

@@ -343,15 +343,17 @@ file_size(const char *path)
 static int
 spawn(struct hdaemon *d)
 {
-    char bin[PATH_MAX + 16];
-    snprintf(bin, sizeof bin, "%s%s%s/cfacsd", build[0] == '/' ? "" : root,
+    char bin[2 * PATH_MAX + 16];
+    h_detail(bin, sizeof bin, "%s%s%s/cfacsd", build[0] == '/' ? "" : root,
              build[0] == '/' ? "" : "/", build);
+    static char listen_flag[] = "--listen", listen_addr[] = "127.0.0.1:0",
+                db_flag[] = "--db";
     char *argv[HD_MAX_FLAGS + 8];
     int a = 0;
     argv[a++] = bin;
-    argv[a++] = (char *)"--listen";
-    argv[a++] = (char *)"127.0.0.1:0";
-    argv[a++] = (char *)"--db";
+    argv[a++] = listen_flag;
+    argv[a++] = listen_addr;
+    argv[a++] = db_flag;
     argv[a++] = d->db;
     for (int k = 0; k < d->n_flags; k++)
         argv[a++] = d->flags[k];
@@ -471,6 +473,27 @@ hd_log_contains(const struct hdaemon *d, const char *needle)
     bool found = strstr(text + from, needle) != NULL;
     free(text);
     return found;
+}
+
+int
+hd_sanitizer_reports(const struct hdaemon *d)
+{
+    static const char *const marks[] = {"ERROR: AddressSanitizer",
+                                        "ERROR: LeakSanitizer",
+                                        "runtime error:"};
+    char *text = h_read_file(d->log, NULL);
+    int n = 0;
+    for (size_t k = 0; text && k < sizeof marks / sizeof marks[0]; k++)
+        for (const char *p = strstr(text, marks[k]); p;
+             p = strstr(p + 1, marks[k])) {
+            const char *bol = p;
+            while (bol > text && bol[-1] != '\n')
+                bol--;
+            fprintf(stderr, "  sanitizer in %s: %.300s\n", d->log, bol);
+            n++;
+        }
+    free(text);
+    return n;
 }
 
 void

@@ -42,12 +42,17 @@
  * steps. */
 #define STEP(fails, bit, cond, ...)                                            \
     do {                                                                       \
+        int step_ok_ = (cond) ? 1 : 0;                                         \
         char step_detail_[512];                                                \
-        snprintf(step_detail_, sizeof step_detail_, __VA_ARGS__);             \
-        if (!check_record((cond) ? 1 : 0, __FILE__, __LINE__, #cond,          \
+        h_detail(step_detail_, sizeof step_detail_, __VA_ARGS__);             \
+        if (!check_record(step_ok_, __FILE__, __LINE__, #cond,                \
                           step_detail_))                                       \
             (fails) |= 1u << (bit);                                            \
     } while (0)
+
+/* vsnprintf into buf (the message of a STEP). */
+void h_detail(char *buf, size_t size, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 
 /* ------------------------------------------------------------ process */
 
@@ -125,6 +130,8 @@ struct hreq {
     bool chunked;             /* send the body chunked (no length) */
     bool expect_continue;     /* send Expect: 100-continue */
     long timeout_ms;          /* 0: 30000 */
+    bool no_record;           /* not recorded (for hammering loops whose
+                                 thousands of answers say nothing new) */
 };
 
 struct hheader {
@@ -149,11 +156,26 @@ struct hresp {
  * CFACS_RECORD_DIR is set. Thread-safe. */
 int hc_do(const struct hdaemon *d, const struct hreq *rq, struct hresp *out);
 
+/* Responses so far without X-Request-Id or with a Cache-Control other
+ * than no-store (R-HTTP-001, R-HTTP-002: every response has both); the
+ * last one is described in last (size bytes). */
+int hc_missing_common_headers(char *last, size_t size);
+
 /* Shortcuts. */
 int hc_get(const struct hdaemon *d, const char *path, struct hresp *out);
 int hc_post(const struct hdaemon *d, const char *path, const char *body,
             struct hresp *out);
 int hc_delete(const struct hdaemon *d, const char *path, struct hresp *out);
+
+/* Runs the n requests at once, one thread each (released together by a
+ * barrier), and waits for all; resps[k] answers reqs[k]. hc_start
+ * returns at once (NULL on failure) and hc_join waits and frees. */
+struct hc_batch;
+struct hc_batch *hc_start(const struct hdaemon *d, const struct hreq *reqs,
+                          struct hresp *resps, int n);
+void hc_join(struct hc_batch *b);
+void hc_parallel(const struct hdaemon *d, const struct hreq *reqs,
+                 struct hresp *resps, int n);
 
 /* Value of a response header (any case), NULL when absent. */
 const char *hc_header(const struct hresp *r, const char *name);
@@ -163,8 +185,10 @@ cJSON *hc_json(const struct hresp *r);
 
 void hc_clear(struct hresp *r);
 
-/* Raw TCP to d: a connected socket, or -1. */
+/* Raw TCP to d: a connected socket, or -1. raw_connect_rcvbuf first sets
+ * SO_RCVBUF (a slow reader: the daemon's writes back up). */
 int raw_connect(const struct hdaemon *d);
+int raw_connect_rcvbuf(const struct hdaemon *d, int rcvbuf);
 /* Sends all of buf; 0 on success. */
 int raw_send(int fd, const void *buf, size_t len);
 /* Reads until the peer closes or timeout_ms passes; returns the bytes
@@ -250,6 +274,44 @@ int hj_len(const cJSON *o, const char *path); /* array size or -1 */
  * (succeeded, failed or cancelled) or timeout_ms passed; returns the last
  * job document (caller deletes) or NULL when none could be read. */
 cJSON *h_wait_job(const struct hdaemon *d, const char *id, int timeout_ms);
+
+/* GET path as JSON (caller deletes; NULL when not JSON); *status the
+ * HTTP status (0: no answer). */
+cJSON *h_get_json(const struct hdaemon *d, const char *path, long *status);
+
+/* One series of GET /metrics (NAN when absent or no answer). */
+double h_metric_now(const struct hdaemon *d, const char *series);
+
+/* An RFC 3339 UTC time with milliseconds ("2026-12-13T15:20:31.042Z") in
+ * ms since the epoch; -1 when it is not one. */
+long long h_time_ms(const char *s);
+
+/* Whether header name of r is exactly want. */
+bool h_header_is(const struct hresp *r, const char *name, const char *want);
+
+/* Whether s is 32 lower-case hex digits (a generated request id). */
+bool h_is_hex32(const char *s);
+
+/* Whether two comma/space-separated method lists hold the same methods. */
+bool h_same_methods(const char *a, const char *b);
+
+/* Whether r's problem document has an errors[] member with pointer (and
+ * a message). */
+bool h_has_error_pointer(const struct hresp *r, const char *pointer);
+
+/* tpl ("/v1/jobs/{id}/variants/{k}") with {id} = id and {k} = 0. */
+void h_concrete_path(const char *tpl, const char *id, char *out,
+                     size_t size);
+
+/* POST /v1/jobs with body (and an Idempotency-Key when key is not NULL);
+ * the new job's id into id (64 bytes; "" unless 202). Returns the
+ * status. */
+long h_post_job(const struct hdaemon *d, const char *body, const char *key,
+                char *id);
+
+/* Sanitizer reports (AddressSanitizer, LeakSanitizer, UBSan "runtime
+ * error") in the daemon's whole log; each one is printed. */
+int hd_sanitizer_reports(const struct hdaemon *d);
 
 /* Whether j's state is an end state. */
 bool h_job_finished(const cJSON *job);

@@ -816,11 +816,12 @@ test_cancel(void)
     store_claim_clear(&c);
     job = cancel(st, r, T0 + 40, &found, &fin);
     CHECK(found && !fin && job.state == STORE_JOB_CANCELLED &&
-              job.done == 0 && job.started_ms == T0 + 30,
-          "running job cancelled");
+              job.done == job.total && job.started_ms == T0 + 30,
+          "running job cancelled; its variants count as done");
     CHECK(!finish(st, r, 0, "w1", true, T0 + 50), "no result after cancel");
     job = get_job(st, r, &found);
-    CHECK(job.done == 0 && job.state == STORE_JOB_CANCELLED,
+    CHECK(job.done == job.total && job.succeeded == 0 &&
+              job.state == STORE_JOB_CANCELLED,
           "cancelled job unchanged");
     c = claim(st, "w1", T0 + 60, &claimed);
     CHECK(!claimed, "only cancelled jobs left");
