@@ -84,29 +84,6 @@ cf__bl_check_common(const struct cf__bl_common *c, struct cf_error *err)
     return CF_OK;
 }
 
-/* Index (0-based) of the point nearest xs; the first one on a tie. */
-static int
-nearest_index(const double *xr, int n, double xs)
-{
-    int best = 0;
-    double bd = fabs(xr[0] - xs);
-    for (int i = 1; i < n; i++) {
-        double d = fabs(xr[i] - xs);
-        if (d < bd) {
-            bd = d;
-            best = i;
-        }
-    }
-    return best;
-}
-
-static double
-side_t(const struct cf__bl_side *sd, double x)
-{
-    double r = x - sd->x[0];
-    return r > 0.0 ? pow(r, sd->abar) : 0.0;
-}
-
 /* Thickness at x of the representation: the treated surface's
  * not-a-knot spline in t (coefficients a in sm->sp) against the other's
  * (sm->aux), as the CFACS step measures it. */
@@ -114,68 +91,25 @@ static double
 thickness_at(const cf_smoother *sm, const struct cf__bl_step *st,
              const double *a, double x)
 {
-    double fm, fo;
-    cf__spline_eval(&sm->sp, a, side_t(&st->me, x), &fm, NULL, NULL);
-    cf__spline_eval(&sm->aux, sm->aux_a, side_t(&st->o, x), &fo, NULL, NULL);
-    return st->surface == CF_UPPER ? fm - fo : fo - fm;
+    return cf__side_thickness_at(sm, &st->me, a, &st->o, st->surface, x);
 }
 
-/* Station (x - x_LE) of maximum thickness of the incoming geometry: the
- * best data x of either surface, refined by golden-section search between
- * its neighbours. The same rule as the CFACS step's thickness_max. */
+/* Station (x - x_LE) of maximum thickness of the incoming geometry, by
+ * the CFACS step's rule. */
 static double
 max_thickness_station(const cf_smoother *sm, const struct cf__bl_step *st)
 {
-    const struct cf__bl_side *me = &st->me, *o = &st->o;
-    double x_end = fmin(me->x[me->n - 1], o->x[o->n - 1]);
-    double best_x = 0.5, best_t = -HUGE_VAL, lo = 0.0, hi = x_end;
-    const struct cf__bl_side *sides[2] = {me, o};
-    for (int k = 0; k < 2; k++) {
-        const struct cf__bl_side *sd = sides[k];
-        for (int i = 1; i + 1 < sd->n && sd->x[i] < x_end; i++) {
-            double th = thickness_at(sm, st, sm->ay, sd->x[i]);
-            if (th > best_t) {
-                best_t = th;
-                best_x = sd->x[i];
-                lo = sd->x[i - 1];
-                hi = fmin(sd->x[i + 1], x_end);
-            }
-        }
-    }
-    const double g = 0.6180339887498949;
-    double a = lo, b = hi;
-    double c = b - g * (b - a), d = a + g * (b - a);
-    double fc = thickness_at(sm, st, sm->ay, c);
-    double fd = thickness_at(sm, st, sm->ay, d);
-    for (int it = 0; it < 80 && b - a > 1e-15; it++) {
-        if (fc > fd) {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - g * (b - a);
-            fc = thickness_at(sm, st, sm->ay, c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + g * (b - a);
-            fd = thickness_at(sm, st, sm->ay, d);
-        }
-    }
-    double xm = 0.5 * (a + b);
-    if (thickness_at(sm, st, sm->ay, xm) >= best_t)
-        best_x = xm;
-    return best_x - me->x[0];
+    return cf__side_max_thickness_station(sm, &st->me, &st->o, st->surface);
 }
 
 /* Spline of the other surface in sm->aux / sm->aux_a. */
 static enum cf_status
-prepare_other(cf_smoother *sm, const struct cf__bl_side *o,
+prepare_other(cf_smoother *sm, const struct cf__side *o,
               struct cf_error *err)
 {
     double *t = sm->kap_after; /* free until the diagnostics */
     for (int i = 0; i < o->n; i++)
-        t[i] = side_t(o, o->x[i]);
+        t[i] = cf__side_t(o, o->x[i]);
     enum cf_status st = cf__spline_setup(&sm->aux, t, o->n, err);
     if (st != CF_OK)
         return st;
@@ -187,10 +121,10 @@ check_geometry(cf_smoother *sm, const struct cf_airfoil *af, bool need_other,
                struct cf__bl_step *st, struct cf_error *err)
 {
     bool upper = st->surface == CF_UPPER;
-    st->me = (struct cf__bl_side){upper ? af->xu : af->xl,
+    st->me = (struct cf__side){upper ? af->xu : af->xl,
                                   upper ? af->yu : af->yl,
                                   upper ? af->n_upper : af->n_lower, 0.5};
-    st->o = (struct cf__bl_side){upper ? af->xl : af->xu,
+    st->o = (struct cf__side){upper ? af->xl : af->xu,
                                  upper ? af->yl : af->yu,
                                  upper ? af->n_lower : af->n_upper, 0.5};
     enum cf_status rc = cf_airfoil_check_surface(
@@ -222,7 +156,7 @@ cf__bl_begin(cf_smoother *sm, const struct cf_airfoil *af,
     enum cf_status rc = check_geometry(sm, af, need_other, st, err);
     if (rc != CF_OK)
         return rc;
-    struct cf__bl_side *me = &st->me;
+    struct cf__side *me = &st->me;
     if (c->alpha_bar > 0.0)
         me->abar = c->alpha_bar;
     else if (!cf_airfoil_alpha_bar(me->x, me->y, me->n, &me->abar))
@@ -234,15 +168,15 @@ cf__bl_begin(cf_smoother *sm, const struct cf_airfoil *af,
     double *t = sm->kap_before, *w = sm->kap_after, *xr = sm->scratch1;
     for (int i = 0; i < n; i++) {
         xr[i] = me->x[i] - me->x[0];
-        t[i] = side_t(me, me->x[i]);
+        t[i] = cf__side_t(me, me->x[i]);
         w[i] = 1.0;
     }
     rc = cf__fit_prepare(sm, t, me->y, w, n, err);
     if (rc != CF_OK)
         return rc;
     info->n = n;
-    info->n1 = c->x_start <= 0.0 ? 1 : nearest_index(xr, n, c->x_start) + 1;
-    info->n2 = c->x_end >= 1.0 ? n : nearest_index(xr, n, c->x_end) + 1;
+    info->n1 = c->x_start <= 0.0 ? 1 : cf__side_nearest_index(xr, n, c->x_start) + 1;
+    info->n2 = c->x_end >= 1.0 ? n : cf__side_nearest_index(xr, n, c->x_end) + 1;
     if (!(info->n1 < info->n2 - 1))
         return CF_ERROR(err, CF_EINVAL,
                         "segment [%g, %g] maps to points %d..%d: no free point",
@@ -263,7 +197,7 @@ cf__bl_begin(cf_smoother *sm, const struct cf_airfoil *af,
     info->n_stations = ns;
     for (int k = 0; k < ns; k++) {
         double xs = info->station[k];
-        int idx = nearest_index(xr, n, xs);
+        int idx = cf__side_nearest_index(xr, n, xs);
         info->thickness_before[k] =
             thickness_at(sm, st, sm->ay, me->x[0] + xs);
         info->station_index[k] = idx + 1;
@@ -277,7 +211,7 @@ enum cf_status
 cf__bl_finish(cf_smoother *sm, const struct cf__bl_step *st, const double *v,
               struct cf_step_info *info, struct cf_error *err)
 {
-    const struct cf__bl_side *me = &st->me;
+    const struct cf__side *me = &st->me;
     int n = me->n;
     double mx = 0.0, ss = 0.0, c2 = 0.0;
     for (int i = 0; i < n; i++) {

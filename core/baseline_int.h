@@ -15,16 +15,11 @@
 #define CF_BASELINE_INT_H
 
 #include "baseline.h"
-#include "smoother_int.h"
+#include "side_int.h"
 
 #include <stdbool.h>
 
 /* One surface and its parameterization exponent. */
-struct cf__bl_side {
-    const double *x, *y; /* borrowed coordinates, LE to TE */
-    int n;               /* points */
-    double abar;         /* t = (x - x_LE)^abar */
-};
 
 /* The settings both baselines have. */
 struct cf__bl_common {
@@ -41,8 +36,8 @@ struct cf__bl_common {
 /* A baseline step in progress. */
 struct cf__bl_step {
     enum cf_surface surface; /* treated surface */
-    struct cf__bl_side me;   /* treated surface */
-    struct cf__bl_side o;    /* the other one (n = 0: absent) */
+    struct cf__side me;   /* treated surface */
+    struct cf__side o;    /* the other one (n = 0: absent) */
     bool other;              /* o's spline is in sm->aux / sm->aux_a */
     double t0_ms;            /* CLOCK_MONOTONIC ms at the start */
 };

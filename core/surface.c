@@ -8,7 +8,7 @@
  * rho for the target epsilon, then copy the result (fixed points
  * bit-identical) and compute the diagnostics of method.md 4.
  */
-#include "smoother_int.h"
+#include "side_int.h"
 
 #include "curvature.h"
 
@@ -75,114 +75,23 @@ check_settings(const struct cf_surface_settings *s, struct cf_error *err)
     return CF_OK;
 }
 
-/* Index (0-based) of the point nearest xs; the first one on a tie. */
-static int
-nearest_index(const double *xr, int n, double xs)
-{
-    int best = 0;
-    double bd = fabs(xr[0] - xs);
-    for (int i = 1; i < n; i++) {
-        double d = fabs(xr[i] - xs);
-        if (d < bd) {
-            bd = d;
-            best = i;
-        }
-    }
-    return best;
-}
-
-/* Surface geometry of one side and its parameterization. */
-struct side {
-    const double *x, *y; /* borrowed coordinates */
-    int n;               /* points */
-    double abar;         /* exponent */
-};
-
-static double
-side_t(const struct side *sd, double x)
-{
-    double r = x - sd->x[0];
-    return r > 0.0 ? pow(r, sd->abar) : 0.0;
-}
-
 /* Prepares the spline of the other surface in sm->aux / sm->aux_a. */
 static enum cf_status
-prepare_other(cf_smoother *sm, const struct side *o, struct cf_error *err)
+prepare_other(cf_smoother *sm, const struct cf__side *o, struct cf_error *err)
 {
     double *t = sm->kap_after; /* free until the diagnostics */
     for (int i = 0; i < o->n; i++)
-        t[i] = side_t(o, o->x[i]);
+        t[i] = cf__side_t(o, o->x[i]);
     enum cf_status st = cf__spline_setup(&sm->aux, t, o->n, err);
     if (st != CF_OK)
         return st;
     return cf__spline_interpolate(&sm->aux, o->y, sm->aux_a, err);
 }
 
-/* Thickness at x: treated surface spline with coefficients a, minus or
- * plus the other surface's spline. */
-static double
-thickness_at(const cf_smoother *sm, const struct side *me, const double *a,
-             const struct side *o, enum cf_surface surf, double x)
-{
-    double fm, fo;
-    cf__spline_eval(&sm->sp, a, side_t(me, x), &fm, NULL, NULL);
-    cf__spline_eval(&sm->aux, sm->aux_a, side_t(o, x), &fo, NULL, NULL);
-    return surf == CF_UPPER ? fm - fo : fo - fm;
-}
-
-/* Station of maximum thickness of the incoming geometry: best data x of
- * either surface, refined by golden-section search on its neighbours. */
-static double
-max_thickness_station(const cf_smoother *sm, const struct side *me,
-                      const struct side *o, enum cf_surface surf)
-{
-    double x_end = fmin(me->x[me->n - 1], o->x[o->n - 1]);
-    double best_x = 0.5, best_t = -HUGE_VAL, lo = 0.0, hi = x_end;
-    const struct side *sides[2] = {me, o};
-    for (int k = 0; k < 2; k++) {
-        const struct side *sd = sides[k];
-        for (int i = 1; i + 1 < sd->n; i++) {
-            if (sd->x[i] >= x_end)
-                break;
-            double th = thickness_at(sm, me, sm->ay, o, surf, sd->x[i]);
-            if (th > best_t) {
-                best_t = th;
-                best_x = sd->x[i];
-                lo = sd->x[i - 1];
-                hi = fmin(sd->x[i + 1], x_end);
-            }
-        }
-    }
-    const double g = 0.6180339887498949;
-    double a = lo, b = hi;
-    double c = b - g * (b - a), d = a + g * (b - a);
-    double fc = thickness_at(sm, me, sm->ay, o, surf, c);
-    double fd = thickness_at(sm, me, sm->ay, o, surf, d);
-    for (int it = 0; it < 80 && b - a > 1e-15; it++) {
-        if (fc > fd) {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - g * (b - a);
-            fc = thickness_at(sm, me, sm->ay, o, surf, c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + g * (b - a);
-            fd = thickness_at(sm, me, sm->ay, o, surf, d);
-        }
-    }
-    double xm = 0.5 * (a + b);
-    if (thickness_at(sm, me, sm->ay, o, surf, xm) >= best_t)
-        best_x = xm;
-    return best_x - me->x[0];
-}
-
 /* Fixes the points outside [n1, n2] and sets the stations up. */
 static void
 setup_constraints(cf_smoother *sm, const struct cf_surface_settings *s,
-                  const struct side *me, const struct side *o,
+                  const struct cf__side *me, const struct cf__side *o,
                   struct cf_step_info *info)
 {
     int n = me->n;
@@ -192,15 +101,15 @@ setup_constraints(cf_smoother *sm, const struct cf_surface_settings *s,
     for (int k = 0; k < s->n_stations; k++)
         info->station[ns++] = s->stations[k];
     if (s->thickness_max)
-        info->station[ns++] = max_thickness_station(sm, me, o, s->surface);
+        info->station[ns++] = cf__side_max_thickness_station(sm, me, o, s->surface);
     info->n_stations = ns;
     sm->n_exact = 0;
     for (int k = 0; k < ns; k++) {
         double xs = info->station[k];
         double xa = me->x[0] + xs;
         info->thickness_before[k] =
-            thickness_at(sm, me, sm->ay, o, s->surface, xa);
-        int idx = nearest_index(sm->scratch2, n, xs);
+            cf__side_thickness_at(sm, me, sm->ay, o, s->surface, xa);
+        int idx = cf__side_nearest_index(sm->scratch2, n, xs);
         info->station_index[k] = idx + 1;
         if (sm->fixed[idx] && s->thickness_mode == CF_THICKNESS_NEAREST)
             info->warnings |= CF_WARN_STATION_FIXED;
@@ -256,7 +165,7 @@ choose_n0(cf_smoother *sm, const struct cf_surface_settings *s,
 
 static enum cf_status
 diagnostics(cf_smoother *sm, const struct cf_surface_settings *s,
-            const struct side *me, const struct side *o,
+            const struct cf__side *me, const struct cf__side *o,
             struct cf_step_info *info, struct cf_error *err)
 {
     int n = me->n;
@@ -287,7 +196,7 @@ diagnostics(cf_smoother *sm, const struct cf_surface_settings *s,
     if (st != CF_OK)
         return st;
     for (int k = 0; k < info->n_stations; k++)
-        info->thickness_after[k] = thickness_at(
+        info->thickness_after[k] = cf__side_thickness_at(
             sm, me, sm->scratch1, o, s->surface, me->x[0] + info->station[k]);
     return CF_OK;
 }
@@ -295,13 +204,13 @@ diagnostics(cf_smoother *sm, const struct cf_surface_settings *s,
 static enum cf_status
 run_surface(cf_smoother *sm, const struct cf_airfoil *af,
             const struct cf_surface_settings *s, struct cf_step_info *info,
-            struct side *me, struct cf_error *err)
+            struct cf__side *me, struct cf_error *err)
 {
-    struct side o;
+    struct cf__side o;
     bool upper = s->surface == CF_UPPER;
-    *me = (struct side){upper ? af->xu : af->xl, upper ? af->yu : af->yl,
+    *me = (struct cf__side){upper ? af->xu : af->xl, upper ? af->yu : af->yl,
                         upper ? af->n_upper : af->n_lower, 0.5};
-    o = (struct side){upper ? af->xl : af->xu, upper ? af->yl : af->yu,
+    o = (struct cf__side){upper ? af->xl : af->xu, upper ? af->yl : af->yu,
                       upper ? af->n_lower : af->n_upper, 0.5};
     bool need_other = s->n_stations > 0 || s->thickness_max;
     enum cf_status st = cf_airfoil_check_surface(
@@ -328,15 +237,15 @@ run_surface(cf_smoother *sm, const struct cf_airfoil *af,
     double *t = sm->kap_before, *w = sm->kap_after, *xr = sm->scratch2;
     for (int i = 0; i < n; i++) {
         xr[i] = me->x[i] - me->x[0];
-        t[i] = side_t(me, me->x[i]);
+        t[i] = cf__side_t(me, me->x[i]);
         double xx = fabs(xr[i] * (1.0 - xr[i]));
         w[i] = s->tau == CF_TAU_UNIFORM ? 1.0 : s->tau0 / (s->tau0 + xx);
     }
     st = cf__fit_prepare(sm, t, me->y, w, n, err);
     if (st != CF_OK)
         return st;
-    info->n1 = s->x_start <= 0.0 ? 1 : nearest_index(xr, n, s->x_start) + 1;
-    info->n2 = s->x_end >= 1.0 ? n : nearest_index(xr, n, s->x_end) + 1;
+    info->n1 = s->x_start <= 0.0 ? 1 : cf__side_nearest_index(xr, n, s->x_start) + 1;
+    info->n2 = s->x_end >= 1.0 ? n : cf__side_nearest_index(xr, n, s->x_end) + 1;
     if (!(info->n1 < info->n2 - 1))
         return CF_ERROR(err, CF_EINVAL,
                         "segment [%g, %g] maps to points %d..%d: no free point",
@@ -383,7 +292,7 @@ cf_smoother_surface(cf_smoother *sm, const struct cf_airfoil *af,
     sm->qp_solves = sm->factorizations = 0;
     sm->max_qp = s->max_qp_solves;
     sm->deadline_ms = s->time_limit_ms > 0.0 ? t0 + s->time_limit_ms : 0.0;
-    struct side me;
+    struct cf__side me;
     st = run_surface(sm, af, s, info, &me, err);
     if (st != CF_OK)
         return st;
