@@ -157,30 +157,33 @@ cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r)
         r[i] = cf__qp_row_value(qp, i, b);
 }
 
-/* out = H x for the symmetric band H. Row i gathers the column entries
- * H(i, i-4..i+4) in a fixed order, so the result does not depend on how
- * the loop is split; the interior rows have all nine and run unrolled
- * (this product is called about ten times per factorization). */
+/* out = H x for the symmetric band H. Row i gathers its terms in the
+ * order diagonal, H(i, i-4..i-1), H(i+1..i+4, i): the order a column sweep
+ * adds them in, so results do not depend on this loop's shape. Interior
+ * rows have all nine terms and run unrolled (this product is called
+ * about ten times per factorization). */
 _Static_assert(LD == 5, "band_times is unrolled for half-bandwidth 4");
 void
 cf__qp_band_times(const double *h, int n, const double *x, double *out)
 {
     for (int i = 0; i < n; i++) {
-        double s = 0.0;
+        const double *c = h + LD * i;
+        double s = c[0] * x[i];
         if (i >= 4 && i + 4 < n) {
-            const double *c = h + LD * i;
-            s = h[4 + LD * (i - 4)] * x[i - 4] + h[3 + LD * (i - 3)] * x[i - 3] +
-                h[2 + LD * (i - 2)] * x[i - 2] + h[1 + LD * (i - 1)] * x[i - 1] +
-                c[0] * x[i] + c[1] * x[i + 1] + c[2] * x[i + 2] +
-                c[3] * x[i + 3] + c[4] * x[i + 4];
+            s += h[4 + LD * (i - 4)] * x[i - 4];
+            s += h[3 + LD * (i - 3)] * x[i - 3];
+            s += h[2 + LD * (i - 2)] * x[i - 2];
+            s += h[1 + LD * (i - 1)] * x[i - 1];
+            s += c[1] * x[i + 1];
+            s += c[2] * x[i + 2];
+            s += c[3] * x[i + 3];
+            s += c[4] * x[i + 4];
         } else {
             for (int k = 4; k >= 1; k--)
                 if (i - k >= 0)
                     s += h[k + LD * (i - k)] * x[i - k]; /* H(i, i-k) */
-            s += h[LD * i] * x[i];
-            for (int k = 1; k <= 4; k++)
-                if (i + k < n)
-                    s += h[k + LD * i] * x[i + k]; /* H(i+k, i) */
+            for (int k = 1; k <= 4 && i + k < n; k++)
+                s += c[k] * x[i + k]; /* H(i+k, i) */
         }
         out[i] = s;
     }
