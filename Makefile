@@ -135,8 +135,10 @@ $(TEST_CLI_BIN): $(BUILD)/tests/cli/%: $(BUILD)/tests/cli/%.o $(API_LIB) $(CORE_
 $(BUILD)/cfacs-check: $(BUILD)/cli/cfacs_check.o $(BUILD)/cli/check_cmd.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $(BUILD)/cli/cfacs_check.o $(BUILD)/cli/check_cmd.o $(API_LINK) -o $@
 
-$(BUILD)/cfacs: $(BUILD)/cli/cfacs.o $(BUILD)/cli/check_cmd.o $(API_LIB) $(CORE_LIB)
-	$(CC) $(LDFLAGS_ALL) $(BUILD)/cli/cfacs.o $(BUILD)/cli/check_cmd.o $(API_LINK) -o $@
+CFACS_OBJ := $(BUILD)/cli/cfacs.o $(BUILD)/cli/check_cmd.o $(BUILD)/cli/cli_io.o \
+             $(BUILD)/cli/compare_cmd.o
+$(BUILD)/cfacs: $(CFACS_OBJ) $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $(CFACS_OBJ) $(API_LINK) -o $@
 
 $(BUILD)/bench-core: $(BUILD)/bench/bench_core.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@

@@ -6,11 +6,13 @@
 # problem documents), their headers and bodies. components/schemas holds
 # the JSON documents of the api/ layer, each field taken from that code:
 # the airfoil input (api/airfoil_json.c), the smoothing recipe
-# (api/recipe.c), the result document (api/document.c), and the daemon's
-# own documents (requests, jobs, result tables, problems).
+# (api/recipe.c), the result document (api/document.c), the comparison
+# document (api/compare_doc.c), and the daemon's own documents
+# (requests, jobs, result tables, problems).
 #
-# Checked by: tests/api/test_openapi.c (the result schemas list exactly
-# the members `cfacs smooth` writes); scripts/check-openapi.sh DIR
+# Checked by: tests/api/test_openapi.c (the result and comparison
+# schemas list exactly the members `cfacs smooth` and `cfacs compare`
+# write); scripts/check-openapi.sh DIR
 # (`redocly lint`, configured in redocly.yaml, then
 # tests/openapi/validate.mjs, which validates responses recorded by the
 # integration tests against this file).
@@ -38,8 +40,9 @@ info:
     recipe, and reported as one result document: the smoothed geometry,
     the diagnostics of every step, curvature before and after, and a
     geometry summary. The daemon `cfacsd` serves the same documents over
-    HTTP, synchronously (`/v1/smooth`, `/v1/curvature`) or as durable jobs
-    of many variants (`/v1/jobs`).
+    HTTP, synchronously (`/v1/smooth`, `/v1/curvature`, and `/v1/compare`,
+    which runs one step with CFACS and the baseline methods side by side)
+    or as durable jobs of many variants (`/v1/jobs`).
 
 
     All bodies are UTF-8 JSON unless said otherwise. Times are RFC 3339 UTC
@@ -195,6 +198,55 @@ paths:
           $ref: '#/components/responses/ServiceUnavailable'
     options:
       operationId: preflightCurvature
+      tags: [smoothing]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /v1/compare:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      operationId: compare
+      tags: [smoothing]
+      summary: Compare smoothing methods
+      description: >-
+        Runs one step description on the airfoil with every listed method
+        (CFACS, the smoothing spline, CDISC; default all three) at the same
+        epsilon, each as a one-step recipe, and answers with the comparison
+        document (exactly what `cfacs compare` writes). A method that does
+        not reach epsilon is an outcome in its step (status 200), not an
+        error.
+      x-req: R-CMP-001
+      requestBody:
+        $ref: '#/components/requestBodies/Compare'
+      responses:
+        '200':
+          description: The comparison document.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CompareDocument'
+        '400':
+          $ref: '#/components/responses/BadBody'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/RunUnprocessable'
+        '500':
+          $ref: '#/components/responses/Internal'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightCompare
       tags: [smoothing]
       summary: CORS preflight
       responses:
@@ -818,34 +870,51 @@ components:
 
     RecipeStep:
       description: >-
-        One smoothing step: an upper or lower surface step (method.md 2) or
-        an LE section step (method.md 3). "segment", "thickness",
-        "knot_reduction", "tau0", "tau" and "alpha_bar" apply only to
-        "upper" and "lower" steps; "beta", "delta" and "fix_le_point" only
-        to "le" steps. Unknown and repeated fields are rejected.
+        One smoothing step: an upper or lower surface step (method.md 2,
+        or a baseline of method.md 6 chosen by "method") or an LE section
+        step (method.md 3, CFACS only). Fields by kind: every upper/lower
+        step takes "segment", "thickness" and "alpha_bar"; CFACS steps
+        also "knot_reduction", "tau0" and "tau" (and thickness "mode");
+        smoothing-spline steps thickness "hold"; CDISC steps "lambda",
+        "sweeps", "param" and "rescale_thickness". "le" steps take only
+        "beta", "delta" and "fix_le_point". A field that does not apply to
+        the step's kind is a field error, as are unknown and repeated
+        fields. "epsilon" is required except for CDISC, where it is the
+        optional early-stop target.
+      x-req: R-RECIPE-001
       type: object
-      required: [surface, epsilon]
+      required: [surface]
       properties:
         surface:
           description: What the step treats.
           type: string
           enum: [upper, lower, le]
         epsilon:
-          description: The target change, in percent of chord.
+          description: >-
+            The target change E, in percent of chord. CFACS and the
+            smoothing spline search their parameter so that E equals it;
+            CDISC stops at the first sweep whose E reaches it (without it,
+            CDISC runs all its sweeps).
           type: number
           exclusiveMinimum: 0
           maximum: 100
         method:
           description: >-
-            The smoothing method. The baselines "smoothing_spline" and
-            "cdisc" are recognized but rejected as not available yet.
+            The smoothing method: "cfacs" (method.md 2), or a baseline of
+            method.md 6 for trade studies: "smoothing_spline" (the
+            classical cubic smoothing spline on the same knots t =
+            x^abar, endpoints exact, the same epsilon search) or "cdisc"
+            (Campbell's local smoothing with Akima interpolation in Jacobi
+            sweeps). LE steps take "cfacs" only.
+          x-req: R-RECIPE-002
           type: string
-          enum: [cfacs]
+          enum: [cfacs, smoothing_spline, cdisc]
           default: cfacs
         segment:
           description: >-
             The chord segment [x_start, x_end] to smooth, each in [0, 1],
-            x_start < x_end; points outside stay fixed. Upper/lower only.
+            x_start < x_end; points outside stay fixed (CDISC's
+            "rescale_thickness" excepted). Upper/lower only.
           type: array
           prefixItems:
             - type: number
@@ -863,7 +932,8 @@ components:
           description: >-
             "auto" (the smallest n0 meeting 0.05 epsilon), "off", or a fixed
             n0, the 1-based first reduced row (at most 99996 here; the real
-            bound, n - 4, is checked against the data). Upper/lower only.
+            bound, n - 4, is checked against the data). CFACS upper/lower
+            only.
           oneOf:
             - type: string
               enum: [auto, 'off']
@@ -872,23 +942,55 @@ components:
               maximum: 99996
           default: auto
         tau0:
-          description: Scaling of the paper's tau weights. Upper/lower only.
+          description: Scaling of the paper's tau weights. CFACS upper/lower only.
           type: number
           exclusiveMinimum: 0
           default: 1.0e-6
         tau:
           description: >-
-            The weights: "paper" (Eq. 15) or "uniform" (all 1).
-            Upper/lower only.
+            The weights: "paper" (Eq. 15) or "uniform" (all 1). CFACS
+            upper/lower only.
           type: string
           enum: [paper, uniform]
           default: paper
         alpha_bar:
           description: >-
             Overrides the parameterization exponent, which is otherwise
-            derived from the data. Upper/lower only.
+            derived from the data. Upper/lower only (for CDISC, the
+            exponent of t with "param": "t" and of the diagnostics).
           type: number
           exclusiveMinimum: 0
+        lambda:
+          description: >-
+            CDISC: the weight of the old value in y <- lambda y + (1 -
+            lambda) y*, in (0, 1]; 1 changes nothing.
+          type: number
+          exclusiveMinimum: 0
+          maximum: 1
+          default: 0.5
+        sweeps:
+          description: >-
+            CDISC: the number of Jacobi sweeps (the most, with "epsilon").
+          type: integer
+          minimum: 1
+          maximum: 100000
+          default: 100
+        param:
+          description: >-
+            CDISC: interpolate in "x" (as CDISC does) or in "t" = x^abar
+            (abar 1/2 is Campbell's t = sqrt(x)).
+          type: string
+          enum: [x, t]
+          default: x
+        rescale_thickness:
+          description: >-
+            CDISC: after the sweeps, scale the surface about the LE line so
+            that the point nearest each thickness station gets its
+            thickness back (the paper's constrained CDISC run, Fig. 11).
+            This moves points outside the segment too. Needs a station.
+          x-req: R-RECIPE-003
+          type: boolean
+          default: false
         beta:
           description: Flatness bound that chooses k1. LE only.
           type: number
@@ -904,29 +1006,85 @@ components:
           type: boolean
           default: false
       additionalProperties: false
-      if:
-        required: [surface]
-        properties:
-          surface:
-            const: le
-      then:
-        properties:
-          segment: false
-          thickness: false
-          knot_reduction: false
-          tau0: false
-          tau: false
-          alpha_bar: false
-      else:
-        properties:
-          beta: false
-          delta: false
-          fix_le_point: false
+      allOf:
+        - if:
+            required: [surface]
+            properties:
+              surface:
+                const: le
+          then:
+            properties:
+              method:
+                const: cfacs
+              segment: false
+              thickness: false
+              knot_reduction: false
+              tau0: false
+              tau: false
+              alpha_bar: false
+              lambda: false
+              sweeps: false
+              param: false
+              rescale_thickness: false
+          else:
+            properties:
+              beta: false
+              delta: false
+              fix_le_point: false
+        - if:
+            required: [method]
+            properties:
+              method:
+                const: cdisc
+          then:
+            properties:
+              knot_reduction: false
+              tau0: false
+              tau: false
+              thickness:
+                properties:
+                  mode: false
+                  hold: false
+            if:
+              required: [rescale_thickness]
+              properties:
+                rescale_thickness:
+                  const: true
+            then:
+              required: [thickness]
+          else:
+            required: [epsilon]
+            properties:
+              lambda: false
+              sweeps: false
+              param: false
+              rescale_thickness: false
+        - if:
+            required: [method]
+            properties:
+              method:
+                const: smoothing_spline
+          then:
+            properties:
+              knot_reduction: false
+              tau0: false
+              tau: false
+              thickness:
+                properties:
+                  mode: false
+          else:
+            properties:
+              thickness:
+                properties:
+                  hold: false
 
     RecipeThickness:
       description: >-
-        Thickness stations to hold during an upper or lower step. At least
-        one station is needed: a non-empty "at" or "max": true.
+        Thickness stations of an upper or lower step. At least one station
+        is needed: a non-empty "at" or "max": true. CFACS and the
+        smoothing spline hold the thickness there (the spline unless
+        "hold" is false); CDISC reports it, and gives it back with the
+        step's "rescale_thickness".
       type: object
       properties:
         at:
@@ -939,16 +1097,22 @@ components:
             exclusiveMinimum: 0
             exclusiveMaximum: 1
         max:
-          description: Also hold the station of maximum thickness.
+          description: Also the station of maximum thickness.
           type: boolean
           default: false
         mode:
           description: >-
-            "nearest" fixes the data point nearest each station (the
-            paper); "exact" keeps the spline's value at the station.
+            CFACS only: "nearest" fixes the data point nearest each station
+            (the paper); "exact" keeps the spline's value at the station.
           type: string
           enum: [nearest, exact]
           default: nearest
+        hold:
+          description: >-
+            Smoothing spline only: hold the data point nearest each station
+            (as CFACS's "nearest"); false only reports the thickness there.
+          type: boolean
+          default: true
       additionalProperties: false
       anyOf:
         - required: [at]
@@ -1055,9 +1219,13 @@ components:
 
     Step:
       description: >-
-        Every diagnostic of one step (method.md 4). Indices are 1-based.
+        Every diagnostic of one step (method.md 4), computed the same way
+        for every method so that steps compare. Indices are 1-based.
         "k1_lower", "k2_lower", "k1_upper" and "k2_upper" are present only
-        for "le" steps.
+        for "le" steps, "cdisc" only for CDISC steps. A baseline step has
+        no knot reduction (n0 null, n0_history empty); a CDISC step has no
+        smoothing parameter (theta, one_minus_theta and rho null) and no
+        QP (qp_solves and factorizations 0).
       type: object
       required:
         - surface
@@ -1083,6 +1251,7 @@ components:
         - curvature_sign_changes_before
         - curvature_sign_changes_after
         - active_bounds
+        - thickness_constraint
         - thickness
         - n0_history
         - qp_solves
@@ -1094,15 +1263,19 @@ components:
           type: string
           enum: [upper, lower, le]
         method:
+          description: The method that ran the step (RecipeStep.method).
           type: string
-          enum: [cfacs]
+          enum: [cfacs, smoothing_spline, cdisc]
         outcome:
           description: >-
             How the epsilon search ended: reached (|E/epsilon - 1| <= 1e-6),
             epsilon_too_large (even theta -> 0 gives E < epsilon),
-            epsilon_too_small (knot reduction alone exceeds epsilon),
-            no_free_point (LE step: the section has no free point),
-            search_limit (QP budget or time limit hit first).
+            epsilon_too_small (knot reduction alone exceeds epsilon; for
+            the smoothing spline: the least-squares limit, rho -> infinity,
+            still exceeds it), no_free_point (LE step: the section has no
+            free point), search_limit (QP budget or time limit hit first).
+            CDISC: reached when a target epsilon was reached within the
+            sweeps (or there was none), epsilon_too_large otherwise.
           type: string
           enum: [reached, epsilon_too_large, epsilon_too_small, no_free_point, search_limit]
         reached:
@@ -1127,15 +1300,19 @@ components:
           description: 1 - theta, accurate near theta = 1.
           type: [number, 'null']
         rho:
-          description: theta / (1 - theta).
+          description: >-
+            theta / (1 - theta); for the smoothing spline the weight of the
+            fit against the integral of f''^2 (Eq. 1).
           type: [number, 'null']
         n0:
           description: First reduced jump row; null when none.
           type: [integer, 'null']
           minimum: 1
         epsilon_target:
+          description: The requested epsilon; null for a CDISC step without one.
           type: [number, 'null']
         epsilon_achieved:
+          description: E of the result, 100 |v - y| / sqrt(n).
           type: [number, 'null']
         max_abs_change:
           type: [number, 'null']
@@ -1155,8 +1332,16 @@ components:
           type: integer
         active_bounds:
           type: integer
+        thickness_constraint:
+          description: >-
+            What the step did at its thickness stations: none (no station),
+            held (the nearest point fixed: CFACS "nearest", the smoothing
+            spline's "hold"), exact (CFACS "exact"), rescaled (CDISC's
+            rescaling), reported (stations only measured).
+          type: string
+          enum: [none, held, exact, rescaled, reported]
         thickness:
-          description: The thickness stations held, with thickness before and after.
+          description: The thickness stations, with thickness before and after.
           type: array
           maxItems: 17
           items:
@@ -1178,7 +1363,11 @@ components:
         k2_upper:
           description: LE steps only.
           type: integer
+        cdisc:
+          $ref: '#/components/schemas/CdiscStep'
         qp_solves:
+          description: >-
+            QPs solved (for the smoothing spline: the values of rho tried).
           type: integer
         factorizations:
           type: integer
@@ -1209,6 +1398,71 @@ components:
             - required: [k2_lower]
             - required: [k1_upper]
             - required: [k2_upper]
+      dependentSchemas:
+        cdisc:
+          required: [method]
+          properties:
+            method:
+              const: cdisc
+      anyOf:
+        - required: [cdisc]
+        - properties:
+            method:
+              enum: [cfacs, smoothing_spline]
+
+    CdiscStep:
+      description: >-
+        What only a CDISC step reports: its parameters, the sweeps run
+        (fewer than sweeps_limit on an early stop at stop_epsilon), E after
+        the sweeps and before any rescaling, and the rescaling's factors.
+      type: object
+      required: [lambda, sweeps_limit, sweeps, param, stop_epsilon, epsilon_smoothed, rescaled, scale]
+      properties:
+        lambda:
+          description: Weight of the old value per sweep.
+          type: [number, 'null']
+        sweeps_limit:
+          description: The step's "sweeps".
+          type: integer
+        sweeps:
+          description: Sweeps run.
+          type: integer
+        param:
+          description: Interpolation variable.
+          type: string
+          enum: [x, t]
+        stop_epsilon:
+          description: The early-stop target; null when all sweeps run.
+          type: [number, 'null']
+        epsilon_smoothed:
+          description: E after the sweeps, before rescaling.
+          type: [number, 'null']
+        rescaled:
+          description: Whether the thickness was given back by scaling.
+          type: boolean
+        scale:
+          description: >-
+            The scale factors s_k at the points nearest the stations (in
+            rising index); y_i <- y_LE + s(x_i) (y_i - y_LE) with s
+            piecewise linear between them, constant ahead of the first and
+            falling to 1 at the TE. Empty without rescaling.
+          type: array
+          maxItems: 17
+          items:
+            $ref: '#/components/schemas/CdiscScale'
+      additionalProperties: false
+
+    CdiscScale:
+      type: object
+      required: [index, factor]
+      properties:
+        index:
+          description: The scaled point, 1-based on the surface.
+          type: integer
+        factor:
+          description: Its scale factor.
+          type: [number, 'null']
+      additionalProperties: false
 
     ThicknessStation:
       type: object
@@ -1383,6 +1637,437 @@ components:
       properties:
         airfoil:
           $ref: '#/components/schemas/AirfoilInput'
+      additionalProperties: false
+
+    CompareRequest:
+      description: >-
+        The body of POST /v1/compare (and of `cfacs compare --request`,
+        where "airfoil" is left out when the command's INPUT gives it).
+        Unknown and repeated members are field errors.
+      x-req: R-CMP-002
+      type: object
+      required: [airfoil, step]
+      properties:
+        airfoil:
+          $ref: '#/components/schemas/AirfoilInput'
+        step:
+          $ref: '#/components/schemas/CompareStep'
+        methods:
+          description: >-
+            The methods to run, in this order, each at most once; default
+            all three.
+          type: array
+          minItems: 1
+          maxItems: 3
+          uniqueItems: true
+          items:
+            type: string
+            enum: [cfacs, smoothing_spline, cdisc]
+          default: [cfacs, smoothing_spline, cdisc]
+      additionalProperties: false
+
+    CompareStep:
+      description: >-
+        The step every method runs, on one surface. CFACS runs it as a
+        recipe step (thickness held at the nearest points, the given knot
+        reduction); the smoothing spline with the same segment, epsilon
+        and held stations; CDISC with epsilon as its early-stop target (so
+        the tolerance is comparable: it stops at the first sweep whose E
+        reaches epsilon) and, when there are stations, its thickness
+        rescaling (the paper's constrained CDISC, Fig. 11). Unknown and
+        repeated fields are rejected. In a comparison document it is
+        written back with every member that has a value.
+      x-req: R-CMP-003
+      type: object
+      required: [surface, epsilon]
+      properties:
+        surface:
+          description: The surface every method smooths.
+          type: string
+          enum: [upper, lower]
+        epsilon:
+          description: The shared target E, in percent of chord.
+          type: number
+          exclusiveMinimum: 0
+          maximum: 100
+        segment:
+          description: The chord segment [x_start, x_end], as in RecipeStep.
+          type: array
+          prefixItems:
+            - type: number
+              minimum: 0
+              maximum: 1
+            - type: number
+              minimum: 0
+              maximum: 1
+          minItems: 2
+          maxItems: 2
+          default: [0, 1]
+        thickness:
+          $ref: '#/components/schemas/CompareStations'
+        knot_reduction:
+          description: CFACS's knot reduction, as in RecipeStep.
+          type: [string, integer]
+          oneOf:
+            - type: string
+              enum: [auto, 'off']
+            - type: integer
+              minimum: 1
+              maximum: 99996
+          default: auto
+        cdisc:
+          $ref: '#/components/schemas/CompareCdisc'
+      additionalProperties: false
+
+    CompareStations:
+      description: >-
+        Thickness stations of a comparison step; at least one (a non-empty
+        "at" or "max": true).
+      type: object
+      properties:
+        at:
+          description: Station x values, each strictly inside (0, 1), no repeats.
+          type: array
+          maxItems: 16
+          uniqueItems: true
+          items:
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+        max:
+          description: Also the station of maximum thickness.
+          type: boolean
+          default: false
+      additionalProperties: false
+      anyOf:
+        - required: [at]
+          properties:
+            at:
+              minItems: 1
+        - required: [max]
+          properties:
+            max:
+              const: true
+
+    CompareCdisc:
+      description: CDISC's parameters in a comparison.
+      type: object
+      properties:
+        lambda:
+          description: Weight of the old value per sweep, in (0, 1].
+          type: number
+          exclusiveMinimum: 0
+          maximum: 1
+          default: 0.5
+        sweeps:
+          description: >-
+            The most sweeps; the default is high enough for the early stop
+            at epsilon to end the run.
+          type: integer
+          minimum: 1
+          maximum: 100000
+          default: 10000
+        param:
+          description: Interpolate in "x" or in "t" = x^abar.
+          type: string
+          enum: [x, t]
+          default: x
+      additionalProperties: false
+
+    CompareDocument:
+      description: >-
+        One step description run by every method, side by side. Curvature
+        (the "curvature" arrays, the bias, the extrema and the blending)
+        is the analytic curvature of the representation x = t^(1/abar),
+        y = f(t) at the data points (method.md 4), as in the result
+        document's analytic arrays; "curvature_three_point" arrays hold
+        the three-point curvature. Arrays are of the treated surface in
+        the normalized frame, LE -> TE, non-finite values as null.
+      x-req: R-CMP-004
+      type: object
+      required: [airfoil, step, curvature, regions, methods, warnings]
+      properties:
+        airfoil:
+          $ref: '#/components/schemas/CompareAirfoil'
+        step:
+          $ref: '#/components/schemas/CompareStep'
+        curvature:
+          description: The curvature the measures use.
+          type: string
+          const: analytic
+        regions:
+          description: >-
+            The chord regions of the curvature bias: le [0, 0.05),
+            midchord [0.05, 0.8), te [0.8, 1] (normalized x).
+          type: array
+          minItems: 3
+          maxItems: 3
+          items:
+            $ref: '#/components/schemas/CompareRegion'
+        methods:
+          description: One entry per method, in the request's order.
+          type: array
+          minItems: 1
+          maxItems: 3
+          items:
+            $ref: '#/components/schemas/CompareMethod'
+        warnings:
+          description: >-
+            Each one sentence: "exact duplicate points were removed.", "the
+            section was rotated ...", "at least one method did not reach
+            epsilon (see its step's outcome)."
+          type: array
+          items:
+            type: string
+      additionalProperties: false
+
+    CompareAirfoil:
+      description: The treated surface before smoothing (normalized frame).
+      type: object
+      required: [name, surface, n, normalized, x, y, curvature, curvature_three_point]
+      properties:
+        name:
+          description: The airfoil's name; "" when none.
+          type: string
+        surface:
+          type: string
+          enum: [upper, lower]
+        n:
+          description: Points of the surface.
+          type: integer
+        normalized:
+          description: Whether normalization was applied.
+          type: boolean
+        x:
+          type: array
+          items:
+            type: [number, 'null']
+        y:
+          type: array
+          items:
+            type: [number, 'null']
+        curvature:
+          description: Analytic curvature (null at the LE).
+          type: array
+          items:
+            type: [number, 'null']
+        curvature_three_point:
+          description: Three-point curvature (LE value at 0, null at the TE).
+          type: array
+          items:
+            type: [number, 'null']
+      additionalProperties: false
+
+    CompareRegion:
+      type: object
+      required: [name, x_from, x_to]
+      properties:
+        name:
+          type: string
+          enum: [le, midchord, te]
+        x_from:
+          description: First x of the region (included).
+          type: number
+        x_to:
+          description: Last x (excluded, except 1 for te).
+          type: number
+      additionalProperties: false
+
+    CompareMethod:
+      description: >-
+        One method's run and its measures. "step" is the Step of the
+        result document. "thickness" and "max_thickness" give the changes
+        at the stations and of the maximum thickness; "y" and the
+        curvature arrays are the treated surface after the step.
+      x-req: R-CMP-005
+      type: object
+      required:
+        - method
+        - step
+        - geometry
+        - curvature_bias
+        - curvature_extrema
+        - blending
+        - thickness
+        - max_thickness
+        - elapsed_ms
+        - y
+        - curvature
+        - curvature_three_point
+      properties:
+        method:
+          type: string
+          enum: [cfacs, smoothing_spline, cdisc]
+        step:
+          $ref: '#/components/schemas/Step'
+        geometry:
+          $ref: '#/components/schemas/CompareGeometry'
+        curvature_bias:
+          description: One entry per region, in the order of "regions".
+          type: array
+          minItems: 3
+          maxItems: 3
+          items:
+            $ref: '#/components/schemas/CompareBias'
+        curvature_extrema:
+          $ref: '#/components/schemas/CompareExtrema'
+        blending:
+          description: >-
+            The segment ends that lie inside the surface (none for a
+            full-chord step).
+          type: array
+          maxItems: 2
+          items:
+            $ref: '#/components/schemas/CompareBlend'
+        thickness:
+          description: The step's thickness stations.
+          type: array
+          maxItems: 17
+          items:
+            $ref: '#/components/schemas/CompareStationChange'
+        max_thickness:
+          $ref: '#/components/schemas/CompareMaxThickness'
+        elapsed_ms:
+          description: Wall time of the step.
+          type: [number, 'null']
+        y:
+          type: array
+          items:
+            type: [number, 'null']
+        curvature:
+          description: Analytic curvature after the step.
+          type: array
+          items:
+            type: [number, 'null']
+        curvature_three_point:
+          description: Three-point curvature after the step.
+          type: array
+          items:
+            type: [number, 'null']
+      additionalProperties: false
+
+    CompareGeometry:
+      description: The change of the treated surface.
+      type: object
+      required: [max_abs_change, rms_change, max_displacement]
+      properties:
+        max_abs_change:
+          description: max |v - y| over the surface.
+          type: [number, 'null']
+        rms_change:
+          description: Root mean square of v - y over all n points.
+          type: [number, 'null']
+        max_displacement:
+          description: Largest point displacement of the airfoil.
+          type: [number, 'null']
+      additionalProperties: false
+
+    CompareBias:
+      description: >-
+        The curvature bias over one region: the change kappa_after -
+        kappa_before at the points of the region with finite curvature
+        before and after.
+      x-req: R-CMP-006
+      type: object
+      required: [region, points, mean_change, rms_change]
+      properties:
+        region:
+          type: string
+          enum: [le, midchord, te]
+        points:
+          description: Points counted.
+          type: integer
+        mean_change:
+          description: The mean signed change (the bias); null without points.
+          type: [number, 'null']
+        rms_change:
+          description: Root mean square change; null without points.
+          type: [number, 'null']
+      additionalProperties: false
+
+    CompareExtrema:
+      description: >-
+        Local extrema of the analytic curvature (plateaus skipped) over the
+        whole surface (points 2 to n) and over the segment (n1 to n2), before
+        and after the step.
+      type: object
+      required: [surface_before, surface_after, segment_before, segment_after]
+      properties:
+        surface_before:
+          type: integer
+        surface_after:
+          type: integer
+        segment_before:
+          type: integer
+        segment_after:
+          type: integer
+      additionalProperties: false
+
+    CompareBlend:
+      description: >-
+        Blending at one segment end: the total variation sum |kappa_{i+1}
+        - kappa_i| of the curvature over the four points around the
+        junction of the fixed and the free part (1-based, n1 and n2 the
+        last fixed points): start n1-1 .. n1+2, end n2-2 .. n2+1. A bump
+        at the junction adds twice its height. Written only when the
+        window lies inside the surface (not the LE point).
+      x-req: R-CMP-007
+      type: object
+      required: [end, index, x, from, to, before, after]
+      properties:
+        end:
+          type: string
+          enum: [start, end]
+        index:
+          description: n1 (start) or n2 (end), 1-based.
+          type: integer
+        x:
+          description: x of that point.
+          type: [number, 'null']
+        from:
+          description: First point of the window (1-based).
+          type: integer
+        to:
+          description: Last point of the window (1-based).
+          type: integer
+        before:
+          description: Total variation before the step.
+          type: [number, 'null']
+        after:
+          description: Total variation after the step.
+          type: [number, 'null']
+      additionalProperties: false
+
+    CompareStationChange:
+      type: object
+      required: [station, before, after, change]
+      properties:
+        station:
+          description: The station's x.
+          type: [number, 'null']
+        before:
+          description: Thickness there before the step.
+          type: [number, 'null']
+        after:
+          description: Thickness there after the step.
+          type: [number, 'null']
+        change:
+          description: after - before.
+          type: [number, 'null']
+      additionalProperties: false
+
+    CompareMaxThickness:
+      description: The airfoil's maximum thickness before and after the step.
+      type: object
+      required: [before, after, change]
+      properties:
+        before:
+          type: [number, 'null']
+        after:
+          type: [number, 'null']
+        change:
+          description: after - before.
+          type: [number, 'null']
       additionalProperties: false
 
     JobRequest:
@@ -1718,6 +2403,7 @@ components:
       type: object
       required:
         - surface
+        - method
         - outcome
         - epsilon_target
         - epsilon_achieved
@@ -1729,6 +2415,9 @@ components:
         surface:
           type: string
           enum: [upper, lower, le]
+        method:
+          type: string
+          enum: [cfacs, smoothing_spline, cdisc]
         outcome:
           type: string
           enum: [reached, epsilon_too_large, epsilon_too_small, no_free_point, search_limit]
@@ -1960,6 +2649,12 @@ components:
         application/json:
           schema:
             $ref: '#/components/schemas/JobRequest'
+    Compare:
+      required: true
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/CompareRequest'
 
   parameters:
     RequestId:
@@ -2229,8 +2924,10 @@ components:
     PayloadTooLarge:
       description: >-
         body-too-large: a Content-Length above the body limit (default 16
-        MiB) is refused before the body is read, and a chunked body is cut
-        off as soon as it passes the limit. limit-exceeded: a count limit
+        MiB) is refused before the body is read; a chunked body past the
+        limit is read to its end and refused then (past 4 times the limit
+        the connection is closed without an answer). limit-exceeded: a
+        count limit
         (points, steps, variants) was exceeded.
       x-req: [R-BODY-002, R-BODY-003]
       headers:

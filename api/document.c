@@ -140,42 +140,56 @@ integer(struct jsonw *w, const char *key, long long v)
     jsonw_int(w, v);
 }
 
-static void
-write_step(struct jsonw *w, const struct cf_step_info *in,
-           enum recipe_surface surf)
+/* How a step treated its thickness stations (Step.thickness_constraint). */
+static const char *
+thickness_constraint(const struct cf_step_info *in,
+                     const struct recipe_step *step)
 {
+    if (in->n_stations == 0 || !step)
+        return "none";
+    if (step->method == RECIPE_SMOOTHING_SPLINE)
+        return step->spline.hold_stations ? "held" : "reported";
+    if (step->method == RECIPE_CDISC)
+        return step->cdisc.rescale_thickness ? "rescaled" : "reported";
+    return step->surf.thickness_mode == CF_THICKNESS_EXACT ? "exact" : "held";
+}
+
+/* What only a CDISC step reports (schema CdiscStep). */
+static void
+write_cdisc(struct jsonw *w, const struct cf_cdisc_settings *s,
+            const struct cf_cdisc_info *ci)
+{
+    jsonw_key(w, "cdisc");
     jsonw_begin_object(w);
-    jsonw_key(w, "surface");
-    jsonw_string(w, surface_name(surf));
-    jsonw_key(w, "method");
-    jsonw_string(w, "cfacs");
-    jsonw_key(w, "outcome");
-    jsonw_string(w, document_outcome_name(in->outcome));
-    jsonw_key(w, "reached");
-    jsonw_bool(w, in->reached);
-    integer(w, "n", in->n);
-    integer(w, "n1", in->n1);
-    integer(w, "n2", in->n2);
-    num(w, "alpha_bar", in->alpha_bar);
-    num(w, "theta", in->theta);
-    num(w, "one_minus_theta", in->one_minus_theta);
-    num(w, "rho", in->rho);
-    jsonw_key(w, "n0");
-    if (in->n0 > 0)
-        jsonw_int(w, in->n0);
+    num(w, "lambda", s->lambda);
+    integer(w, "sweeps_limit", s->sweeps);
+    integer(w, "sweeps", ci->sweeps);
+    jsonw_key(w, "param");
+    jsonw_string(w, s->param == CF_CDISC_PARAM_T ? "t" : "x");
+    jsonw_key(w, "stop_epsilon");
+    if (s->epsilon > 0.0)
+        jsonw_number(w, s->epsilon);
     else
         jsonw_null(w);
-    num(w, "epsilon_target", in->epsilon_target);
-    num(w, "epsilon_achieved", in->epsilon_achieved);
-    num(w, "max_abs_change", in->max_abs_change);
-    num(w, "rms_change", in->rms_change);
-    num(w, "roughness_before", in->roughness_before);
-    num(w, "roughness_after", in->roughness_after);
-    integer(w, "curvature_extrema_before", in->extrema_before);
-    integer(w, "curvature_extrema_after", in->extrema_after);
-    integer(w, "curvature_sign_changes_before", in->sign_changes_before);
-    integer(w, "curvature_sign_changes_after", in->sign_changes_after);
-    integer(w, "active_bounds", in->active_bounds);
+    num(w, "epsilon_smoothed", ci->epsilon_smoothed);
+    jsonw_key(w, "rescaled");
+    jsonw_bool(w, s->rescale_thickness);
+    jsonw_key(w, "scale");
+    jsonw_begin_array(w);
+    for (int k = 0; k < ci->n_scaled && k <= CF_MAX_STATIONS; k++) {
+        jsonw_begin_object(w);
+        integer(w, "index", ci->scale_index[k]);
+        num(w, "factor", ci->scale[k]);
+        jsonw_end_object(w);
+    }
+    jsonw_end_array(w);
+    jsonw_end_object(w);
+}
+
+/* The thickness stations and the n0 search history of a step. */
+static void
+write_step_lists(struct jsonw *w, const struct cf_step_info *in)
+{
     jsonw_key(w, "thickness");
     jsonw_begin_array(w);
     for (int k = 0; k < in->n_stations; k++) {
@@ -197,12 +211,66 @@ write_step(struct jsonw *w, const struct cf_step_info *in,
         jsonw_end_object(w);
     }
     jsonw_end_array(w);
-    if (surf == RECIPE_LE) {
+}
+
+/* From "n" to "epsilon_target": the parameters of the step. CDISC has no
+ * smoothing parameter (theta, rho null) and maybe no target epsilon. */
+static void
+write_step_params(struct jsonw *w, const struct cf_step_info *in, bool cdisc)
+{
+    integer(w, "n", in->n);
+    integer(w, "n1", in->n1);
+    integer(w, "n2", in->n2);
+    num(w, "alpha_bar", in->alpha_bar);
+    num(w, "theta", cdisc ? NAN : in->theta);
+    num(w, "one_minus_theta", cdisc ? NAN : in->one_minus_theta);
+    num(w, "rho", cdisc ? NAN : in->rho);
+    jsonw_key(w, "n0");
+    if (in->n0 > 0)
+        jsonw_int(w, in->n0);
+    else
+        jsonw_null(w);
+    num(w, "epsilon_target", in->epsilon_target > 0.0 ? in->epsilon_target
+                                                        : NAN);
+}
+
+void
+document_write_step(struct jsonw *w, const struct run_result *r, int k,
+                    const struct recipe_step *step)
+{
+    const struct cf_step_info *in = &r->step[k];
+    enum recipe_method method = r->step_method[k];
+    jsonw_begin_object(w);
+    jsonw_key(w, "surface");
+    jsonw_string(w, surface_name(r->step_surface[k]));
+    jsonw_key(w, "method");
+    jsonw_string(w, recipe_method_name(method));
+    jsonw_key(w, "outcome");
+    jsonw_string(w, document_outcome_name(in->outcome));
+    jsonw_key(w, "reached");
+    jsonw_bool(w, in->reached);
+    write_step_params(w, in, method == RECIPE_CDISC);
+    num(w, "epsilon_achieved", in->epsilon_achieved);
+    num(w, "max_abs_change", in->max_abs_change);
+    num(w, "rms_change", in->rms_change);
+    num(w, "roughness_before", in->roughness_before);
+    num(w, "roughness_after", in->roughness_after);
+    integer(w, "curvature_extrema_before", in->extrema_before);
+    integer(w, "curvature_extrema_after", in->extrema_after);
+    integer(w, "curvature_sign_changes_before", in->sign_changes_before);
+    integer(w, "curvature_sign_changes_after", in->sign_changes_after);
+    integer(w, "active_bounds", in->active_bounds);
+    jsonw_key(w, "thickness_constraint");
+    jsonw_string(w, thickness_constraint(in, step));
+    write_step_lists(w, in);
+    if (r->step_surface[k] == RECIPE_LE) {
         integer(w, "k1_lower", in->k1_lower);
         integer(w, "k2_lower", in->k2_lower);
         integer(w, "k1_upper", in->k1_upper);
         integer(w, "k2_upper", in->k2_upper);
     }
+    if (method == RECIPE_CDISC && step)
+        write_cdisc(w, &step->cdisc, &r->cdisc[k]);
     integer(w, "qp_solves", in->qp_solves);
     integer(w, "factorizations", in->factorizations);
     num(w, "elapsed_ms", in->elapsed_ms);
@@ -297,7 +365,9 @@ document_write(const struct run_result *r, const struct recipe *recipe,
         jsonw_key(&w, "steps");
         jsonw_begin_array(&w);
         for (int k = 0; k < r->n_steps; k++)
-            write_step(&w, &r->step[k], r->step_surface[k]);
+            document_write_step(&w, r, k,
+                                k < recipe->n_steps ? &recipe->steps[k]
+                                                    : NULL);
         jsonw_end_array(&w);
     }
     write_curvature(&w, r);

@@ -5,7 +5,8 @@
  *
  * Members: "airfoil" (smoothed geometry in the caller's frame: upper,
  * lower, coordinates in Selig order; the normalization transform),
- * "steps" (every diagnostic of method.md 4 per step), "curvature" (per
+ * "steps" (every diagnostic of method.md 4 per step, with its method and
+ * the method's own diagnostics), "curvature" (per
  * surface: x and three-point curvature before and after, and the analytic
  * values), "summary" (geometry before and after), and "warnings". The
  * analysis-only document has no "steps". Schema: openapi.yaml,
@@ -14,6 +15,7 @@
 #ifndef CFACS_API_DOCUMENT_H
 #define CFACS_API_DOCUMENT_H
 
+#include "api/jsonw.h"
 #include "api/run.h"
 #include "core/status.h"
 
@@ -31,6 +33,15 @@ enum cf_status document_write(const struct run_result *r,
                               const struct recipe *recipe, const char *name,
                               char **out, size_t *len, struct cf_error *err)
     CF_WARN_UNUSED;
+
+/* Writes step k of the run r (0 <= k < r->n_steps) as one Step object of
+ * the result document into w: every diagnostic of method.md 4, the
+ * method, how the thickness stations were treated, and for CDISC steps
+ * the "cdisc" object (sweeps run, scale factors). step is the recipe step
+ * that ran (borrowed; its settings give the method's parameters). No
+ * allocation beyond w's buffer; errors surface in jsonw_take. */
+void document_write_step(struct jsonw *w, const struct run_result *r, int k,
+                         const struct recipe_step *step);
 
 /* Name of a step outcome as it appears in the document ("reached",
  * "epsilon_too_large", ...). */

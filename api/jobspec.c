@@ -928,11 +928,13 @@ num(struct jsonw *w, const char *key, double v)
 
 static void
 write_row_step(struct jsonw *w, const struct cf_step_info *in,
-               enum recipe_surface surface)
+               enum recipe_surface surface, enum recipe_method method)
 {
     jsonw_begin_object(w);
     jsonw_key(w, "surface");
     jsonw_string(w, recipe_surface_name(surface));
+    jsonw_key(w, "method");
+    jsonw_string(w, recipe_method_name(method));
     jsonw_key(w, "outcome");
     jsonw_string(w, document_outcome_name(in->outcome));
     num(w, "epsilon_target", in->epsilon_target);
@@ -982,7 +984,8 @@ jobspec_summary_row(const struct run_result *r, const struct recipe *recipe,
     jsonw_key(&w, "steps");
     jsonw_begin_array(&w);
     for (int i = 0; i < r->n_steps; i++)
-        write_row_step(&w, &r->step[i], r->step_surface[i]);
+        write_row_step(&w, &r->step[i], r->step_surface[i],
+                       r->step_method[i]);
     jsonw_end_array(&w);
     jsonw_end_object(&w);
     return jsonw_take(&w, out, len, err);

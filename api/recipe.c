@@ -2,297 +2,51 @@
  * recipe.c - validation of smoothing recipes (recipe.h, method.md 5).
  *
  * Design: every JSON object (recipe, step, thickness) is walked once in
- * document order against a table of known fields. The walk itself reports
- * unknown fields, repeated fields (cJSON keeps duplicate keys as siblings;
- * only the first occurrence is used) and fields that do not apply to the
- * step's surface; each table entry's parser reports type and range errors
- * of its value. Nothing stops at an error, so one pass yields all of them.
- * A step's surface is looked up before its walk so that applicability can
- * be judged in the same pass. No allocation: drafts live on the stack.
+ * document order against a table of known fields (recipe_walk.c). The
+ * walk itself reports unknown fields, repeated fields (cJSON keeps
+ * duplicate keys as siblings; only the first occurrence is used) and
+ * fields that do not apply to the step's kind; each table entry's parser
+ * reports type and range errors of its value. Nothing stops at an error,
+ * so one pass yields all of them. A step's kind (its surface and, for
+ * upper and lower steps, its method) is looked up before its walk so that
+ * applicability can be judged in the same pass. No allocation: drafts
+ * live on the stack.
  */
-#include "recipe.h"
+#include "recipe_int.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
-/* Bytes of a user-supplied name or value quoted in a message. */
-#define QUOTE_MAX 40
-/* Field applicability bits of a step (struct field_spec.where). */
-#define FOR_SURF 0x1u /* upper and lower steps */
-#define FOR_LE 0x2u   /* LE section steps */
+/* Field applicability bits of a step (struct field_spec.where): the kind
+ * of step, surface and method together. */
+#define FOR_CFACS 0x1u  /* upper and lower CFACS steps */
+#define FOR_SPLINE 0x2u /* upper and lower smoothing-spline steps */
+#define FOR_CDISC 0x4u  /* upper and lower CDISC steps */
+#define FOR_LE 0x8u     /* LE section steps */
+#define FOR_SURF (FOR_CFACS | FOR_SPLINE | FOR_CDISC)
 #define FOR_ANY (FOR_SURF | FOR_LE)
-/* Largest fixed n0 accepted here; the real bound (n - 4) needs the data. */
-#define N0_MAX (CF_MAX_POINTS - 4)
+/* Bytes of a kind phrase ("an \"upper\" step with method \"cdisc\""). */
+#define KIND_SIZE 96
 
-/* Parses one field value found at pointer ptr into target. */
-typedef void field_fn(const cJSON *v, const char *ptr, const char *name,
-                      void *target, struct recipe_errors *errs);
-
-/* A known field of an object. */
-struct field_spec {
-    const char *name; /* key, compared case-sensitively */
-    unsigned where;   /* FOR_* bits: kinds of object it applies to */
-    field_fn *parse;  /* validates and stores the value */
-};
-
-/* A step being validated: both settings are filled, one is kept. */
+/* A step being validated: every settings field is filled whatever the
+ * kind; the ones of its kind are kept. The surface steps' fields that
+ * all methods share (epsilon, segment, stations, alpha_bar) live in surf
+ * and are copied into the baseline's settings at the end. */
 struct step_draft {
-    struct cf_surface_settings surf; /* filled for any surface */
-    struct cf_le_settings le;        /* filled for any surface */
+    struct cf_surface_settings surf; /* upper/lower fields */
+    struct cf_le_settings le;        /* LE fields */
     enum recipe_surface surface;     /* valid when has_surface */
     bool has_surface;                /* "surface" parsed successfully */
     enum recipe_method method;       /* "method", default cfacs */
+    bool hold_stations;    /* smoothing spline: thickness "hold" */
+    double lambda;         /* CDISC: "lambda" */
+    int sweeps;            /* CDISC: "sweeps" */
+    enum cf_cdisc_param param; /* CDISC: "param" */
+    bool rescale;          /* CDISC: "rescale_thickness" */
+    unsigned allow;        /* the step's FOR_* bits */
+    char kind[KIND_SIZE];  /* the step's kind phrase, for messages */
 };
-
-/* ---------------------------------------------------------------- text */
-
-/* Cuts s (of length len) back so it does not end in a partial UTF-8
- * sequence; used after any truncation so messages stay valid UTF-8. */
-static void
-utf8_trim(char *s, size_t len)
-{
-    size_t i = len, back = 0;
-    while (i > 0 && back < 4 && ((unsigned char)s[i - 1] & 0xC0u) == 0x80u) {
-        i--;
-        back++;
-    }
-    if (i == 0)
-        return;
-    unsigned char lead = (unsigned char)s[i - 1];
-    size_t need = lead < 0x80u ? 1 : lead >= 0xF0u ? 4 : lead >= 0xE0u ? 3
-                                                   : lead >= 0xC0u ? 2 : 1;
-    if (len - (i - 1) < need)
-        s[i - 1] = '\0';
-}
-
-/* Copies src into dst (capacity cap), shortening it to QUOTE_MAX bytes at
- * a character boundary with "..." appended, for quoting in a message. */
-static const char *
-quote(char *dst, size_t cap, const char *src)
-{
-    size_t n = strlen(src);
-    if (n <= QUOTE_MAX && n < cap) {
-        memcpy(dst, src, n + 1);
-        return dst;
-    }
-    n = QUOTE_MAX < cap - 4 ? QUOTE_MAX : cap - 4;
-    memcpy(dst, src, n);
-    dst[n] = '\0';
-    utf8_trim(dst, n);
-    n = strlen(dst);
-    memcpy(dst + n, "...", 4);
-    return dst;
-}
-
-/* Writes base + "/" + key into out with key escaped per RFC 6901 ('~' as
- * "~0", '/' as "~1"), truncating at a character boundary if too long. */
-static void
-ptr_key(char *out, const char *base, const char *key)
-{
-    size_t cap = RECIPE_POINTER_SIZE, n = strlen(base);
-    if (n > cap - 2)
-        n = cap - 2;
-    memcpy(out, base, n);
-    out[n++] = '/';
-    for (const char *k = key; *k && n < cap - 1; k++) {
-        const char *esc = *k == '~' ? "~0" : *k == '/' ? "~1" : NULL;
-        if (esc && n + 2 > cap - 1)
-            break;
-        if (esc) {
-            out[n++] = esc[0];
-            out[n++] = esc[1];
-        } else {
-            out[n++] = *k;
-        }
-    }
-    out[n] = '\0';
-    utf8_trim(out, n);
-}
-
-/* Writes base + "/" + index into out. */
-static void
-ptr_index(char *out, const char *base, int index)
-{
-    int n = snprintf(out, RECIPE_POINTER_SIZE, "%s/%d", base, index);
-    if (n >= RECIPE_POINTER_SIZE)
-        utf8_trim(out, RECIPE_POINTER_SIZE - 1);
-}
-
-/* "a string", "an array", ... for messages about a wrong type. */
-static const char *
-type_name(const cJSON *v)
-{
-    if (cJSON_IsString(v))
-        return "a string";
-    if (cJSON_IsNumber(v))
-        return "a number";
-    if (cJSON_IsBool(v))
-        return "a boolean";
-    if (cJSON_IsNull(v))
-        return "null";
-    if (cJSON_IsArray(v))
-        return "an array";
-    if (cJSON_IsObject(v))
-        return "an object";
-    return "an invalid value";
-}
-
-/* ------------------------------------------------------------ error list */
-
-void
-recipe_errors_init(struct recipe_errors *errs)
-{
-    if (errs)
-        memset(errs, 0, sizeof *errs);
-}
-
-void
-recipe_errors_add(struct recipe_errors *errs, const char *pointer,
-                  const char *fmt, ...)
-{
-    if (!errs)
-        return;
-    if (errs->count >= RECIPE_MAX_ERRORS) {
-        errs->more++;
-        return;
-    }
-    struct recipe_error *e = &errs->e[errs->count++];
-    int n = snprintf(e->pointer, sizeof e->pointer, "%s",
-                     pointer ? pointer : "");
-    if (n >= (int)sizeof e->pointer)
-        utf8_trim(e->pointer, sizeof e->pointer - 1);
-    va_list ap;
-    va_start(ap, fmt);
-    n = vsnprintf(e->message, sizeof e->message, fmt, ap);
-    va_end(ap);
-    if (n < 0)
-        e->message[0] = '\0';
-    else if (n >= (int)sizeof e->message)
-        utf8_trim(e->message, sizeof e->message - 1);
-}
-
-int
-recipe_errors_total(const struct recipe_errors *errs)
-{
-    return errs ? errs->count + errs->more : 0;
-}
-
-/* --------------------------------------------------------- value checks */
-
-/* A finite number, or an error; false on error. */
-static bool
-get_number(const cJSON *v, const char *ptr, const char *name,
-           struct recipe_errors *errs, double *out)
-{
-    if (!cJSON_IsNumber(v)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be a number, not %s.", name,
-                          type_name(v));
-        return false;
-    }
-    if (!isfinite(v->valuedouble)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be a finite number.", name);
-        return false;
-    }
-    *out = v->valuedouble;
-    return true;
-}
-
-/* A finite number > 0 into *out, or an error. */
-static void
-get_positive(const cJSON *v, const char *ptr, const char *name,
-             struct recipe_errors *errs, double *out)
-{
-    double x;
-    if (!get_number(v, ptr, name, errs, &x))
-        return;
-    if (x <= 0.0) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be greater than 0 (got %g).",
-                          name, x);
-        return;
-    }
-    *out = x;
-}
-
-/* A boolean into *out, or an error. */
-static void
-get_bool(const cJSON *v, const char *ptr, const char *name,
-         struct recipe_errors *errs, bool *out)
-{
-    if (!cJSON_IsBool(v)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be true or false, not %s.",
-                          name, type_name(v));
-        return;
-    }
-    *out = cJSON_IsTrue(v);
-}
-
-/* Index of v's string among the NULL-terminated words, or -1 with an
- * error listing them as `choices`. */
-static int
-get_word(const cJSON *v, const char *ptr, const char *name,
-         const char *const *words, const char *choices,
-         struct recipe_errors *errs)
-{
-    char q[QUOTE_MAX + 4];
-    if (!cJSON_IsString(v) || !v->valuestring) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be %s, not %s.", name,
-                          choices, type_name(v));
-        return -1;
-    }
-    for (int i = 0; words[i]; i++)
-        if (strcmp(v->valuestring, words[i]) == 0)
-            return i;
-    recipe_errors_add(errs, ptr, "\"%s\" must be %s, not \"%s\".", name,
-                      choices, quote(q, sizeof q, v->valuestring));
-    return -1;
-}
-
-/* ---------------------------------------------------------- object walk */
-
-static int
-find_spec(const struct field_spec *spec, int n_spec, const char *key)
-{
-    for (int k = 0; k < n_spec; k++)
-        if (strcmp(spec[k].name, key) == 0)
-            return k;
-    return -1;
-}
-
-/* Walks obj's members in order (ptr is obj's pointer), parsing known
- * fields allowed by `allow` and reporting the rest. kind names the object
- * in messages ("a step", "an \"le\" step"). Returns the bit set of fields
- * present (1u << table index), repeated ones counted once. */
-static unsigned
-walk_object(const cJSON *obj, const char *ptr, const struct field_spec *spec,
-            int n_spec, unsigned allow, const char *kind, void *target,
-            struct recipe_errors *errs)
-{
-    unsigned seen = 0;
-    char p[RECIPE_POINTER_SIZE], q[QUOTE_MAX + 4];
-    for (const cJSON *m = obj->child; m; m = m->next) {
-        const char *key = m->string ? m->string : "";
-        ptr_key(p, ptr, key);
-        int k = find_spec(spec, n_spec, key);
-        if (k < 0) {
-            recipe_errors_add(errs, p, "Unknown field \"%s\" in %s.",
-                              quote(q, sizeof q, key), kind);
-        } else if (seen & (1u << k)) {
-            recipe_errors_add(errs, p,
-                              "Field \"%s\" appears more than once in %s.",
-                              spec[k].name, kind);
-        } else {
-            seen |= 1u << k;
-            if (spec[k].where & allow)
-                spec[k].parse(m, p, spec[k].name, target, errs);
-            else
-                recipe_errors_add(errs, p, "Field \"%s\" does not apply to %s.",
-                                  spec[k].name, kind);
-        }
-    }
-    return seen;
-}
 
 /* ------------------------------------------------------- thickness */
 
@@ -300,44 +54,16 @@ static void
 parse_at(const cJSON *v, const char *ptr, const char *name, void *target,
          struct recipe_errors *errs)
 {
-    struct cf_surface_settings *s = target;
-    char p[RECIPE_POINTER_SIZE];
-    if (!cJSON_IsArray(v)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be an array of stations, "
-                          "not %s.", name, type_name(v));
-        return;
-    }
-    int n = cJSON_GetArraySize(v), i = 0;
-    if (n > CF_MAX_STATIONS)
-        recipe_errors_add(errs, ptr, "\"%s\" lists %d stations; at most %d "
-                          "are allowed.", name, n, CF_MAX_STATIONS);
-    for (const cJSON *it = v->child; it; it = it->next, i++) {
-        double x;
-        ptr_index(p, ptr, i);
-        if (!get_number(it, p, "station", errs, &x))
-            continue;
-        if (!(x > 0.0 && x < 1.0)) {
-            recipe_errors_add(errs, p, "A thickness station must lie strictly "
-                              "between 0 and 1 (got %g).", x);
-            continue;
-        }
-        bool repeated = false;
-        for (int j = 0; j < s->n_stations && !repeated; j++)
-            repeated = s->stations[j] == x;
-        if (repeated)
-            recipe_errors_add(errs, p, "Thickness station %g is listed more "
-                              "than once.", x);
-        else if (s->n_stations < CF_MAX_STATIONS)
-            s->stations[s->n_stations++] = x;
-    }
+    struct cf_surface_settings *s = &((struct step_draft *)target)->surf;
+    recipe__get_stations(v, ptr, name, errs, s->stations, &s->n_stations);
 }
 
 static void
 parse_max(const cJSON *v, const char *ptr, const char *name, void *target,
           struct recipe_errors *errs)
 {
-    struct cf_surface_settings *s = target;
-    get_bool(v, ptr, name, errs, &s->thickness_max);
+    struct step_draft *d = target;
+    recipe__get_bool(v, ptr, name, errs, &d->surf.thickness_max);
 }
 
 static void
@@ -345,16 +71,27 @@ parse_mode(const cJSON *v, const char *ptr, const char *name, void *target,
            struct recipe_errors *errs)
 {
     static const char *const words[] = {"nearest", "exact", NULL};
-    struct cf_surface_settings *s = target;
-    int w = get_word(v, ptr, name, words, "\"nearest\" or \"exact\"", errs);
+    struct step_draft *d = target;
+    int w = recipe__get_word(v, ptr, name, words, "\"nearest\" or \"exact\"",
+                             errs);
     if (w >= 0)
-        s->thickness_mode = w == 0 ? CF_THICKNESS_NEAREST : CF_THICKNESS_EXACT;
+        d->surf.thickness_mode = w == 0 ? CF_THICKNESS_NEAREST
+                                        : CF_THICKNESS_EXACT;
+}
+
+static void
+parse_hold(const cJSON *v, const char *ptr, const char *name, void *target,
+           struct recipe_errors *errs)
+{
+    struct step_draft *d = target;
+    recipe__get_bool(v, ptr, name, errs, &d->hold_stations);
 }
 
 static const struct field_spec thickness_fields[] = {
-    {"at", FOR_ANY, parse_at},
-    {"max", FOR_ANY, parse_max},
-    {"mode", FOR_ANY, parse_mode},
+    {"at", FOR_SURF, parse_at},
+    {"max", FOR_SURF, parse_max},
+    {"mode", FOR_CFACS, parse_mode},
+    {"hold", FOR_SPLINE, parse_hold},
 };
 
 /* -------------------------------------------------------- step fields */
@@ -365,8 +102,8 @@ parse_surface(const cJSON *v, const char *ptr, const char *name,
 {
     static const char *const words[] = {"upper", "lower", "le", NULL};
     struct step_draft *d = target;
-    int w = get_word(v, ptr, name, words, "\"upper\", \"lower\" or \"le\"",
-                     errs);
+    int w = recipe__get_word(v, ptr, name, words,
+                             "\"upper\", \"lower\" or \"le\"", errs);
     if (w >= 0) {
         d->surface = (enum recipe_surface)w;
         d->has_surface = true;
@@ -379,15 +116,10 @@ parse_epsilon(const cJSON *v, const char *ptr, const char *name,
 {
     struct step_draft *d = target;
     double x;
-    if (!get_number(v, ptr, name, errs, &x))
-        return;
-    if (!(x > 0.0 && x <= 100.0)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be greater than 0 and at "
-                          "most 100 percent of chord (got %g).", name, x);
-        return;
+    if (recipe__get_epsilon(v, ptr, name, errs, &x)) {
+        d->surf.epsilon = x;
+        d->le.epsilon = x;
     }
-    d->surf.epsilon = x;
-    d->le.epsilon = x;
 }
 
 static void
@@ -395,32 +127,8 @@ parse_segment(const cJSON *v, const char *ptr, const char *name,
               void *target, struct recipe_errors *errs)
 {
     struct step_draft *d = target;
-    char p[RECIPE_POINTER_SIZE];
-    double x[2];
-    if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) != 2) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be an array of two numbers "
-                          "[x_start, x_end].", name);
-        return;
-    }
-    bool ok = true;
-    for (int i = 0; i < 2; i++) {
-        ptr_index(p, ptr, i);
-        if (!get_number(cJSON_GetArrayItem(v, i), p, i ? "x_end" : "x_start",
-                        errs, &x[i])) {
-            ok = false;
-        } else if (x[i] < 0.0 || x[i] > 1.0) {
-            recipe_errors_add(errs, p, "Segment end %g lies outside the chord "
-                              "[0, 1].", x[i]);
-            ok = false;
-        }
-    }
-    if (ok && !(x[0] < x[1]))
-        recipe_errors_add(errs, ptr, "Segment start %g must be less than its "
-                          "end %g.", x[0], x[1]);
-    else if (ok) {
-        d->surf.x_start = x[0];
-        d->surf.x_end = x[1];
-    }
+    recipe__get_segment(v, ptr, name, errs, &d->surf.x_start,
+                        &d->surf.x_end);
 }
 
 static void
@@ -428,15 +136,19 @@ parse_thickness(const cJSON *v, const char *ptr, const char *name,
                 void *target, struct recipe_errors *errs)
 {
     struct step_draft *d = target;
+    char kind[KIND_SIZE + 20];
     if (!cJSON_IsObject(v)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be an object with \"at\", "
-                          "\"max\" and \"mode\", not %s.", name, type_name(v));
+        recipe_errors_add(errs, ptr, "\"%s\" must be an object with \"at\" "
+                          "and \"max\", not %s.", name,
+                          recipe__type_name(v));
         return;
     }
+    snprintf(kind, sizeof kind, "\"thickness\" of %s", d->kind);
     int before = recipe_errors_total(errs);
-    walk_object(v, ptr, thickness_fields,
-                (int)(sizeof thickness_fields / sizeof thickness_fields[0]),
-                FOR_ANY, "\"thickness\"", &d->surf, errs);
+    recipe__walk_object(v, ptr, thickness_fields,
+                        (int)(sizeof thickness_fields /
+                              sizeof thickness_fields[0]),
+                        d->allow, kind, d, errs);
     if (recipe_errors_total(errs) == before && d->surf.n_stations == 0 &&
         !d->surf.thickness_max)
         recipe_errors_add(errs, ptr, "\"%s\" holds no station: give \"at\" "
@@ -448,21 +160,8 @@ parse_knots(const cJSON *v, const char *ptr, const char *name, void *target,
             struct recipe_errors *errs)
 {
     struct step_draft *d = target;
-    if (cJSON_IsString(v) && v->valuestring &&
-        strcmp(v->valuestring, "auto") == 0) {
-        d->surf.knot_reduction = CF_KNOTS_AUTO;
-    } else if (cJSON_IsString(v) && v->valuestring &&
-               strcmp(v->valuestring, "off") == 0) {
-        d->surf.knot_reduction = CF_KNOTS_OFF;
-    } else if (cJSON_IsNumber(v) && isfinite(v->valuedouble) &&
-               v->valuedouble >= 1.0 && v->valuedouble <= N0_MAX &&
-               trunc(v->valuedouble) == v->valuedouble) {
-        d->surf.knot_reduction = CF_KNOTS_FIXED;
-        d->surf.n0 = (int)v->valuedouble;
-    } else {
-        recipe_errors_add(errs, ptr, "\"%s\" must be \"auto\", \"off\" or an "
-                          "integer n0 from 1 to %d.", name, N0_MAX);
-    }
+    recipe__get_knots(v, ptr, name, errs, &d->surf.knot_reduction,
+                      &d->surf.n0);
 }
 
 static void
@@ -470,7 +169,7 @@ parse_tau0(const cJSON *v, const char *ptr, const char *name, void *target,
            struct recipe_errors *errs)
 {
     struct step_draft *d = target;
-    get_positive(v, ptr, name, errs, &d->surf.tau0);
+    recipe__get_positive(v, ptr, name, errs, &d->surf.tau0);
 }
 
 static void
@@ -479,7 +178,8 @@ parse_tau(const cJSON *v, const char *ptr, const char *name, void *target,
 {
     static const char *const words[] = {"paper", "uniform", NULL};
     struct step_draft *d = target;
-    int w = get_word(v, ptr, name, words, "\"paper\" or \"uniform\"", errs);
+    int w = recipe__get_word(v, ptr, name, words, "\"paper\" or \"uniform\"",
+                             errs);
     if (w >= 0)
         d->surf.tau = w == 0 ? CF_TAU_PAPER : CF_TAU_UNIFORM;
 }
@@ -489,7 +189,7 @@ parse_alpha_bar(const cJSON *v, const char *ptr, const char *name,
                 void *target, struct recipe_errors *errs)
 {
     struct step_draft *d = target;
-    get_positive(v, ptr, name, errs, &d->surf.alpha_bar);
+    recipe__get_positive(v, ptr, name, errs, &d->surf.alpha_bar);
 }
 
 static void
@@ -497,7 +197,7 @@ parse_beta(const cJSON *v, const char *ptr, const char *name, void *target,
            struct recipe_errors *errs)
 {
     struct step_draft *d = target;
-    get_positive(v, ptr, name, errs, &d->le.beta);
+    recipe__get_positive(v, ptr, name, errs, &d->le.beta);
 }
 
 static void
@@ -505,7 +205,7 @@ parse_delta(const cJSON *v, const char *ptr, const char *name, void *target,
             struct recipe_errors *errs)
 {
     struct step_draft *d = target;
-    get_positive(v, ptr, name, errs, &d->le.delta);
+    recipe__get_positive(v, ptr, name, errs, &d->le.delta);
 }
 
 static void
@@ -513,43 +213,89 @@ parse_fix_le(const cJSON *v, const char *ptr, const char *name, void *target,
              struct recipe_errors *errs)
 {
     struct step_draft *d = target;
-    get_bool(v, ptr, name, errs, &d->le.fix_le_point);
+    recipe__get_bool(v, ptr, name, errs, &d->le.fix_le_point);
 }
 
-/* "cfacs" is implemented; the method.md 6 baselines are known but not yet
- * available, which gets its own message. */
+/* The names of enum recipe_method, in order. */
+static const char *const method_words[] = {"cfacs", "smoothing_spline",
+                                           "cdisc", NULL};
+
 static void
 parse_method(const cJSON *v, const char *ptr, const char *name, void *target,
              struct recipe_errors *errs)
 {
-    static const char *const words[] = {"cfacs", "smoothing_spline", "cdisc",
-                                        NULL};
     struct step_draft *d = target;
-    int w = get_word(v, ptr, name, words,
-                     "\"cfacs\", \"smoothing_spline\" or \"cdisc\"", errs);
-    if (w == 0)
-        d->method = RECIPE_CFACS;
-    else if (w > 0)
-        recipe_errors_add(errs, ptr, "Method \"%s\" is not available yet; "
-                          "only \"cfacs\" is implemented.", words[w]);
+    int w = recipe__get_word(v, ptr, name, method_words,
+                             "\"cfacs\", \"smoothing_spline\" or \"cdisc\"",
+                             errs);
+    if (w >= 0)
+        d->method = (enum recipe_method)w;
+}
+
+static void
+parse_lambda(const cJSON *v, const char *ptr, const char *name, void *target,
+             struct recipe_errors *errs)
+{
+    struct step_draft *d = target;
+    double x;
+    if (!recipe__get_number(v, ptr, name, errs, &x))
+        return;
+    if (!(x > 0.0 && x <= 1.0)) {
+        recipe_errors_add(errs, ptr, "\"%s\" must be greater than 0 and at "
+                          "most 1 (got %g); it is the weight of the old "
+                          "value.", name, x);
+        return;
+    }
+    d->lambda = x;
+}
+
+static void
+parse_sweeps(const cJSON *v, const char *ptr, const char *name, void *target,
+             struct recipe_errors *errs)
+{
+    struct step_draft *d = target;
+    recipe__get_int(v, ptr, name, 1, CF_CDISC_MAX_SWEEPS, errs, &d->sweeps);
+}
+
+static void
+parse_param(const cJSON *v, const char *ptr, const char *name, void *target,
+            struct recipe_errors *errs)
+{
+    static const char *const words[] = {"x", "t", NULL};
+    struct step_draft *d = target;
+    int w = recipe__get_word(v, ptr, name, words, "\"x\" or \"t\"", errs);
+    if (w >= 0)
+        d->param = w == 0 ? CF_CDISC_PARAM_X : CF_CDISC_PARAM_T;
+}
+
+static void
+parse_rescale(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
+{
+    struct step_draft *d = target;
+    recipe__get_bool(v, ptr, name, errs, &d->rescale);
 }
 
 /* Table indices the step parser refers to. */
-enum { F_SURFACE = 0, F_EPSILON = 1 };
+enum { F_SURFACE = 0, F_EPSILON = 1, F_METHOD = 2, F_RESCALE = 3 };
 
 static const struct field_spec step_fields[] = {
     [F_SURFACE] = {"surface", FOR_ANY, parse_surface},
     [F_EPSILON] = {"epsilon", FOR_ANY, parse_epsilon},
+    [F_METHOD] = {"method", FOR_ANY, parse_method},
+    [F_RESCALE] = {"rescale_thickness", FOR_CDISC, parse_rescale},
     {"segment", FOR_SURF, parse_segment},
     {"thickness", FOR_SURF, parse_thickness},
-    {"knot_reduction", FOR_SURF, parse_knots},
-    {"tau0", FOR_SURF, parse_tau0},
-    {"tau", FOR_SURF, parse_tau},
+    {"knot_reduction", FOR_CFACS, parse_knots},
+    {"tau0", FOR_CFACS, parse_tau0},
+    {"tau", FOR_CFACS, parse_tau},
     {"alpha_bar", FOR_SURF, parse_alpha_bar},
     {"beta", FOR_LE, parse_beta},
     {"delta", FOR_LE, parse_delta},
     {"fix_le_point", FOR_LE, parse_fix_le},
-    {"method", FOR_ANY, parse_method},
+    {"lambda", FOR_CDISC, parse_lambda},
+    {"sweeps", FOR_CDISC, parse_sweeps},
+    {"param", FOR_CDISC, parse_param},
 };
 
 #define N_STEP_FIELDS ((int)(sizeof step_fields / sizeof step_fields[0]))
@@ -557,27 +303,120 @@ _Static_assert(N_STEP_FIELDS <= 32, "field bits must fit an unsigned");
 
 /* ------------------------------------------------------------- steps */
 
-/* The surface of a step object, looked up quietly (the walk reports a bad
- * one) so that field applicability is known before the walk. */
-static bool
-step_surface(const cJSON *step, enum recipe_surface *out)
+/* The string value of member key of obj, looked up quietly (the walk
+ * reports a bad one); NULL when absent or not a string. */
+static const char *
+quiet_word(const cJSON *obj, const char *key)
 {
-    for (const cJSON *m = step->child; m; m = m->next) {
-        if (!m->string || strcmp(m->string, "surface") != 0)
-            continue;
-        if (!cJSON_IsString(m) || !m->valuestring)
-            return false;
-        if (strcmp(m->valuestring, "upper") == 0)
-            *out = RECIPE_UPPER;
-        else if (strcmp(m->valuestring, "lower") == 0)
-            *out = RECIPE_LOWER;
-        else if (strcmp(m->valuestring, "le") == 0)
-            *out = RECIPE_LE;
-        else
-            return false;
-        return true;
+    for (const cJSON *m = obj->child; m; m = m->next)
+        if (m->string && strcmp(m->string, key) == 0)
+            return cJSON_IsString(m) ? m->valuestring : NULL;
+    return NULL;
+}
+
+/* The kind of a step object from its "surface" and "method", looked up
+ * before the walk so that field applicability is known in it: the FOR_*
+ * bits allowed and the phrase naming the kind in messages. An unknown
+ * surface allows everything (its fields are not judged), and so does an
+ * unknown method among the upper/lower fields. */
+static void
+step_kind(const cJSON *step, struct step_draft *d)
+{
+    static const char *const surfaces[] = {"upper", "lower", "le"};
+    static const char *const articles[] = {"an", "a", "an"};
+    const char *sf = quiet_word(step, "surface");
+    const char *m = quiet_word(step, "method");
+    int s = -1, k = -1;
+    for (int i = 0; sf && i < 3; i++)
+        if (strcmp(sf, surfaces[i]) == 0)
+            s = i;
+    for (int i = 0; i < RECIPE_N_METHODS; i++)
+        if (strcmp(m ? m : "cfacs", method_words[i]) == 0)
+            k = i;
+    d->allow = FOR_ANY;
+    snprintf(d->kind, sizeof d->kind, "a step");
+    if (s < 0)
+        return;
+    snprintf(d->kind, sizeof d->kind, "%s \"%s\" step", articles[s],
+             surfaces[s]);
+    if (s == RECIPE_LE) {
+        d->allow = FOR_LE;
+        return;
     }
-    return false;
+    d->allow = k < 0 ? FOR_SURF : FOR_CFACS << k;
+    if (k >= 0)
+        snprintf(d->kind, sizeof d->kind, "%s \"%s\" step with method \"%s\"",
+                 articles[s], surfaces[s], method_words[k]);
+}
+
+/* The checks that need the whole step: required fields, a baseline on an
+ * LE step, rescaling without a station. */
+static void
+check_step(const struct step_draft *d, unsigned seen, const char *ptr,
+           struct recipe_errors *errs)
+{
+    char p[RECIPE_POINTER_SIZE];
+    bool cdisc = d->allow == FOR_CDISC;
+    if (!(seen & (1u << F_SURFACE))) {
+        recipe__ptr_key(p, ptr, "surface");
+        recipe_errors_add(errs, p, "Field \"surface\" is required: \"upper\", "
+                          "\"lower\" or \"le\".");
+    }
+    if (!(seen & (1u << F_EPSILON)) && !cdisc) {
+        recipe__ptr_key(p, ptr, "epsilon");
+        recipe_errors_add(errs, p, "Field \"epsilon\" is required: the target "
+                          "change in percent of chord.");
+    }
+    if (d->allow == FOR_LE && (seen & (1u << F_METHOD)) &&
+        d->method != RECIPE_CFACS) {
+        recipe__ptr_key(p, ptr, "method");
+        recipe_errors_add(errs, p, "Method \"%s\" smooths upper and lower "
+                          "surfaces only; an \"le\" step uses \"cfacs\".",
+                          method_words[d->method]);
+    }
+    if (cdisc && d->rescale && d->surf.n_stations == 0 &&
+        !d->surf.thickness_max) {
+        recipe__ptr_key(p, ptr, "rescale_thickness");
+        recipe_errors_add(errs, p, "\"rescale_thickness\" needs thickness "
+                          "stations: give \"thickness\" with \"at\" or "
+                          "\"max\": true.");
+    }
+}
+
+/* The settings of a baseline step from the draft's shared fields. */
+static void
+baseline_settings(const struct step_draft *d, enum cf_surface sf,
+                  struct recipe_step *out)
+{
+    const struct cf_surface_settings *c = &d->surf;
+    if (d->method == RECIPE_SMOOTHING_SPLINE) {
+        struct cf_smoothing_spline_settings *s = &out->spline;
+        cf_smoothing_spline_settings_default(s);
+        s->surface = sf;
+        s->epsilon = c->epsilon;
+        s->x_start = c->x_start;
+        s->x_end = c->x_end;
+        s->n_stations = c->n_stations;
+        memcpy(s->stations, c->stations, sizeof s->stations);
+        s->thickness_max = c->thickness_max;
+        s->hold_stations = d->hold_stations;
+        s->alpha_bar = c->alpha_bar;
+        return;
+    }
+    struct cf_cdisc_settings *s = &out->cdisc;
+    cf_cdisc_settings_default(s);
+    s->surface = sf;
+    s->epsilon = c->epsilon;
+    s->x_start = c->x_start;
+    s->x_end = c->x_end;
+    s->lambda = d->lambda;
+    s->sweeps = d->sweeps;
+    s->param = d->param;
+    s->alpha_bar = c->alpha_bar;
+    s->n_stations = c->n_stations;
+    memcpy(s->stations, c->stations, sizeof s->stations);
+    s->thickness_max = c->thickness_max;
+    s->rescale_thickness = d->rescale;
 }
 
 /* Validates one step object at ptr into *out (defined even on error). */
@@ -585,40 +424,34 @@ static void
 parse_step(const cJSON *step, const char *ptr, struct recipe_step *out,
            struct recipe_errors *errs)
 {
-    static const char *const kinds[] = {"an \"upper\" step", "a \"lower\" step",
-                                        "an \"le\" step"};
-    char p[RECIPE_POINTER_SIZE];
-    struct step_draft d = {.method = RECIPE_CFACS};
+    struct step_draft d = {.method = RECIPE_CFACS, .hold_stations = true};
+    struct cf_cdisc_settings cd;
     cf_surface_settings_default(&d.surf);
     cf_le_settings_default(&d.le);
+    cf_cdisc_settings_default(&cd);
+    d.lambda = cd.lambda;
+    d.sweeps = cd.sweeps;
+    d.param = cd.param;
     memset(out, 0, sizeof *out);
     if (!cJSON_IsObject(step)) {
         recipe_errors_add(errs, ptr, "A step must be an object, not %s.",
-                          type_name(step));
+                          recipe__type_name(step));
         return;
     }
-    enum recipe_surface sf = RECIPE_UPPER;
-    bool known = step_surface(step, &sf);
-    unsigned allow = !known ? FOR_ANY : sf == RECIPE_LE ? FOR_LE : FOR_SURF;
-    unsigned seen = walk_object(step, ptr, step_fields, N_STEP_FIELDS, allow,
-                                known ? kinds[sf] : "a step", &d, errs);
-    if (!(seen & (1u << F_SURFACE))) {
-        ptr_key(p, ptr, "surface");
-        recipe_errors_add(errs, p, "Field \"surface\" is required: \"upper\", "
-                          "\"lower\" or \"le\".");
-    }
-    if (!(seen & (1u << F_EPSILON))) {
-        ptr_key(p, ptr, "epsilon");
-        recipe_errors_add(errs, p, "Field \"epsilon\" is required: the target "
-                          "change in percent of chord.");
-    }
+    step_kind(step, &d);
+    unsigned seen = recipe__walk_object(step, ptr, step_fields, N_STEP_FIELDS,
+                                        d.allow, d.kind, &d, errs);
+    check_step(&d, seen, ptr, errs);
     out->surface = d.surface;
-    out->method = d.method;
+    out->method = d.surface == RECIPE_LE ? RECIPE_CFACS : d.method;
+    enum cf_surface sf = d.surface == RECIPE_LOWER ? CF_LOWER : CF_UPPER;
     if (d.surface == RECIPE_LE) {
         out->le = d.le;
-    } else {
+    } else if (out->method == RECIPE_CFACS) {
         out->surf = d.surf;
-        out->surf.surface = d.surface == RECIPE_LOWER ? CF_LOWER : CF_UPPER;
+        out->surf.surface = sf;
+    } else {
+        baseline_settings(&d, sf, out);
     }
 }
 
@@ -633,7 +466,7 @@ parse_steps(const cJSON *v, const char *ptr, const char *name, void *target,
     struct recipe_step scratch; /* validates steps past the limit */
     if (!cJSON_IsArray(v)) {
         recipe_errors_add(errs, ptr, "\"%s\" must be an array of step "
-                          "objects, not %s.", name, type_name(v));
+                          "objects, not %s.", name, recipe__type_name(v));
         return;
     }
     int n = cJSON_GetArraySize(v), i = 0;
@@ -641,10 +474,10 @@ parse_steps(const cJSON *v, const char *ptr, const char *name, void *target,
         recipe_errors_add(errs, ptr, "\"%s\" must hold at least one step.",
                           name);
     if (n > RECIPE_MAX_STEPS)
-        recipe_errors_add(errs, ptr, "\"%s\" holds %d steps; at most %d are "
+        recipe__add_limit(errs, ptr, "\"%s\" holds %d steps; at most %d are "
                           "allowed.", name, n, RECIPE_MAX_STEPS);
     for (const cJSON *it = v->child; it; it = it->next, i++) {
-        ptr_index(p, ptr, i);
+        recipe__ptr_index(p, ptr, i);
         parse_step(it, p, i < RECIPE_MAX_STEPS ? &r->steps[i] : &scratch,
                    errs);
     }
@@ -657,7 +490,8 @@ parse_preset(const cJSON *v, const char *ptr, const char *name, void *target,
 {
     static const char *const words[] = {"cleanup", NULL};
     struct recipe *r = target;
-    int w = get_word(v, ptr, name, words, "a known preset (\"cleanup\")", errs);
+    int w = recipe__get_word(v, ptr, name, words,
+                             "a known preset (\"cleanup\")", errs);
     if (w >= 0)
         snprintf(r->preset, sizeof r->preset, "%s", words[w]);
 }
@@ -678,16 +512,16 @@ recipe_parse(const cJSON *json, const char *prefix, struct recipe *out,
     }
     if (!prefix)
         prefix = "";
-    int before = recipe_errors_total(errs);
+    int before = recipe_errors_total(errs), limits = errs->n_limit;
     memset(out, 0, sizeof *out);
     if (!cJSON_IsObject(json)) {
         recipe_errors_add(errs, prefix, "A recipe must be an object with "
                           "\"steps\" or \"preset\", not %s.",
-                          json ? type_name(json) : "nothing");
+                          json ? recipe__type_name(json) : "nothing");
         return CF_EINVAL;
     }
-    unsigned seen = walk_object(json, prefix, recipe_fields, 2, FOR_ANY,
-                                "a recipe", out, errs);
+    unsigned seen = recipe__walk_object(json, prefix, recipe_fields, 2,
+                                        FOR_ANY, "a recipe", out, errs);
     if (seen == 3u)
         recipe_errors_add(errs, prefix, "A recipe gives either \"steps\" or "
                           "\"preset\", not both.");
@@ -702,8 +536,9 @@ recipe_parse(const cJSON *json, const char *prefix, struct recipe *out,
             recipe_errors_add(errs, prefix, "%s", e.msg);
     }
     if (recipe_errors_total(errs) != before) {
+        int added = recipe_errors_total(errs) - before;
         memset(out, 0, sizeof *out);
-        return CF_EINVAL;
+        return errs->n_limit - limits == added ? CF_ELIMIT : CF_EINVAL;
     }
     return CF_OK;
 }
@@ -764,7 +599,7 @@ recipe_preset(const char *name, struct recipe *out, struct cf_error *err)
         char q[QUOTE_MAX + 4];
         memset(out, 0, sizeof *out);
         return CF_ERROR(err, CF_EINVAL, "unknown preset \"%s\"",
-                        quote(q, sizeof q, name ? name : "(null)"));
+                        recipe__quote(q, sizeof q, name ? name : "(null)"));
     }
     memset(out, 0, sizeof *out);
     /* The paper's final clean-up (method.md 5). */
@@ -792,5 +627,21 @@ recipe_surface_name(enum recipe_surface surface)
 const char *
 recipe_method_name(enum recipe_method method)
 {
-    return method == RECIPE_CFACS ? "cfacs" : "unknown";
+    return (int)method >= 0 && (int)method < RECIPE_N_METHODS
+               ? method_words[method]
+               : "unknown";
+}
+
+void
+recipe_set_time_limit(struct recipe *r, double ms)
+{
+    for (int k = 0; r && k < r->n_steps; k++) {
+        struct recipe_step *s = &r->steps[k];
+        if (s->surface == RECIPE_LE)
+            s->le.time_limit_ms = ms;
+        else if (s->method == RECIPE_CFACS)
+            s->surf.time_limit_ms = ms;
+        else if (s->method == RECIPE_SMOOTHING_SPLINE)
+            s->spline.time_limit_ms = ms;
+    }
 }

@@ -2,15 +2,18 @@
  * recipe.h - smoothing recipes: an ordered list of steps (upper, lower or
  * LE section) read from JSON and validated into core settings (method.md 5).
  *
- * A recipe is {"steps": [...]} or {"preset": "cleanup"}. Validation never
- * stops at the first problem: every error is collected with the RFC 6901
- * JSON pointer of the offending value and a sentence. All structs are
- * fixed-size and caller-owned; nothing here allocates, prints or keeps
- * global state, so every function is reentrant.
+ * A recipe is {"steps": [...]} or {"preset": "cleanup"}. An upper or lower
+ * step runs CFACS (core/smoother.h) or one of the baselines of method.md 6
+ * (core/baseline.h), chosen by its "method"; LE section steps are CFACS
+ * only. Validation never stops at the first problem: every error is
+ * collected with the RFC 6901 JSON pointer of the offending value and a
+ * sentence. All structs are fixed-size and caller-owned; nothing here
+ * allocates, prints or keeps global state, so every function is reentrant.
  */
 #ifndef CFACS_API_RECIPE_H
 #define CFACS_API_RECIPE_H
 
+#include "core/baseline.h"
 #include "core/smoother.h"
 #include "core/status.h"
 
@@ -35,20 +38,26 @@ enum recipe_surface {
     RECIPE_LE = 2,    /* LE section step (method.md 3) */
 };
 
-/* The smoothing method of a step. Only CFACS is implemented; the
- * baselines of method.md 6 are rejected with a "not available yet"
- * error until they are. */
+/* The smoothing method of a step ("method" in JSON). */
 enum recipe_method {
-    RECIPE_CFACS = 0, /* "cfacs" */
+    RECIPE_CFACS = 0,            /* "cfacs": method.md 2 and 3 */
+    RECIPE_SMOOTHING_SPLINE = 1, /* "smoothing_spline": method.md 6 */
+    RECIPE_CDISC = 2,            /* "cdisc": method.md 6 */
 };
 
-/* One validated step. */
+/* Number of methods (enum recipe_method runs 0 .. RECIPE_N_METHODS - 1). */
+#define RECIPE_N_METHODS 3
+
+/* One validated step. surface and method select the member of the union:
+ * le for RECIPE_LE (always CFACS), else surf, spline or cdisc by method. */
 struct recipe_step {
-    enum recipe_surface surface; /* selects the member of the union */
+    enum recipe_surface surface; /* what the step treats */
     enum recipe_method method;   /* smoothing method */
     union {
-        struct cf_surface_settings surf; /* RECIPE_UPPER / RECIPE_LOWER */
-        struct cf_le_settings le;        /* RECIPE_LE */
+        struct cf_surface_settings surf;             /* upper/lower CFACS */
+        struct cf_le_settings le;                    /* RECIPE_LE */
+        struct cf_smoothing_spline_settings spline;  /* smoothing spline */
+        struct cf_cdisc_settings cdisc;              /* CDISC */
     };
 };
 
@@ -69,6 +78,8 @@ struct recipe_error {
 struct recipe_errors {
     int count;                                 /* entries in e, 0..MAX */
     int more;                                  /* errors dropped past MAX */
+    int n_limit;   /* of all the errors, those recipe_parse recorded as a
+                    * count limit (steps, stations) */
     struct recipe_error e[RECIPE_MAX_ERRORS];  /* the kept errors */
 };
 
@@ -91,10 +102,28 @@ int recipe_errors_total(const struct recipe_errors *errs);
  * recipe_errors_init), so several parts of a document can share a list;
  * errs may be NULL when only the status matters.
  * Checks types, finiteness, ranges, unknown and duplicate fields, fields
- * that do not apply to the step's surface, the step limit and presets;
- * the n0 upper bound and geometry-dependent checks are left to the core.
- * Returns CF_OK, or CF_EINVAL when this call recorded any error; then out
- * holds no steps (n_steps 0, preset ""). Cost O(size of json). */
+ * that do not apply to the step's surface or method, the step limit and
+ * presets; the n0 upper bound and geometry-dependent checks are left to
+ * the core.
+ * Fields by method of an upper or lower step (all take "surface",
+ * "method", "segment" and "alpha_bar"):
+ *   cfacs: "epsilon" (required), "thickness" {"at", "max", "mode"},
+ *     "knot_reduction", "tau0", "tau";
+ *   smoothing_spline: "epsilon" (required), "thickness" {"at", "max",
+ *     "hold"} ("hold", default true, holds the point nearest each station
+ *     as CFACS's nearest mode; false only reports the thickness there);
+ *   cdisc: "epsilon" (optional: the sweeps stop at the first one whose E
+ *     reaches it; without it all sweeps run), "lambda" (0, 1], "sweeps"
+ *     1..CF_CDISC_MAX_SWEEPS, "param" "x" | "t", "thickness" {"at",
+ *     "max"} (reported), "rescale_thickness" (default false; true scales
+ *     the surface afterwards to give back the thickness at the stations,
+ *     which moves points outside the segment; needs a station).
+ * An "le" step takes "surface", "epsilon", "method" ("cfacs" only),
+ * "beta", "delta" and "fix_le_point".
+ * Returns CF_OK; CF_ELIMIT when every error this call recorded is a count
+ * limit (more than RECIPE_MAX_STEPS steps, more than CF_MAX_STATIONS
+ * stations), CF_EINVAL when it recorded any other; then out holds no
+ * steps (n_steps 0, preset ""). Cost O(size of json). */
 enum cf_status recipe_parse(const cJSON *json, const char *prefix,
                             struct recipe *out, struct recipe_errors *errs)
     CF_WARN_UNUSED;
@@ -118,7 +147,13 @@ const char *recipe_preset_description(int i);
 /* "upper", "lower" or "le"; "unknown" out of range. Static string. */
 const char *recipe_surface_name(enum recipe_surface surface);
 
-/* "cfacs"; "unknown" out of range. Static string. */
+/* "cfacs", "smoothing_spline" or "cdisc"; "unknown" out of range. Static
+ * string. */
 const char *recipe_method_name(enum recipe_method method);
+
+/* Sets the wall-time budget (ms, > 0; 0 = none) of every step of r that
+ * has one: CFACS surface and LE steps and smoothing-spline steps. A CDISC
+ * step has none; its sweep count bounds it. NULL is a no-op. */
+void recipe_set_time_limit(struct recipe *r, double ms);
 
 #endif /* CFACS_API_RECIPE_H */

@@ -10,6 +10,7 @@
  */
 #include "run.h"
 
+#include "core/baseline.h"
 #include "core/curvature.h"
 
 #include <math.h>
@@ -189,6 +190,27 @@ mark_changed(const double *before, const double *after, int n,
             changed[i] = 1;
 }
 
+/* One upper or lower step by its method into y_out. */
+static enum cf_status
+surface_step(cf_smoother *sm, const struct cf_airfoil *af,
+             const struct recipe_step *step, double *y_out,
+             struct cf_step_info *info, struct cf_cdisc_info *cinfo,
+             struct cf_error *err)
+{
+    memset(cinfo, 0, sizeof *cinfo);
+    switch (step->method) {
+    case RECIPE_CFACS:
+        return cf_smoother_surface(sm, af, &step->surf, y_out, info, err);
+    case RECIPE_SMOOTHING_SPLINE:
+        return cf_smoother_smoothing_spline(sm, af, &step->spline, y_out,
+                                            info, err);
+    case RECIPE_CDISC:
+        return cf_smoother_cdisc(sm, af, &step->cdisc, y_out, info, cinfo,
+                                 err);
+    }
+    return CF_ERROR(err, CF_EINVAL, "unknown method %d", (int)step->method);
+}
+
 static enum cf_status
 run_steps(const struct recipe *recipe, struct run_result *r,
           struct cf_error *err)
@@ -208,6 +230,7 @@ run_steps(const struct recipe *recipe, struct run_result *r,
         struct cf_airfoil af = {u->n, u->x, u->y, l->n, l->x, l->y};
         struct cf_step_info *info = &r->step[k];
         r->step_surface[k] = step->surface;
+        r->step_method[k] = step->method;
         if (step->surface == RECIPE_LE) {
             st = cf_smoother_le(sm, &af, &step->le, tmp_u, tmp_l, info, err);
             if (st != CF_OK)
@@ -220,7 +243,7 @@ run_steps(const struct recipe *recipe, struct run_result *r,
             bool upper = step->surface == RECIPE_UPPER;
             struct run_surface *s = upper ? u : l;
             double *tmp = upper ? tmp_u : tmp_l;
-            st = cf_smoother_surface(sm, &af, &step->surf, tmp, info, err);
+            st = surface_step(sm, &af, step, tmp, info, &r->cdisc[k], err);
             if (st != CF_OK)
                 break;
             mark_changed(s->y, tmp, s->n,

@@ -50,7 +50,10 @@ struct run_result {
     int removed_duplicates;   /* points dropped by normalization */
     int n_steps;              /* steps run (all of the recipe on success) */
     enum recipe_surface step_surface[RECIPE_MAX_STEPS]; /* per step */
+    enum recipe_method step_method[RECIPE_MAX_STEPS];   /* per step */
     struct cf_step_info step[RECIPE_MAX_STEPS]; /* per-step diagnostics */
+    struct cf_cdisc_info cdisc[RECIPE_MAX_STEPS]; /* CDISC steps only:
+                                                   * sweeps, scaling */
     unsigned warnings;        /* RUN_WARN_* bits */
     bool all_reached;         /* every step reached its epsilon */
     struct run_curvature curv_upper, curv_lower; /* analysis */
@@ -66,8 +69,10 @@ void run_result_clear(struct run_result *r);
 
 /* Runs recipe on the airfoil af (recipe with no steps: the analysis of
  * the input only) (caller frame, both surfaces LE to TE;
- * borrowed). With normalize false the surfaces are used as given and must
- * start at the same point (0, 0). Allocates r's arrays (r must be
+ * borrowed). Each upper or lower step runs its method: CFACS
+ * (cf_smoother_surface), the smoothing spline or CDISC (core/baseline.h);
+ * LE steps run cf_smoother_le. With normalize false the surfaces are
+ * used as given and must start at the same point (0, 0). Allocates r's arrays (r must be
  * initialized or cleared). Errors: CF_EINVAL (geometry the method cannot
  * use, message names surface and point: non-increasing x, crossed
  * surfaces; or a step's settings), CF_ENOMEM,

@@ -1,15 +1,21 @@
 /*
- * bench_core.c - `make bench`: median time of one CFACS surface step.
+ * bench_core.c - `make bench`: median time of one surface step, CFACS
+ * and the two baselines of method.md 6 side by side.
  *
  * Cases: the sc20714 upper surface (n = 103, read from the shipped file)
  * and synthetic noisy surfaces (NACA 0012-like thickness on a cosine
  * grid, rounded to 4 decimals like the UIUC SC(2) files) at n = 250 ..
- * 8000. Each case runs a full-chord step (epsilon 0.01, automatic knot
- * reduction) and a 0.2-0.7 segment step; the median over repeated runs is
- * printed with the QP solves and factorizations of one run, as a table
- * and as machine-readable "bench step=... n=... median_ms=..." lines.
+ * 8000. Each case runs a full-chord step (epsilon 0.01; CFACS with
+ * automatic knot reduction) and a 0.2-0.7 segment step with each method:
+ * CFACS, the smoothing spline (same epsilon search) and CDISC (lambda
+ * 0.5, stopping at the first sweep that reaches epsilon, at most 10000
+ * sweeps). The median over repeated runs is printed with the QP solves
+ * (spline: values of rho; CDISC: sweeps) and factorizations of one run,
+ * as a table and as machine-readable "bench step=... method=... n=...
+ * median_ms=..." lines.
  */
 #include "api/airfoil_io.h"
+#include "core/baseline.h"
 #include "core/smoother.h"
 
 #include <math.h>
@@ -58,24 +64,64 @@ synthetic(int n, double *x, double *y)
 
 struct measure {
     double median_ms; /* median over the repeats */
-    int qp_solves;    /* of one run */
+    int qp_solves;    /* of one run (spline: rho values; CDISC: sweeps) */
     int factorizations;
     double eps;       /* achieved */
     int ok;           /* step succeeded */
 };
 
-static struct measure
-run_case(cf_smoother *sm, const double *x, const double *y, int n, int segment)
+/* The methods timed, in table order. */
+enum method { M_CFACS, M_SPLINE, M_CDISC, M_COUNT };
+static const char *const method_names[M_COUNT] = {"cfacs",
+                                                  "smoothing_spline", "cdisc"};
+
+/* One step of method m on the surface (x, y); the iteration count into
+ * *iters (QP solves, rho values or sweeps). */
+static enum cf_status
+run_once(cf_smoother *sm, const struct cf_airfoil *af, enum method m,
+         int segment, double *out, struct cf_step_info *info, int *iters,
+         struct cf_error *err)
 {
-    struct measure m = {0};
-    struct cf_surface_settings s;
-    cf_surface_settings_default(&s);
-    s.surface = CF_UPPER;
-    s.epsilon = 0.01;
-    if (segment) {
-        s.x_start = 0.2;
-        s.x_end = 0.7;
+    double x0 = segment ? 0.2 : 0.0, x1 = segment ? 0.7 : 1.0;
+    enum cf_status st;
+    if (m == M_SPLINE) {
+        struct cf_smoothing_spline_settings s;
+        cf_smoothing_spline_settings_default(&s);
+        s.surface = CF_UPPER;
+        s.epsilon = 0.01;
+        s.x_start = x0;
+        s.x_end = x1;
+        st = cf_smoother_smoothing_spline(sm, af, &s, out, info, err);
+        *iters = info->qp_solves;
+    } else if (m == M_CDISC) {
+        struct cf_cdisc_settings s;
+        struct cf_cdisc_info ci;
+        cf_cdisc_settings_default(&s);
+        s.surface = CF_UPPER;
+        s.epsilon = 0.01;
+        s.sweeps = 10000;
+        s.x_start = x0;
+        s.x_end = x1;
+        st = cf_smoother_cdisc(sm, af, &s, out, info, &ci, err);
+        *iters = ci.sweeps;
+    } else {
+        struct cf_surface_settings s;
+        cf_surface_settings_default(&s);
+        s.surface = CF_UPPER;
+        s.epsilon = 0.01;
+        s.x_start = x0;
+        s.x_end = x1;
+        st = cf_smoother_surface(sm, af, &s, out, info, err);
+        *iters = info->qp_solves;
     }
+    return st;
+}
+
+static struct measure
+run_case(cf_smoother *sm, const double *x, const double *y, int n,
+         enum method m, int segment)
+{
+    struct measure res = {0};
     struct cf_airfoil af = {n, x, y, 0, NULL, NULL};
     double *out = malloc(sizeof(double) * (size_t)n);
     double times[MAX_REPEAT];
@@ -86,23 +132,26 @@ run_case(cf_smoother *sm, const double *x, const double *y, int n, int segment)
         struct cf_step_info info;
         struct cf_error err;
         cf_error_init(&err);
+        int iters = 0;
         double t0 = now_ms();
-        if (cf_smoother_surface(sm, &af, &s, out, &info, &err) != CF_OK) {
-            fprintf(stderr, "bench: n=%d: %s\n", n, err.msg);
+        if (run_once(sm, &af, m, segment, out, &info, &iters, &err) !=
+            CF_OK) {
+            fprintf(stderr, "bench: %s n=%d: %s\n", method_names[m], n,
+                    err.msg);
             free(out);
-            return m;
+            return res;
         }
         times[reps] = now_ms() - t0;
         total += times[reps++];
-        m.qp_solves = info.qp_solves;
-        m.factorizations = info.factorizations;
-        m.eps = info.epsilon_achieved;
+        res.qp_solves = iters;
+        res.factorizations = info.factorizations;
+        res.eps = info.epsilon_achieved;
     }
     free(out);
     qsort(times, (size_t)reps, sizeof times[0], cmp_double);
-    m.median_ms = times[reps / 2];
-    m.ok = 1;
-    return m;
+    res.median_ms = times[reps / 2];
+    res.ok = 1;
+    return res;
 }
 
 int
@@ -125,8 +174,8 @@ main(int argc, char **argv)
         fprintf(stderr, "bench: out of memory\n");
         return 3;
     }
-    printf("%-8s %6s %12s %9s %15s\n", "step", "n", "median_ms", "qp_solves",
-           "factorizations");
+    printf("%-8s %-16s %6s %12s %9s %15s\n", "step", "method", "n",
+           "median_ms", "qp_solves", "factorizations");
     double full[7] = {0};
     for (int k = 0; k < 7; k++) {
         int n = sizes[k];
@@ -137,23 +186,28 @@ main(int argc, char **argv)
         } else {
             synthetic(n, x, y);
         }
-        for (int seg = 0; seg < 2; seg++) {
-            struct measure m = run_case(sm, x, y, n, seg);
-            if (!m.ok) {
-                printf("%-8s %6d failed (see stderr)\n", seg ? "segment" : "full", n);
-                continue;
+        for (int seg = 0; seg < 2; seg++)
+            for (int me = 0; me < M_COUNT; me++) {
+                const char *step = seg ? "segment" : "full";
+                struct measure m = run_case(sm, x, y, n, (enum method)me,
+                                            seg);
+                if (!m.ok) {
+                    printf("%-8s %-16s %6d failed (see stderr)\n", step,
+                           method_names[me], n);
+                    continue;
+                }
+                if (!seg && me == M_CFACS)
+                    full[k] = m.median_ms;
+                printf("%-8s %-16s %6d %12.4f %9d %15d\n", step,
+                       method_names[me], n, m.median_ms, m.qp_solves,
+                       m.factorizations);
+                printf("bench step=%s method=%s n=%d median_ms=%.4f "
+                       "qp_solves=%d factorizations=%d\n",
+                       step, method_names[me], n, m.median_ms, m.qp_solves,
+                       m.factorizations);
             }
-            if (!seg)
-                full[k] = m.median_ms;
-            printf("%-8s %6d %12.4f %9d %15d\n", seg ? "segment" : "full", n,
-                   m.median_ms, m.qp_solves, m.factorizations);
-            printf("bench step=%s n=%d median_ms=%.4f qp_solves=%d "
-                   "factorizations=%d\n",
-                   seg ? "segment" : "full", n, m.median_ms, m.qp_solves,
-                   m.factorizations);
-        }
     }
-    printf("ratio time(8000)/time(1000) full: %.2f (target <= 10)\n",
+    printf("cfacs ratio time(8000)/time(1000) full: %.2f (target <= 10)\n",
            full[6] / full[3]);
     printf("sc20714 upper full-chord median: %.4f ms (target <= 1 ms)\n",
            full[0]);

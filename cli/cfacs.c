@@ -5,6 +5,8 @@
  *                [--format json|selig|lednicer] [--decimals N] [-o OUT]
  *                [--report FILE] INPUT
  *   cfacs curvature [-o OUT] INPUT
+ *   cfacs compare (--step JSON [--methods LIST] | --request FILE) [-o OUT]
+ *                 [INPUT]
  *   cfacs check CASES.json
  *
  * INPUT is a file or "-" (stdin) holding an airfoil coordinate file or a
@@ -18,6 +20,8 @@
 #include "api/recipe.h"
 #include "api/run.h"
 #include "check_cmd.h"
+#include "cli_io.h"
+#include "compare_cmd.h"
 #include "core/curvature.h"
 
 #include <math.h>
@@ -26,11 +30,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define EXIT_NOT_REACHED 1
-#define EXIT_BAD_INPUT 2
-#define EXIT_INTERNAL 3
 #define MAX_STEP_OPTIONS 64
-#define MAX_INPUT (16L << 20)
 
 static const char usage_smooth[] =
     "usage: cfacs smooth [--recipe FILE | --preset NAME] [--step JSON]...\n"
@@ -51,7 +51,8 @@ static const char usage_check[] =
     "usage: cfacs check CASES.json\n"
     "Runs reference cases and prints kind input max_dev_rel n0 ok|FAIL.\n";
 static const char usage_main[] =
-    "usage: cfacs smooth|curvature|check ... (cfacs COMMAND --help)\n";
+    "usage: cfacs smooth|curvature|compare|check ... (cfacs COMMAND "
+    "--help)\n";
 
 /* Options of smooth and curvature. */
 struct options {
@@ -65,21 +66,6 @@ struct options {
     const char *report;                   /* --report */
     const char *input;                    /* INPUT */
 };
-
-static int bad(const char *fmt, ...) CF_PRINTF(1, 2);
-
-/* Prints "cfacs: <message>" and returns the bad-input exit status. */
-static int
-bad(const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    fprintf(stderr, "cfacs: ");
-    vfprintf(stderr, fmt, ap);
-    fprintf(stderr, "\n");
-    va_end(ap);
-    return EXIT_BAD_INPUT;
-}
 
 static int
 parse_options(int argc, char **argv, bool smooth, struct options *o)
@@ -98,7 +84,7 @@ parse_options(int argc, char **argv, bool smooth, struct options *o)
             o->preset = argv[++i];
         } else if (smooth && strcmp(a, "--step") == 0 && has_value) {
             if (o->n_steps == MAX_STEP_OPTIONS)
-                return bad("at most %d --step options", MAX_STEP_OPTIONS);
+                return cli_bad("at most %d --step options", MAX_STEP_OPTIONS);
             o->steps[o->n_steps++] = argv[++i];
         } else if (smooth && strcmp(a, "--report") == 0 && has_value) {
             o->report = argv[++i];
@@ -111,88 +97,35 @@ parse_options(int argc, char **argv, bool smooth, struct options *o)
             else if (strcmp(f, "lednicer") == 0)
                 o->format = AIRFOIL_IO_LEDNICER;
             else
-                return bad("unknown --format '%s' (json, selig, lednicer)", f);
+                return cli_bad("unknown --format '%s' (json, selig, "
+                               "lednicer)", f);
         } else if (smooth && strcmp(a, "--decimals") == 0 && has_value) {
             char *end = NULL;
             long d = strtol(argv[++i], &end, 10);
             if (!end || *end || d < 0 || d > AIRFOIL_IO_MAX_DECIMALS)
-                return bad("--decimals '%s' must be an integer 0..30",
-                           argv[i]);
+                return cli_bad("--decimals '%s' must be an integer 0..30",
+                               argv[i]);
             o->decimals = (int)d;
         } else if (a[0] == '-' && a[1] != '\0') {
-            return bad("unknown or incomplete option '%s' (see --help)", a);
+            return cli_bad("unknown or incomplete option '%s' (see --help)",
+                           a);
         } else if (!o->input) {
             o->input = a;
         } else {
-            return bad("more than one INPUT ('%s')", a);
+            return cli_bad("more than one INPUT ('%s')", a);
         }
     }
     if (!o->input)
-        return bad("%s", "no INPUT given (a file, or - for stdin)");
+        return cli_bad("%s", "no INPUT given (a file, or - for stdin)");
     if (o->recipe_file && o->preset)
-        return bad("%s", "--recipe and --preset exclude each other");
+        return cli_bad("%s", "--recipe and --preset exclude each other");
     if (o->decimals >= 0 && o->format == AIRFOIL_IO_AUTO)
-        return bad("%s", "--decimals applies to --format selig or lednicer");
+        return cli_bad("%s", "--decimals applies to --format selig or "
+                             "lednicer");
     if (o->report && o->format == AIRFOIL_IO_AUTO)
-        return bad("%s", "--report applies to --format selig or lednicer");
+        return cli_bad("%s", "--report applies to --format selig or "
+                             "lednicer");
     return 0;
-}
-
-static void
-print_field_errors(const struct recipe_errors *errs)
-{
-    for (int k = 0; k < errs->count; k++)
-        fprintf(stderr, "cfacs: %s: %s\n",
-                errs->e[k].pointer[0] ? errs->e[k].pointer : "/",
-                errs->e[k].message);
-    if (errs->more)
-        fprintf(stderr, "cfacs: ... and %d more errors\n", errs->more);
-}
-
-static const char *
-first_nonspace(const char *s)
-{
-    while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\n')
-        s++;
-    return s;
-}
-
-/* Reads INPUT into af (file formats or a JSON airfoil document). */
-static int
-load_input(const char *path, struct airfoil_json_airfoil *af)
-{
-    size_t len = 0;
-    const char *why = NULL;
-    char *text = check_cmd_slurp(path, MAX_INPUT, &len, &why);
-    if (!text) {
-        fprintf(stderr, "cfacs: %s: %s\n", path, why);
-        return EXIT_BAD_INPUT;
-    }
-    struct cf_error err;
-    cf_error_init(&err);
-    int rc = 0;
-    if (*first_nonspace(text) == '{') {
-        cJSON *doc = NULL;
-        struct recipe_errors errs;
-        recipe_errors_init(&errs);
-        if (airfoil_json_doc_parse(text, len, &doc, &err) != CF_OK) {
-            fprintf(stderr, "cfacs: %s: %s\n", path, err.msg);
-            rc = EXIT_BAD_INPUT;
-        } else if (airfoil_json_parse(doc, "", af, &errs) != CF_OK) {
-            print_field_errors(&errs);
-            rc = EXIT_BAD_INPUT;
-        }
-        cJSON_Delete(doc);
-    } else {
-        af->normalize = true;
-        if (airfoil_io_parse(text, len, AIRFOIL_IO_AUTO, &af->data, &err) !=
-            CF_OK) {
-            fprintf(stderr, "cfacs: %s: %s\n", path, err.msg);
-            rc = err.code == CF_ENOMEM ? EXIT_INTERNAL : EXIT_BAD_INPUT;
-        }
-    }
-    free(text);
-    return rc;
 }
 
 /* The recipe: --recipe or --preset (default cleanup), then --step ones. */
@@ -208,15 +141,15 @@ build_recipe(const struct options *o, struct recipe *r)
     if (o->recipe_file) {
         size_t len;
         const char *why;
-        char *text = check_cmd_slurp(o->recipe_file, MAX_INPUT, &len, &why);
+        char *text = check_cmd_slurp(o->recipe_file, CLI_MAX_INPUT, &len, &why);
         if (!text)
-            return bad("cannot read the recipe file (%s)", why);
+            return cli_bad("cannot read the recipe file (%s)", why);
         enum cf_status st = airfoil_json_doc_parse(text, len, &doc, &err);
         free(text);
         if (st != CF_OK)
-            return bad("recipe file: %s", err.msg);
+            return cli_bad("recipe file: %s", err.msg);
         if (recipe_parse(doc, "", r, &errs) != CF_OK) {
-            print_field_errors(&errs);
+            cli_print_field_errors(&errs);
             cJSON_Delete(doc);
             return EXIT_BAD_INPUT;
         }
@@ -224,7 +157,7 @@ build_recipe(const struct options *o, struct recipe *r)
     } else if (o->preset || o->n_steps == 0) {
         if (recipe_preset(o->preset ? o->preset : "cleanup", r, &err) !=
             CF_OK)
-            return bad("%s", err.msg);
+            return cli_bad("%s", err.msg);
     }
     if (o->n_steps == 0)
         return 0;
@@ -245,33 +178,16 @@ build_recipe(const struct options *o, struct recipe *r)
     struct recipe extra;
     if (!rc && recipe_parse(wrap, "", &extra, &errs) != CF_OK) {
         fprintf(stderr, "cfacs: in the --step options (counted from 0):\n");
-        print_field_errors(&errs);
+        cli_print_field_errors(&errs);
         rc = EXIT_BAD_INPUT;
     }
     cJSON_Delete(wrap);
     if (rc)
         return rc;
     if (r->n_steps + extra.n_steps > RECIPE_MAX_STEPS)
-        return bad("more than %d steps in all", RECIPE_MAX_STEPS);
+        return cli_bad("more than %d steps in all", RECIPE_MAX_STEPS);
     for (int k = 0; k < extra.n_steps; k++)
         r->steps[r->n_steps++] = extra.steps[k];
-    return 0;
-}
-
-static int
-write_text(const char *path, const char *text, size_t len)
-{
-    FILE *f = path && strcmp(path, "-") != 0 ? fopen(path, "wb") : stdout;
-    if (!f) {
-        fprintf(stderr, "cfacs: cannot write %s\n", path);
-        return EXIT_BAD_INPUT;
-    }
-    size_t put = fwrite(text, 1, len, f);
-    int bad_close = f != stdout ? fclose(f) : fflush(f);
-    if (put != len || bad_close) {
-        fprintf(stderr, "cfacs: writing %s failed\n", path ? path : "stdout");
-        return EXIT_INTERNAL;
-    }
     return 0;
 }
 
@@ -342,14 +258,6 @@ check_rounding(const struct run_result *r, int decimals)
 }
 
 static int
-status_exit(enum cf_status st)
-{
-    return st == CF_EINVAL || st == CF_EPARSE || st == CF_ELIMIT
-               ? EXIT_BAD_INPUT
-               : EXIT_INTERNAL;
-}
-
-static int
 write_outputs(const struct options *o, const struct run_result *r,
               const struct recipe *recipe, const char *name)
 {
@@ -361,11 +269,11 @@ write_outputs(const struct options *o, const struct run_result *r,
     if (want_doc &&
         document_write(r, recipe, name, &doc, &len, &err) != CF_OK) {
         fprintf(stderr, "cfacs: %s\n", err.msg);
-        return status_exit(err.code);
+        return cli_status_exit(err.code);
     }
     int rc = 0;
     if (o->format == AIRFOIL_IO_AUTO) {
-        rc = write_text(o->out, doc, len);
+        rc = cli_write_text(o->out, doc, len);
     } else {
         struct airfoil_io_view v = {name, r->caller_upper.x,
                                     r->caller_upper.y,
@@ -377,13 +285,13 @@ write_outputs(const struct options *o, const struct run_result *r,
         if (airfoil_io_write(&v, o->format, o->decimals, 0, &dat, &dlen,
                              &err) != CF_OK) {
             fprintf(stderr, "cfacs: %s\n", err.msg);
-            rc = status_exit(err.code);
+            rc = cli_status_exit(err.code);
         } else {
-            rc = write_text(o->out, dat, dlen);
+            rc = cli_write_text(o->out, dat, dlen);
         }
         free(dat);
         if (!rc && o->report)
-            rc = write_text(o->report, doc, len);
+            rc = cli_write_text(o->report, doc, len);
         if (!rc && o->decimals >= 0)
             check_rounding(r, o->decimals);
     }
@@ -409,7 +317,7 @@ cmd_run(int argc, char **argv, bool smooth)
         return rc;
     struct airfoil_json_airfoil af;
     airfoil_json_init(&af);
-    if ((rc = load_input(o.input, &af)) != 0) {
+    if ((rc = cli_load_input(o.input, &af)) != 0) {
         airfoil_json_clear(&af);
         return rc;
     }
@@ -420,7 +328,7 @@ cmd_run(int argc, char **argv, bool smooth)
     enum cf_status st = run_recipe(&af.data, af.normalize, &recipe, &r, &err);
     if (st != CF_OK) {
         fprintf(stderr, "cfacs: %s: %s\n", o.input, err.msg);
-        rc = status_exit(st);
+        rc = cli_status_exit(st);
     } else {
         const char *name = af.data.name ? af.data.name : "";
         rc = write_outputs(&o, &r, smooth ? &recipe : NULL, name);
@@ -444,6 +352,8 @@ main(int argc, char **argv)
         return cmd_run(argc, argv, true);
     if (strcmp(argv[1], "curvature") == 0)
         return cmd_run(argc, argv, false);
+    if (strcmp(argv[1], "compare") == 0)
+        return compare_cmd_run(argc, argv);
     if (strcmp(argv[1], "check") == 0) {
         if (argc == 3 && strcmp(argv[2], "--help") != 0)
             return check_cmd_run(argv[2]);

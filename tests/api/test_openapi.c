@@ -1,9 +1,11 @@
 /*
- * test_openapi.c - keeps openapi.yaml in sync with the result document.
+ * test_openapi.c - keeps openapi.yaml in sync with the result document
+ * and the comparison document.
  *
- * Runs the real command line (`$CFACS_BUILD/cfacs smooth ...`, and the
- * analysis `cfacs curvature ...`), parses its stdout with cJSON and walks
- * the document against the result schemas of openapi.yaml, read as plain
+ * Runs the real command line (`$CFACS_BUILD/cfacs smooth ...` with CFACS
+ * and baseline recipes, the analysis `cfacs curvature ...`, and `cfacs
+ * compare ...`), parses its stdout with cJSON and walks each document
+ * against the result schemas of openapi.yaml, read as plain
  * text: a tiny line reader takes, for each schema named in
  * result_schemas[], the keys of its `properties:` block (schema names at
  * indent 4, their keywords at 6, property names at 8, as the file's
@@ -42,7 +44,12 @@
 static const char *const result_schemas[] = {
     "ResultDocument", "ResultAirfoil",    "Transform", "Step",
     "ThicknessStation", "N0Try",          "Curvature", "SurfaceCurvature",
-    "Summary",        "GeometrySummary",
+    "Summary",        "GeometrySummary",  "CdiscStep", "CdiscScale",
+    /* the comparison document (api/compare_doc.c) */
+    "CompareDocument", "CompareAirfoil",  "CompareStep", "CompareStations",
+    "CompareCdisc",   "CompareRegion",    "CompareMethod", "CompareGeometry",
+    "CompareBias",    "CompareExtrema",   "CompareBlend",
+    "CompareStationChange", "CompareMaxThickness",
 };
 #define N_SCHEMAS ((int)(sizeof result_schemas / sizeof result_schemas[0]))
 
@@ -421,9 +428,10 @@ run(const char *cmd, int *status)
     return buf;
 }
 
-/* Runs cmd and checks its document; returns the tree (or NULL). */
+/* Runs cmd and checks its document against the schema root; returns
+ * the tree (or NULL). */
 static cJSON *
-run_doc(const char *cmd)
+run_doc_as(const char *cmd, const char *root_name)
 {
     int status;
     char *out = run(cmd, &status);
@@ -436,10 +444,16 @@ run_doc(const char *cmd)
         cJSON_Delete(doc);
         return NULL;
     }
-    struct schema *root = find_schema("ResultDocument");
+    struct schema *root = find_schema(root_name);
     if (root && root->found)
         check_object(doc, root, "");
     return doc;
+}
+
+static cJSON *
+run_doc(const char *cmd)
+{
+    return run_doc_as(cmd, "ResultDocument");
 }
 
 /* The LE-only members occur in exactly the "le" steps. */
@@ -459,6 +473,37 @@ check_le_only(const cJSON *doc)
                   le_only[k]);
     }
     return n_le;
+}
+
+/* The baseline document: methods, the "cdisc" object only on the CDISC
+ * step, its scale factors, null theta. */
+static void
+check_baseline_steps(const cJSON *doc)
+{
+    const cJSON *st = cJSON_GetObjectItemCaseSensitive(doc, "steps");
+    const cJSON *a = cJSON_GetArrayItem(st, 0), *b = cJSON_GetArrayItem(st, 1);
+    CHECK(cJSON_GetArraySize(st) == 2, "baseline steps: %d",
+          cJSON_GetArraySize(st));
+    if (!a || !b)
+        return;
+    const cJSON *ma = cJSON_GetObjectItemCaseSensitive(a, "method");
+    const cJSON *mb = cJSON_GetObjectItemCaseSensitive(b, "method");
+    CHECK(cJSON_IsString(ma) &&
+              strcmp(ma->valuestring, "smoothing_spline") == 0 &&
+              cJSON_IsString(mb) && strcmp(mb->valuestring, "cdisc") == 0,
+          "%s", "step methods");
+    CHECK(!cJSON_HasObjectItem(a, "cdisc") && cJSON_HasObjectItem(b, "cdisc"),
+          "%s", "\"cdisc\" exactly on the CDISC step");
+    const cJSON *sc = cJSON_GetObjectItemCaseSensitive(
+        cJSON_GetObjectItemCaseSensitive(b, "cdisc"), "scale");
+    CHECK(cJSON_GetArraySize(sc) == 2, "scale factors: %d",
+          cJSON_GetArraySize(sc));
+    CHECK(cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(b, "theta")), "%s",
+          "CDISC theta is null");
+    const cJSON *tc = cJSON_GetObjectItemCaseSensitive(b,
+                                                       "thickness_constraint");
+    CHECK(cJSON_IsString(tc) && strcmp(tc->valuestring, "rescaled") == 0,
+          "%s", "CDISC thickness rescaled");
 }
 
 int
@@ -510,12 +555,66 @@ main(void)
         unlink(recipe_path);
     }
 
+    /* 2b. the baselines: a smoothing spline and a rescaled CDISC step, so
+     * the "cdisc" object and its scale factors are written */
+    snprintf(recipe_path, sizeof recipe_path, "/tmp/cfacs_openapi_XXXXXX");
+    fd = mkstemp(recipe_path);
+    CHECK(fd >= 0, "%s", "mkstemp for the baseline recipe");
+    if (fd >= 0) {
+        static const char recipe[] =
+            "{\"steps\": [{\"surface\": \"lower\", \"epsilon\": 0.01, "
+            "\"method\": \"smoothing_spline\", \"thickness\": {\"at\": "
+            "[0.6]}}, {\"surface\": \"upper\", \"method\": \"cdisc\", "
+            "\"epsilon\": 0.01, \"sweeps\": 1000, \"segment\": [0.04, 0.9], "
+            "\"thickness\": {\"at\": [0.15, 0.6]}, \"rescale_thickness\": "
+            "true}]}\n";
+        FILE *f = fdopen(fd, "w");
+        bool ok = f && fputs(recipe, f) >= 0;
+        ok = f && fclose(f) == 0 && ok;
+        if (!f)
+            close(fd);
+        CHECK(ok, "%s", "writing the baseline recipe");
+        snprintf(cmd, sizeof cmd, "'%s' smooth --recipe %s %s", bin,
+                 recipe_path, AIRFOIL);
+        doc = run_doc(cmd);
+        check_baseline_steps(doc);
+        cJSON_Delete(doc);
+        unlink(recipe_path);
+    }
+
     /* 3. the analysis document: no "steps" */
     snprintf(cmd, sizeof cmd, "'%s' curvature %s", bin, AIRFOIL);
     doc = run_doc(cmd);
     if (doc)
         CHECK(!cJSON_HasObjectItem(doc, "steps"), "%s",
               "the analysis document has no steps");
+    cJSON_Delete(doc);
+
+    /* 4. comparison documents: a constrained full-chord one (stations,
+     * so "thickness" is written) and a segment one (so "blending" is) */
+    snprintf(cmd, sizeof cmd,
+             "'%s' compare --step '{\"surface\": \"upper\", \"epsilon\": "
+             "0.01, \"thickness\": {\"at\": [0.15, 0.6], \"max\": true}, "
+             "\"knot_reduction\": \"off\", \"cdisc\": {\"lambda\": 0.75, "
+             "\"sweeps\": 2000, \"param\": \"t\"}}' %s",
+             bin, AIRFOIL);
+    doc = run_doc_as(cmd, "CompareDocument");
+    CHECK(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(doc,
+                                                              "methods")) ==
+              3,
+          "%s", "three methods compared");
+    cJSON_Delete(doc);
+    snprintf(cmd, sizeof cmd,
+             "'%s' compare --step '{\"surface\": \"upper\", \"epsilon\": "
+             "0.02, \"segment\": [0.04, 0.5]}' --methods cfacs,cdisc %s",
+             bin, AIRFOIL);
+    doc = run_doc_as(cmd, "CompareDocument");
+    const cJSON *m0 = cJSON_GetArrayItem(
+        cJSON_GetObjectItemCaseSensitive(doc, "methods"), 0);
+    CHECK(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(m0,
+                                                              "blending")) ==
+              2,
+          "%s", "both segment ends blended");
     cJSON_Delete(doc);
 
     /* every listed schema reached, every property written somewhere */

@@ -129,10 +129,62 @@ static const struct bad_case bad_cases[] = {
      {{"/recipe/steps/0/delta", "must be a number"}}},
     {STEP(LE ",\"fix_le_point\":1"), 1,
      {{"/recipe/steps/0/fix_le_point", "true or false"}}},
-    {STEP(UP ",\"method\":\"cdisc\""), 1,
-     {{"/recipe/steps/0/method", "\"cdisc\" is not available yet"}}},
+    /* The baselines: LE steps are CFACS only; each method takes its own
+     * fields and rejects the others'. */
     {STEP(LE ",\"method\":\"smoothing_spline\""), 1,
-     {{"/recipe/steps/0/method", "\"smoothing_spline\" is not available"}}},
+     {{"/recipe/steps/0/method", "upper and lower surfaces only"}}},
+    {STEP(LE ",\"method\":\"cdisc\",\"beta\":2"), 1,
+     {{"/recipe/steps/0/method", "an \"le\" step uses \"cfacs\""}}},
+    {STEP(LE ",\"lambda\":0.5"), 1,
+     {{"/recipe/steps/0/lambda", "does not apply to an \"le\" step"}}},
+    {STEP(UP ",\"lambda\":0.5"), 1,
+     {{"/recipe/steps/0/lambda",
+       "does not apply to an \"upper\" step with method \"cfacs\""}}},
+    {STEP(UP ",\"method\":\"smoothing_spline\",\"knot_reduction\":\"off\","
+          "\"tau\":\"paper\",\"sweeps\":3"),
+     3,
+     {{"/recipe/steps/0/knot_reduction", "with method \"smoothing_spline\""},
+      {"/recipe/steps/0/tau", "does not apply"},
+      {"/recipe/steps/0/sweeps", "does not apply"}}},
+    {STEP(UP ",\"method\":\"cdisc\",\"tau0\":1e-6,"
+          "\"thickness\":{\"at\":[0.3],\"mode\":\"exact\"}"),
+     2,
+     {{"/recipe/steps/0/tau0", "with method \"cdisc\""},
+      {"/recipe/steps/0/thickness/mode",
+       "\"thickness\" of an \"upper\" step with method \"cdisc\""}}},
+    {STEP(UP ",\"thickness\":{\"at\":[0.3],\"hold\":false}"), 1,
+     {{"/recipe/steps/0/thickness/hold", "does not apply"}}},
+    {STEP(UP ",\"method\":\"smoothing_spline\",\"thickness\":{\"at\":[0.3],"
+          "\"hold\":\"no\",\"mode\":\"nearest\"}"),
+     2,
+     {{"/recipe/steps/0/thickness/hold", "true or false"},
+      {"/recipe/steps/0/thickness/mode", "does not apply"}}},
+    {STEP("\"surface\":\"lower\",\"method\":\"smoothing_spline\""), 1,
+     {{"/recipe/steps/0/epsilon", "\"epsilon\" is required"}}},
+    {STEP("\"surface\":\"lower\",\"method\":\"cdisc\",\"lambda\":0"), 1,
+     {{"/recipe/steps/0/lambda", "greater than 0 and at most 1"}}},
+    {STEP("\"surface\":\"lower\",\"method\":\"cdisc\",\"lambda\":1.5,"
+          "\"sweeps\":0,\"param\":\"s\""),
+     3,
+     {{"/recipe/steps/0/lambda", "(got 1.5)"},
+      {"/recipe/steps/0/sweeps", "integer from 1 to 100000"},
+      {"/recipe/steps/0/param", "\"x\" or \"t\""}}},
+    {STEP("\"surface\":\"lower\",\"method\":\"cdisc\",\"sweeps\":2.5,"
+          "\"rescale_thickness\":1"),
+     2,
+     {{"/recipe/steps/0/sweeps", "(got 2.5)"},
+      {"/recipe/steps/0/rescale_thickness", "true or false"}}},
+    {STEP("\"surface\":\"lower\",\"method\":\"cdisc\",\"sweeps\":100001"), 1,
+     {{"/recipe/steps/0/sweeps", "integer from 1 to 100000"}}},
+    {STEP("\"surface\":\"upper\",\"method\":\"cdisc\","
+          "\"rescale_thickness\":true"),
+     1,
+     {{"/recipe/steps/0/rescale_thickness", "needs thickness stations"}}},
+    {STEP(UP ",\"rescale_thickness\":true"), 1,
+     {{"/recipe/steps/0/rescale_thickness", "does not apply"}}},
+    /* An unknown method: the method-specific fields are not judged. */
+    {STEP(UP ",\"method\":\"spline\",\"lambda\":0.5,\"tau\":\"paper\""), 1,
+     {{"/recipe/steps/0/method", "not \"spline\""}}},
     {STEP(UP ",\"method\":\"magic\""), 1,
      {{"/recipe/steps/0/method", "not \"magic\""}}},
     {STEP(UP ",\"epsilon\":0.02"), 1,
@@ -319,6 +371,77 @@ test_valid_le(void)
           "LE defaults beta %g delta %g", le->beta, le->delta);
 }
 
+/* Baseline steps map onto the core settings of core/baseline.h. */
+static void
+test_valid_baselines(void)
+{
+    static struct recipe r;
+    static struct recipe_errors errs;
+    const char *text =
+        "{\"steps\":[{\"surface\":\"lower\",\"method\":\"smoothing_spline\","
+        "\"epsilon\":0.0375,\"segment\":[0.125,0.8125],\"alpha_bar\":0.4375,"
+        "\"thickness\":{\"at\":[0.15,0.6],\"max\":true}},"
+        "{\"surface\":\"upper\",\"method\":\"smoothing_spline\","
+        "\"epsilon\":0.02,\"thickness\":{\"at\":[0.3],\"hold\":false}},"
+        "{\"surface\":\"upper\",\"method\":\"cdisc\",\"epsilon\":0.0125,"
+        "\"lambda\":0.625,\"sweeps\":2385,\"param\":\"t\","
+        "\"segment\":[0.04,0.9],\"thickness\":{\"at\":[0.15,0.6],\"max\":true},"
+        "\"rescale_thickness\":true},"
+        "{\"surface\":\"lower\",\"method\":\"cdisc\"}]}";
+    recipe_errors_init(&errs);
+    enum cf_status st = parse_text(text, "/recipe", &r, &errs);
+    CHECK(st == CF_OK && errs.count == 0 && r.n_steps == 4,
+          "status %d errors %d steps %d", st, errs.count, r.n_steps);
+    if (st != CF_OK) {
+        dump_errors("baselines", &errs);
+        return;
+    }
+    const struct cf_smoothing_spline_settings *a = &r.steps[0].spline;
+    CHECK(r.steps[0].surface == RECIPE_LOWER &&
+              r.steps[0].method == RECIPE_SMOOTHING_SPLINE &&
+              a->surface == CF_LOWER,
+          "step 0 kind");
+    CHECK_REL(a->epsilon, 0.0375, 0.0, "spline epsilon");
+    CHECK(a->x_start == 0.125 && a->x_end == 0.8125, "spline segment");
+    CHECK(a->n_stations == 2 && a->stations[1] == 0.6 && a->thickness_max,
+          "spline stations");
+    CHECK(a->hold_stations, "stations held by default");
+    CHECK_REL(a->alpha_bar, 0.4375, 0.0, "spline alpha_bar");
+    CHECK(a->max_solves == 200 && a->time_limit_ms == 0.0, "spline budget");
+    a = &r.steps[1].spline;
+    CHECK(a->surface == CF_UPPER && !a->hold_stations && a->n_stations == 1 &&
+              a->x_start == 0.0 && a->x_end == 1.0,
+          "spline step 1: hold false, full chord");
+    const struct cf_cdisc_settings *c = &r.steps[2].cdisc;
+    CHECK(r.steps[2].method == RECIPE_CDISC && c->surface == CF_UPPER,
+          "step 2 kind");
+    CHECK_REL(c->epsilon, 0.0125, 0.0, "cdisc epsilon");
+    CHECK_REL(c->lambda, 0.625, 0.0, "cdisc lambda");
+    CHECK(c->sweeps == 2385 && c->param == CF_CDISC_PARAM_T,
+          "cdisc sweeps %d param %d", c->sweeps, c->param);
+    CHECK(c->x_start == 0.04 && c->x_end == 0.9 && c->n_stations == 2 &&
+              c->thickness_max && c->rescale_thickness,
+          "cdisc segment and rescaling");
+    c = &r.steps[3].cdisc;
+    CHECK(c->surface == CF_LOWER && c->epsilon == 0.0 && c->lambda == 0.5 &&
+              c->sweeps == 100 && c->param == CF_CDISC_PARAM_X &&
+              !c->rescale_thickness && c->n_stations == 0,
+          "cdisc defaults (no epsilon: all sweeps)");
+    CHECK(strcmp(recipe_method_name(RECIPE_SMOOTHING_SPLINE),
+                 "smoothing_spline") == 0 &&
+              strcmp(recipe_method_name(RECIPE_CDISC), "cdisc") == 0 &&
+              strcmp(recipe_method_name((enum recipe_method)7), "unknown") ==
+                  0,
+          "method names");
+    /* time limits reach CFACS, LE and spline steps, not CDISC */
+    recipe_set_time_limit(&r, 125.0);
+    CHECK(r.steps[0].spline.time_limit_ms == 125.0 &&
+              r.steps[1].spline.time_limit_ms == 125.0 &&
+              r.steps[2].cdisc.sweeps == 2385,
+          "recipe_set_time_limit");
+    recipe_set_time_limit(NULL, 1.0);
+}
+
 static void
 check_cleanup(const struct recipe *r, const char *what)
 {
@@ -443,10 +566,18 @@ test_limits(void)
              "0.01,0.02,0.03,0.04,0.05,0.06,0.07,0.08,0.09,0.1,0.11,0.12,"
              "0.13,0.14,0.15,0.16,0.17");
     recipe_errors_init(&errs);
-    CHECK(parse_text(text, "/recipe", &r, &errs) == CF_EINVAL &&
-              errs.count == 1 &&
+    CHECK(parse_text(text, "/recipe", &r, &errs) == CF_ELIMIT &&
+              errs.count == 1 && errs.n_limit == 1 &&
               has_error(&errs, "/recipe/steps/0/thickness/at", "17 stations"),
           "17 stations: %d errors", errs.count);
+    /* 65 valid steps: only the count limit, so CF_ELIMIT (413) */
+    snprintf(text, sizeof text, "{\"steps\":[");
+    repeat_steps(text, sizeof text, "{" UP "}", RECIPE_MAX_STEPS + 1);
+    append(text, sizeof text, "]}");
+    recipe_errors_init(&errs);
+    CHECK(parse_text(text, "/recipe", &r, &errs) == CF_ELIMIT &&
+              errs.count == 1 && r.n_steps == 0,
+          "65 valid steps: %d errors", errs.count);
 }
 
 static void
@@ -486,7 +617,9 @@ test_pointers(void)
           plen);
     CHECK((plen - strlen("/recipe/steps/0/")) % 3 == 0,
           "pointer cut mid-character (%zu bytes)", plen);
-    CHECK(strstr(m, "...\" in an \"upper\" step.") != NULL, "message '%s'", m);
+    CHECK(strstr(m, "...\" in an \"upper\" step with method \"cfacs\".") !=
+              NULL,
+          "message '%s'", m);
 
     /* Errors accumulate across calls; a valid part adds none. */
     recipe_errors_init(&errs);
@@ -512,6 +645,7 @@ main(void)
     test_bad_cases();
     test_valid_surface();
     test_valid_le();
+    test_valid_baselines();
     test_preset();
     test_limits();
     test_pointers();

@@ -2,7 +2,8 @@
  * test_refcheck.c - the reference-case runner on files other than the
  * shipped one: a subset of the cases, a case whose reference solution was
  * perturbed (must fail), a case with a wrong n0 (must fail), an unknown
- * kind (skipped), and malformed files (errors, not crashes).
+ * kind (skipped), a cdisc reference off at 1e-9 (must fail: rounding-level
+ * rule), and malformed files (errors, not crashes).
  */
 #include "../check.h"
 #include "api/refcheck.h"
@@ -81,20 +82,29 @@ main(void)
     cJSON_ReplaceItemInObjectCaseSensitive(c3, "kind",
                                            cJSON_CreateString("future"));
     cJSON_AddItemToArray(bad, c3);
+    /* cdisc is judged at rounding level: 1e-9 of the change fails it */
+    cJSON *c5 = cJSON_Duplicate(cJSON_GetArrayItem(all, 5), 1);
+    cJSON *yb5 = cJSON_GetObjectItemCaseSensitive(c5, "ybar");
+    cJSON *it5 = cJSON_GetArrayItem(yb5, 50);
+    cJSON_SetNumberValue(it5, it5->valuedouble + 1e-9);
+    cJSON_AddItemToArray(bad, c5);
     /* a case without data fails with a note, the file still runs */
     cJSON *c4 = cJSON_CreateObject();
     cJSON_AddStringToObject(c4, "kind", "cfacs_surface");
     cJSON_AddItemToArray(bad, c4);
     res = run(bad, &n);
-    CHECK(n == 4 && res, "four results");
-    if (res && n == 4) {
+    CHECK(n == 5 && res, "five results");
+    if (res && n == 5) {
         CHECK(!res[0].ok && res[0].max_dev_rel > 1e-4,
               "perturbed reference detected (%.3g)", res[0].max_dev_rel);
         CHECK(!res[1].ok && strstr(res[1].note, "n0"),
               "wrong n0 detected: %s", res[1].note);
         CHECK(res[2].skipped, "unknown kind skipped");
-        CHECK(!res[3].ok && !res[3].skipped && res[3].note[0],
-              "empty case fails with a note: %s", res[3].note);
+        CHECK(!res[3].ok && strcmp(res[3].kind, "cdisc") == 0 &&
+                  res[3].max_dev_rel > 1e-9 && res[3].max_dev_rel < 1e-4,
+              "cdisc off by 1e-9 detected (%.3g)", res[3].max_dev_rel);
+        CHECK(!res[4].ok && !res[4].skipped && res[4].note[0],
+              "empty case fails with a note: %s", res[4].note);
     }
     refcheck_free(res);
     /* malformed files */

@@ -2,8 +2,9 @@
  * test_cli.c - the `cfacs` command as a user runs it: the real binary
  * (CFACS_BUILD/cfacs, default build/cfacs) on shipped airfoil files,
  * through a shell; exit codes, the result document, coordinate output and
- * its round trip, the analysis document, the reference check, and bad
- * input (exit 2 with the error named on stderr).
+ * its round trip, the analysis document, the comparison of methods, the
+ * reference check, and bad input (exit 2 with the error named on
+ * stderr).
  */
 #include "../check.h"
 #include "api/airfoil_io.h"
@@ -211,6 +212,56 @@ check_bad(const char *args, const char *needle)
     free(err);
 }
 
+/* `cfacs compare`: the document, --methods, a --request body with and
+ * without INPUT, and the help. */
+static void
+check_compare(void)
+{
+    char *out = NULL, *err = NULL, args[1024];
+    int rc = run("compare --step '{\"surface\":\"lower\",\"epsilon\":0.01}' "
+                 "--methods smoothing_spline,cfacs "
+                 "tests/data/airfoils/sc20714.dat",
+                 &out, &err);
+    cJSON *doc = out ? cJSON_Parse(out) : NULL;
+    const cJSON *ms = cJSON_GetObjectItemCaseSensitive(doc, "methods");
+    const cJSON *m0 = cJSON_GetObjectItemCaseSensitive(
+        cJSON_GetArrayItem(ms, 0), "method");
+    CHECK(rc == 0 && cJSON_GetArraySize(ms) == 2 && cJSON_IsString(m0) &&
+              strcmp(m0->valuestring, "smoothing_spline") == 0,
+          "compare --methods: exit %d, stderr %s", rc, err ? err : "");
+    cJSON_Delete(doc);
+    free(out);
+    free(err);
+    /* a request body on disk, its airfoil taken from INPUT */
+    snprintf(args, sizeof args, "%s/req.json", tmp);
+    FILE *f = fopen(args, "w");
+    if (f) {
+        fputs("{\"step\":{\"surface\":\"upper\",\"epsilon\":0.02,"
+              "\"segment\":[0.04,0.5]},\"methods\":[\"cdisc\"]}\n", f);
+        fclose(f);
+    }
+    snprintf(args, sizeof args,
+             "compare --request %s/req.json -o %s/cmp.json "
+             "tests/data/airfoils/sc20714.dat", tmp, tmp);
+    rc = run(args, &out, &err);
+    CHECK(rc == 0 && out && out[0] == '\0',
+          "compare --request -o: exit %d %s", rc, err ? err : "");
+    free(out);
+    free(err);
+    /* the same body without INPUT lacks the airfoil */
+    snprintf(args, sizeof args, "compare --request %s/req.json", tmp);
+    rc = run(args, &out, &err);
+    CHECK(rc == 2 && err && strstr(err, "/airfoil"), "no airfoil: exit %d %s",
+          rc, err ? err : "");
+    free(out);
+    free(err);
+    rc = run("compare --help", &out, &err);
+    CHECK(rc == 0 && out && strstr(out, "usage: cfacs compare"), "help %d",
+          rc);
+    free(out);
+    free(err);
+}
+
 int
 main(void)
 {
@@ -225,6 +276,14 @@ main(void)
     check_selig_round_trip();
     check_curvature_and_check();
     check_json_input();
+    check_compare();
+    check_bad("compare --step '{\"surface\":\"le\",\"epsilon\":0.01}' "
+              "tests/data/airfoils/sc20714.dat",
+              "/step/surface");
+    check_bad("compare --step '{\"surface\":\"upper\",\"epsilon\":0.01}' "
+              "--methods cfacs,magic tests/data/airfoils/sc20714.dat",
+              "/methods/1");
+    check_bad("compare tests/data/airfoils/sc20714.dat", "exactly one of");
     check_bad("smooth no/such/file.dat", "cannot open");
     check_bad("smooth --step '{\"surface\":\"upper\"}' "
               "tests/data/airfoils/sc20714.dat",
