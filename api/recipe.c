@@ -643,5 +643,7 @@ recipe_set_time_limit(struct recipe *r, double ms)
             s->surf.time_limit_ms = ms;
         else if (s->method == RECIPE_SMOOTHING_SPLINE)
             s->spline.time_limit_ms = ms;
+        else
+            s->cdisc.time_limit_ms = ms;
     }
 }

@@ -73,6 +73,9 @@ struct cf_cdisc_settings {
     bool rescale_thickness;           /* after the sweeps, scale y to give
                                        * back the thickness at the
                                        * stations (see cf_smoother_cdisc) */
+    double time_limit_ms;             /* wall-time budget of the sweeps,
+                                       * checked after each one (outcome
+                                       * CF_SEARCH_LIMIT); 0 = none */
 };
 
 /* What only a CDISC step reports (the rest is in struct cf_step_info). */

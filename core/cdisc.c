@@ -25,6 +25,7 @@
 
 #include <math.h>
 #include <string.h>
+#include <time.h>
 
 static enum cf_status
 check_settings(const struct cf_cdisc_settings *s, struct cf_error *err)
@@ -49,12 +50,22 @@ check_settings(const struct cf_cdisc_settings *s, struct cf_error *err)
         return CF_ERROR(err, CF_EINVAL,
                         "epsilon must be > 0 (or 0: no target; got %g)",
                         s->epsilon);
+    if (!isfinite(s->time_limit_ms) || s->time_limit_ms < 0.0)
+        return CF_ERROR(err, CF_EINVAL, "time_limit_ms must be >= 0");
     if (s->param != CF_CDISC_PARAM_X && s->param != CF_CDISC_PARAM_T)
         return CF_ERROR(err, CF_EINVAL, "unknown CDISC parameterization");
     if (s->rescale_thickness && s->n_stations == 0 && !s->thickness_max)
         return CF_ERROR(err, CF_EINVAL,
                         "thickness rescaling needs at least one station");
     return CF_OK;
+}
+
+static double
+mono_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
 /* Akima's slope at a point from the slopes of its four segments. */
@@ -208,6 +219,9 @@ cf_smoother_cdisc(cf_smoother *sm, const struct cf_airfoil *af,
     int done = 0;
     double e = 0.0;
     info->outcome = CF_REACHED;
+    double deadline = s->time_limit_ms > 0.0 ? mono_ms() + s->time_limit_ms
+                                             : 0.0;
+    bool timed_out = false;
     for (done = 0; done < s->sweeps;) {
         memcpy(old, cur, sizeof(double) * (size_t)n);
         sweep(sx, old, cur, n, i0, i1, s->lambda);
@@ -217,9 +231,15 @@ cf_smoother_cdisc(cf_smoother *sm, const struct cf_airfoil *af,
             if (e >= s->epsilon)
                 break;
         }
+        if (deadline > 0.0 && done < s->sweeps && mono_ms() >= deadline) {
+            timed_out = true;
+            break;
+        }
     }
     if (s->epsilon > 0.0 && !(e >= s->epsilon))
-        info->outcome = CF_EPSILON_TOO_LARGE;
+        info->outcome = timed_out ? CF_SEARCH_LIMIT : CF_EPSILON_TOO_LARGE;
+    else if (timed_out)
+        info->outcome = CF_SEARCH_LIMIT;
     if (cinfo) {
         cinfo->sweeps = done;
         cinfo->epsilon_smoothed = cf__bl_epsilon(cur, y, n);

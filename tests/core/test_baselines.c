@@ -715,6 +715,19 @@ test_cdisc_properties(void)
     CHECK(rc == CF_OK && memcmp(v, y, sizeof(double) * (size_t)n) == 0 &&
               info.epsilon_achieved == 0.0,
           "lambda = 1 changes nothing");
+    /* the wall-time budget: a tiny one stops after the first sweep with
+     * CF_SEARCH_LIMIT; a negative one is refused */
+    s.lambda = 0.5;
+    s.sweeps = 100000;
+    s.time_limit_ms = 1e-6;
+    rc = cf_smoother_cdisc(sm, af, &s, v, &info, &ci, &err);
+    CHECK(rc == CF_OK && info.outcome == CF_SEARCH_LIMIT && ci.sweeps == 1,
+          "cdisc time limit: outcome %d after %d sweeps", (int)info.outcome,
+          ci.sweeps);
+    s.time_limit_ms = -1.0;
+    CHECK(cf_smoother_cdisc(sm, af, &s, v, &info, &ci, &err) == CF_EINVAL,
+          "negative cdisc time limit refused");
+    s.time_limit_ms = 0.0;
     /* the early stop: the first sweep whose E reaches the target */
     s.lambda = 0.5;
     s.sweeps = 100;
