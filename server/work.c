@@ -50,15 +50,13 @@ set_time_limits(struct recipe *recipe, int64_t deadline_ms)
     recipe_set_time_limit(recipe, left < 1.0 ? 1.0 : left);
 }
 
+/* Past the deadline the answer is deadline-exceeded, also for a recipe
+ * whose last step happened to finish after it: the client has stopped
+ * waiting by then, and the answer does not depend on timing luck. */
 static bool
-hit_deadline(const struct run_result *r, int64_t deadline_ms)
+hit_deadline(int64_t deadline_ms)
 {
-    if (server_now_ms() < deadline_ms)
-        return false;
-    for (int k = 0; k < r->n_steps; k++)
-        if (r->step[k].outcome == CF_SEARCH_LIMIT)
-            return true;
-    return false;
+    return server_now_ms() >= deadline_ms;
 }
 
 static void
@@ -106,7 +104,7 @@ work_execute(const struct airfoil_json_airfoil *af, struct recipe *recipe,
     enum cf_status st = run_recipe(&af->data, af->normalize, use, &r, &err);
     if (st != CF_OK) {
         fail(out, problem_kind_for_run(st), err.msg);
-    } else if (hit_deadline(&r, deadline_ms)) {
+    } else if (hit_deadline(deadline_ms)) {
         fail(out, PROBLEM_DEADLINE_EXCEEDED,
              "the recipe ran past the request's deadline");
     } else {
@@ -196,17 +194,6 @@ work_curvature(struct request *rq)
     run_sync(rq, true);
 }
 
-/* Whether a comparison ran into the request's deadline: some step
- * stopped on its time limit, or the clock is past it. */
-static bool
-compare_hit_deadline(const struct compare_result *r, int64_t deadline_ms)
-{
-    for (int k = 0; k < r->n_methods; k++)
-        if (hit_deadline(&r->m[k].run, deadline_ms))
-            return true;
-    return false;
-}
-
 /* Runs a decoded comparison and answers with its document. The methods
  * run one after the other on this worker; their results live on the
  * heap (compare_run), not on the worker's stack. */
@@ -227,7 +214,7 @@ reply_compare(struct request *rq, const struct compare_request *req)
     size_t len = 0;
     if (st != CF_OK) {
         reply_problem(rq, problem_kind_for_run(st), NULL, "%s", err.msg);
-    } else if (compare_hit_deadline(&r, rq->deadline_ms)) {
+    } else if (hit_deadline(rq->deadline_ms)) {
         reply_problem(rq, PROBLEM_DEADLINE_EXCEEDED, NULL,
                       "the comparison ran past the request's deadline");
     } else if (compare_document_write(&r, af->data.name ? af->data.name : "",

@@ -13,7 +13,7 @@
  * comment.
  */
 #include "../check.h"
-#include "tests/http/harness.h"
+#include "tests/http/rounds.h"
 
 #include "api/airfoil_io.h"
 
@@ -44,12 +44,6 @@ static const char small_af[] =
     "{\"upper\":[[0,0],[0.25,0.05],[0.5,0.06],[0.75,0.04],[1,0.001]],"
     "\"lower\":[[0,0],[0.25,-0.04],[0.5,-0.05],[0.75,-0.03],[1,-0.001]]}";
 
-static const char *
-sv(const char *s)
-{
-    return s ? s : "";
-}
-
 static bool
 prob(const struct hresp *r, int status, const char *slug, const char *inst)
 {
@@ -62,31 +56,10 @@ get_json(const char *path, long *status)
     return h_get_json(D, path, status);
 }
 
-/* A one-variant job of the small airfoil, finished (0) or not (-1). */
-static int
-make_finished_job(void)
-{
-    char *body = h_fmt("{\"airfoil\":%s,\"recipe\":%s}", small_af, CLEANUP);
-    long st = h_post_job(D, body, NULL, job_id);
-    free(body);
-    if (st != 202)
-        return -1;
-    cJSON *j = h_wait_job(D, job_id, 20000);
-    bool ok = j && !strcmp(sv(hj_str(j, "state")), "succeeded");
-    cJSON_Delete(j);
-    return ok ? 0 : -1;
-}
-
-struct scenario {
-    const char *name;
-    unsigned (*run)(void);
-    bool once; /* only in the first round */
-};
-
 /* Starts the round's daemon, runs the scenarios, stops it (exit 0, no
  * sanitizer report). */
 static void
-run_round(int workers, const struct scenario *list, size_t n)
+run_round(int workers, const struct h_scenario *list, size_t n)
 {
     char wbuf[16], bbuf[32], qbuf[16];
     snprintf(wbuf, sizeof wbuf, "%d", workers);
@@ -100,29 +73,15 @@ run_round(int workers, const struct scenario *list, size_t n)
     CHECK(D != NULL, "workers %d: the daemon starts", workers);
     if (!D)
         return;
-    CHECK(make_finished_job() == 0, "workers %d: a first job succeeds",
+    CHECK(h_finished_job(D, small_af, CLEANUP, job_id) == 0, "workers %d: a first job succeeds",
           workers);
-    for (size_t k = 0; k < n; k++) {
-        if (list[k].once && workers != 1)
-            continue;
-        double t0 = h_now();
-        unsigned fails = list[k].run();
-        if (fails) {
-            fprintf(stderr, "scenario %s (workers %d): failed steps 0x%x "
-                    "(%.2f s)\n", list[k].name, workers, fails,
-                    h_now() - t0);
-            hd_log_tail(D, 12);
-        }
-    }
-    CHECK(hd_alive(D), "workers %d: the daemon is still running", workers);
-    int rc = hd_stop(D, SIGTERM, 20000);
-    CHECK(rc == 0, "workers %d: SIGTERM exit status %d", workers, rc);
-    CHECK(hd_sanitizer_reports(D) == 0, "workers %d: sanitizer reports",
-          workers);
-    if (rc != 0)
-        hd_log_tail(D, 30);
-    hd_destroy(D);
+    h_run_scenarios(D, workers, list, n, workers == 1);
+    struct h_round_end e = h_end_round(D);
     D = NULL;
+    CHECK(e.alive, "workers %d: the daemon is still running", workers);
+    CHECK(e.exit_status == 0, "workers %d: SIGTERM exit status %d", workers,
+          e.exit_status);
+    CHECK(e.reports == 0, "workers %d: sanitizer reports", workers);
 }
 
 /* ------------------------------------------------------------ smoothing */
@@ -155,9 +114,9 @@ scenario_smooth_json(void)
     int reached = 0, consistent = 0;
     cJSON_ArrayForEach(s, steps)
     {
-        bool r_out = !strcmp(sv(hj_str(s, "outcome")), "reached");
+        bool r_out = !strcmp(h_sv(hj_str(s, "outcome")), "reached");
         bool r_flag = cJSON_IsTrue(cJSON_GetObjectItem(s, "reached"));
-        reached += r_out && strcmp(sv(hj_str(s, "surface")), "le") != 0;
+        reached += r_out && strcmp(h_sv(hj_str(s, "surface")), "le") != 0;
         consistent += r_out == r_flag;
     }
     STEP(f, 3, cJSON_GetArraySize(steps) == 3 && reached == 2 &&
@@ -483,11 +442,11 @@ scenario_presets(void)
     STEP(f, 0, st == 200 && cleanup && hj_str(cleanup, "description"),
          "status %ld, cleanup present %d", st, cleanup != NULL);
     STEP(f, 1, hj_len(cleanup, "steps") == 3 &&
-                   !strcmp(sv(hj_str(cleanup, "steps/0/surface")), "upper") &&
+                   !strcmp(h_sv(hj_str(cleanup, "steps/0/surface")), "upper") &&
                    hj_num(cleanup, "steps/0/epsilon") == 0.001 &&
-                   !strcmp(sv(hj_str(cleanup, "steps/1/surface")), "lower") &&
+                   !strcmp(h_sv(hj_str(cleanup, "steps/1/surface")), "lower") &&
                    hj_num(cleanup, "steps/1/epsilon") == 0.01 &&
-                   !strcmp(sv(hj_str(cleanup, "steps/2/surface")), "le") &&
+                   !strcmp(h_sv(hj_str(cleanup, "steps/2/surface")), "le") &&
                    hj_num(cleanup, "steps/2/epsilon") == 0.001,
          "cleanup is upper 0.001, lower 0.01, le 0.001");
     char *steps = cleanup ? cJSON_PrintUnformatted(cJSON_GetObjectItem(
@@ -530,12 +489,12 @@ scenario_spec_health(void)
     free(spec);
     long st = 0;
     cJSON *j = get_json("/livez", &st);
-    STEP(f, 2, st == 200 && !strcmp(sv(hj_str(j, "status")), "ok") &&
+    STEP(f, 2, st == 200 && !strcmp(h_sv(hj_str(j, "status")), "ok") &&
                    cJSON_GetArraySize(j) == 1,
          "livez %ld", st);
     cJSON_Delete(j);
     j = get_json("/readyz", &st);
-    STEP(f, 3, st == 200 && !strcmp(sv(hj_str(j, "status")), "ready"),
+    STEP(f, 3, st == 200 && !strcmp(h_sv(hj_str(j, "status")), "ready"),
          "readyz %ld %s", st, hj_str(j, "status"));
     cJSON_Delete(j);
     return f;
@@ -697,7 +656,7 @@ scenario_concurrent(void)
 
 /* ------------------------------------------------------------- driver */
 
-static const struct scenario scenarios[] = {
+static const struct h_scenario scenarios[] = {
     {"smooth_json", scenario_smooth_json, false},
     {"smooth_text", scenario_smooth_text, false},
     {"curvature", scenario_curvature, false},

@@ -13,7 +13,7 @@
  * comment.
  */
 #include "../check.h"
-#include "tests/http/harness.h"
+#include "tests/http/rounds.h"
 
 #include "api/compare.h"
 #include "api/compare_request.h"
@@ -222,16 +222,11 @@ scenario_preflight(void)
     return f;
 }
 
-struct scenario {
-    const char *name;
-    unsigned (*run)(void);
-};
-
-static const struct scenario scenarios[] = {
-    {"document", scenario_document},
-    {"field_errors", scenario_field_errors},
-    {"other_errors", scenario_other_errors},
-    {"preflight", scenario_preflight},
+static const struct h_scenario scenarios[] = {
+    {"document", scenario_document, false},
+    {"field_errors", scenario_field_errors, false},
+    {"other_errors", scenario_other_errors, false},
+    {"preflight", scenario_preflight, false},
 };
 
 static void
@@ -244,21 +239,14 @@ run_round(int workers)
     CHECK(D != NULL, "workers %d: the daemon starts", workers);
     if (!D)
         return;
-    for (size_t k = 0; k < sizeof scenarios / sizeof scenarios[0]; k++) {
-        unsigned fails = scenarios[k].run();
-        if (fails) {
-            fprintf(stderr, "scenario %s (workers %d): failed steps 0x%x\n",
-                    scenarios[k].name, workers, fails);
-            hd_log_tail(D, 12);
-        }
-    }
-    CHECK(hd_alive(D), "workers %d: the daemon is still running", workers);
-    int rc = hd_stop(D, SIGTERM, 20000);
-    CHECK(rc == 0, "workers %d: SIGTERM exit status %d", workers, rc);
-    CHECK(hd_sanitizer_reports(D) == 0, "workers %d: sanitizer reports",
-          workers);
-    hd_destroy(D);
+    h_run_scenarios(D, workers, scenarios,
+                    sizeof scenarios / sizeof scenarios[0], true);
+    struct h_round_end e = h_end_round(D);
     D = NULL;
+    CHECK(e.alive, "workers %d: the daemon is still running", workers);
+    CHECK(e.exit_status == 0, "workers %d: SIGTERM exit status %d", workers,
+          e.exit_status);
+    CHECK(e.reports == 0, "workers %d: sanitizer reports", workers);
 }
 
 /* Copies this program's records of CFACS_RECORD_DIR into a fresh folder

@@ -16,7 +16,7 @@
  * comment.
  */
 #include "../check.h"
-#include "tests/http/harness.h"
+#include "tests/http/rounds.h"
 
 #include <math.h>
 #include <signal.h>
@@ -51,12 +51,6 @@ static const char backwards_af[] =
     "{\"upper\":[[0,0],[0.25,0.05],[0.2,0.06],[0.75,0.04],[1,0]],"
     "\"lower\":[[0,0],[0.25,-0.07],[0.5,-0.08],[0.75,-0.05],[1,0]]}";
 
-static const char *
-sv(const char *s)
-{
-    return s ? s : "";
-}
-
 static bool
 prob(const struct hresp *r, int status, const char *slug, const char *inst)
 {
@@ -69,31 +63,10 @@ get_json(const char *path, long *status)
     return h_get_json(D, path, status);
 }
 
-/* A one-variant job of the small airfoil, finished (0) or not (-1). */
-static int
-make_finished_job(void)
-{
-    char *body = h_fmt("{\"airfoil\":%s,\"recipe\":%s}", small_af, CLEANUP);
-    long st = h_post_job(D, body, NULL, job_id);
-    free(body);
-    if (st != 202)
-        return -1;
-    cJSON *j = h_wait_job(D, job_id, 20000);
-    bool ok = j && !strcmp(sv(hj_str(j, "state")), "succeeded");
-    cJSON_Delete(j);
-    return ok ? 0 : -1;
-}
-
-struct scenario {
-    const char *name;
-    unsigned (*run)(void);
-    bool once; /* only in the first round */
-};
-
 /* Starts the round's daemon, runs the scenarios, stops it (exit 0, no
  * sanitizer report). */
 static void
-run_round(int workers, const struct scenario *list, size_t n)
+run_round(int workers, const struct h_scenario *list, size_t n)
 {
     char wbuf[16], bbuf[32], qbuf[16];
     snprintf(wbuf, sizeof wbuf, "%d", workers);
@@ -107,29 +80,15 @@ run_round(int workers, const struct scenario *list, size_t n)
     CHECK(D != NULL, "workers %d: the daemon starts", workers);
     if (!D)
         return;
-    CHECK(make_finished_job() == 0, "workers %d: a first job succeeds",
+    CHECK(h_finished_job(D, small_af, CLEANUP, job_id) == 0, "workers %d: a first job succeeds",
           workers);
-    for (size_t k = 0; k < n; k++) {
-        if (list[k].once && workers != 1)
-            continue;
-        double t0 = h_now();
-        unsigned fails = list[k].run();
-        if (fails) {
-            fprintf(stderr, "scenario %s (workers %d): failed steps 0x%x "
-                    "(%.2f s)\n", list[k].name, workers, fails,
-                    h_now() - t0);
-            hd_log_tail(D, 12);
-        }
-    }
-    CHECK(hd_alive(D), "workers %d: the daemon is still running", workers);
-    int rc = hd_stop(D, SIGTERM, 20000);
-    CHECK(rc == 0, "workers %d: SIGTERM exit status %d", workers, rc);
-    CHECK(hd_sanitizer_reports(D) == 0, "workers %d: sanitizer reports",
-          workers);
-    if (rc != 0)
-        hd_log_tail(D, 30);
-    hd_destroy(D);
+    h_run_scenarios(D, workers, list, n, workers == 1);
+    struct h_round_end e = h_end_round(D);
     D = NULL;
+    CHECK(e.alive, "workers %d: the daemon is still running", workers);
+    CHECK(e.exit_status == 0, "workers %d: SIGTERM exit status %d", workers,
+          e.exit_status);
+    CHECK(e.reports == 0, "workers %d: sanitizer reports", workers);
 }
 
 /* R-BODY-004, R-BODY-005, R-BODY-001: bodies that are not one JSON value,
@@ -616,7 +575,7 @@ scenario_job_errors(void)
 
 /* ------------------------------------------------------------- driver */
 
-static const struct scenario scenarios[] = {
+static const struct h_scenario scenarios[] = {
     {"bad_bodies", scenario_bad_bodies, false},
     {"body_limit", scenario_body_limit, false},
     {"chunked_cutoff", scenario_chunked_cutoff, false},

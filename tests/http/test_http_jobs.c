@@ -13,7 +13,7 @@
  * x-req ids of openapi.yaml.
  */
 #include "../check.h"
-#include "tests/http/harness.h"
+#include "tests/http/rounds.h"
 
 #include <math.h>
 #include <signal.h>
@@ -38,12 +38,6 @@ static const char small_af[] =
 static const char crossed_af[] =
     "{\"upper\":[[0,0],[0.25,0.05],[0.5,0.06],[0.75,0.04],[1,0]],"
     "\"lower\":[[0,0],[0.25,0.07],[0.5,0.08],[0.75,0.05],[1,0]]}";
-
-static const char *
-sv(const char *s)
-{
-    return s ? s : "";
-}
 
 /* v as compact JSON in a static buffer (main thread only). */
 static const char *
@@ -76,7 +70,7 @@ static void
 post_job(const char *body, const char *key, struct posted *p)
 {
     char kh[200];
-    snprintf(kh, sizeof kh, "Idempotency-Key: %s", sv(key));
+    snprintf(kh, sizeof kh, "Idempotency-Key: %s", h_sv(key));
     struct hreq rq = {.path = "/v1/jobs", .body = body};
     if (key)
         rq.headers[0] = kh;
@@ -85,11 +79,11 @@ post_job(const char *body, const char *key, struct posted *p)
     memset(p, 0, sizeof *p);
     p->status = r.status;
     p->job = r.status == 202 ? hc_json(&r) : NULL;
-    snprintf(p->id, sizeof p->id, "%s", sv(hj_str(p->job, "id")));
+    snprintf(p->id, sizeof p->id, "%s", h_sv(hj_str(p->job, "id")));
     snprintf(p->location, sizeof p->location, "%s",
-             sv(hc_header(&r, "location")));
+             h_sv(hc_header(&r, "location")));
     snprintf(p->retry_after, sizeof p->retry_after, "%s",
-             sv(hc_header(&r, "retry-after")));
+             h_sv(hc_header(&r, "retry-after")));
     p->replayed = is(hc_header(&r, "idempotent-replayed"), "true");
     if (r.status != 202)
         fprintf(stderr, "  POST /v1/jobs: %ld %s %.300s\n", r.status,
@@ -231,10 +225,10 @@ scenario_sweep(void)
                    (is(hj_str(p.job, "state"), "queued") ||
                     is(hj_str(p.job, "state"), "running")),
          "202 %ld, Location %s, Retry-After %s, state %s", p.status,
-         p.location, p.retry_after, sv(hj_str(p.job, "state")));
+         p.location, p.retry_after, h_sv(hj_str(p.job, "state")));
     cJSON *job = h_wait_job(D, p.id, 30000);
     STEP(f, 1, is(hj_str(job, "state"), "succeeded"), "state %s",
-         sv(hj_str(job, "state")));
+         h_sv(hj_str(job, "state")));
     long long c = h_time_ms(hj_str(job, "created_at")),
               s = h_time_ms(hj_str(job, "started_at")),
               e = h_time_ms(hj_str(job, "finished_at")),
@@ -304,7 +298,7 @@ scenario_variants(void)
     cJSON *job = h_wait_job(D, p.id, 30000);
     STEP(f, 1, is(hj_str(job, "state"), "succeeded") &&
                    progress_is(job, 3, 3, 3, 0),
-         "state %s", sv(hj_str(job, "state")));
+         "state %s", h_sv(hj_str(job, "state")));
     long st = 0;
     cJSON *t = get_json(p.id, "/result", &st);
     for (int k = 0; k < 3; k++) {
@@ -350,7 +344,7 @@ scenario_failed_variants(void)
     cJSON *job = h_wait_job(D, p.id, 30000);
     STEP(f, 0, p.status == 202 && is(hj_str(job, "state"), "succeeded") &&
                    progress_is(job, 3, 3, 2, 1),
-         "state %s", sv(hj_str(job, "state")));
+         "state %s", h_sv(hj_str(job, "state")));
     long st = 0;
     cJSON *t = get_json(p.id, "/result", &st);
     const cJSON *row = cJSON_GetArrayItem(cJSON_GetObjectItem(t, "rows"), 1);
@@ -388,7 +382,7 @@ scenario_failed_variants(void)
     STEP(f, 5, p.status == 202 && is(hj_str(job, "state"), "failed") &&
                    progress_is(job, 2, 2, 0, 2),
          "all variants fail: %ld, state %s", p.status,
-         sv(hj_str(job, "state")));
+         h_sv(hj_str(job, "state")));
     snprintf(inst, sizeof inst, "/v1/jobs/%s/variants/0", p.id);
     hc_get(D, inst, &r);
     STEP(f, 6, h_problem(&r, 409, "conflict", inst, why, sizeof why), "%s",
@@ -421,7 +415,7 @@ times_listed(const char *id, int *total)
             seen += is(hj_str(it, "id"), id);
         }
         const char *next = hj_str(l, "next_cursor");
-        snprintf(cursor, sizeof cursor, "%s", sv(next));
+        snprintf(cursor, sizeof cursor, "%s", h_sv(next));
         cJSON_Delete(l);
         if (!next || st != 200)
             break;
@@ -483,7 +477,7 @@ scenario_idempotency(void)
     cJSON *job = h_wait_job(D, id, 20000);
     STEP(f, 4, is(hj_str(job, "state"), "succeeded") &&
                    progress_is(job, 1, 1, 1, 0),
-         "the one job %s", sv(hj_str(job, "state")));
+         "the one job %s", h_sv(hj_str(job, "state")));
     cJSON_Delete(job);
     free(spaced);
     free(body);
@@ -502,7 +496,7 @@ row_states(const char *id, char *out, size_t size)
     const cJSON *it;
     cJSON_ArrayForEach(it, cJSON_GetObjectItem(t, "rows"))
     {
-        const char *s = sv(hj_str(it, "state"));
+        const char *s = h_sv(hj_str(it, "state"));
         if (n + 1 < size)
             out[n++] = is(s, "cancelled") ? 'c' : s[0] ? s[0] : '?';
     }
@@ -548,7 +542,7 @@ scenario_cancel(void)
         h_sleep_ms(20);
     } while (h_now() < end);
     STEP(f, 0, is(hj_str(j, "state"), "running"), "job A %s",
-         sv(hj_str(j, "state")));
+         h_sv(hj_str(j, "state")));
     cJSON_Delete(j);
     post_job(b_body, NULL, &b);
     char pa[96], pb[96];
@@ -636,7 +630,7 @@ walk_jobs(int limit, const char *state, char (*ids)[40], int cap, int *bad)
     for (int page = 0; page < 500; page++) {
         char path[256];
         snprintf(path, sizeof path, "/v1/jobs?limit=%d%s%s%s%s", limit,
-                 state ? "&state=" : "", sv(state), cursor[0] ? "&cursor=" : "",
+                 state ? "&state=" : "", h_sv(state), cursor[0] ? "&cursor=" : "",
                  cursor);
         long st = 0;
         cJSON *l = h_get_json(D, path, &st);
@@ -655,13 +649,13 @@ walk_jobs(int limit, const char *state, char (*ids)[40], int cap, int *bad)
                 if (is(ids[k], hj_str(it, "id")))
                     *bad |= 4;
             if (n < cap)
-                snprintf(ids[n], 40, "%s", sv(hj_str(it, "id")));
+                snprintf(ids[n], 40, "%s", h_sv(hj_str(it, "id")));
             n++;
         }
         const char *next = hj_str(l, "next_cursor");
         if (next && cJSON_GetArraySize(jobs) == 0)
             *bad |= 1;
-        snprintf(cursor, sizeof cursor, "%s", sv(next));
+        snprintf(cursor, sizeof cursor, "%s", h_sv(next));
         cJSON_Delete(l);
         if (!next || st != 200)
             break;
@@ -753,7 +747,7 @@ check_completed(char (*ids)[64], int n, int total, char **want, int n_want,
         STEP(f, bit, is(hj_str(job, "state"), "succeeded") &&
                          progress_is(job, total, total, total, 0),
              "job %d: state %s, progress %d/%d/%d/%d", j,
-             sv(hj_str(job, "state")), hj_int(job, "progress/total"),
+             h_sv(hj_str(job, "state")), hj_int(job, "progress/total"),
              hj_int(job, "progress/done"), hj_int(job, "progress/succeeded"),
              hj_int(job, "progress/failed"));
         cJSON_Delete(job);
@@ -955,20 +949,16 @@ scenario_retention(void)
 
 /* ------------------------------------------------------------- driver */
 
-struct scenario {
-    const char *name;
-    unsigned (*run)(void);
+static const struct h_scenario scenarios[] = {
+    {"sweep", scenario_sweep, false},
+    {"variants", scenario_variants, false},
+    {"failed_variants", scenario_failed_variants, false},
+    {"idempotency", scenario_idempotency, false},
+    {"cancel", scenario_cancel, false},
+    {"pagination", scenario_pagination, false},
 };
 
-static const struct scenario scenarios[] = {
-    {"sweep", scenario_sweep},
-    {"variants", scenario_variants},
-    {"failed_variants", scenario_failed_variants},
-    {"idempotency", scenario_idempotency},
-    {"cancel", scenario_cancel},
-    {"pagination", scenario_pagination},
-};
-
+/* Prints a failed stand-alone scenario (outside a round). */
 static void
 report(const char *name, unsigned fails, double t0)
 {
@@ -988,19 +978,13 @@ run_round(int workers)
     CHECK(D != NULL, "workers %d: the daemon starts", workers);
     if (!D)
         return;
-    for (size_t k = 0; k < sizeof scenarios / sizeof scenarios[0]; k++) {
-        double t0 = h_now();
-        unsigned fails = scenarios[k].run();
-        report(scenarios[k].name, fails, t0);
-        if (fails)
-            hd_log_tail(D, 12);
-    }
-    int rc = hd_stop(D, SIGTERM, 20000);
-    CHECK(rc == 0, "workers %d: SIGTERM exit status %d", workers, rc);
-    CHECK(hd_sanitizer_reports(D) == 0, "workers %d: sanitizer reports",
-          workers);
-    hd_destroy(D);
+    h_run_scenarios(D, workers, scenarios,
+                    sizeof scenarios / sizeof scenarios[0], true);
+    struct h_round_end e = h_end_round(D);
     D = NULL;
+    CHECK(e.exit_status == 0, "workers %d: SIGTERM exit status %d", workers,
+          e.exit_status);
+    CHECK(e.reports == 0, "workers %d: sanitizer reports", workers);
 }
 
 static char *

@@ -16,7 +16,7 @@
  * openapi.yaml.
  */
 #include "../check.h"
-#include "tests/http/harness.h"
+#include "tests/http/rounds.h"
 
 #include <math.h>
 #include <poll.h>
@@ -39,12 +39,6 @@ static const char small_body[] =
     "[1,0.001]],\"lower\":[[0,0],[0.25,-0.04],[0.5,-0.05],[0.75,-0.03],"
     "[1,-0.001]]},\"recipe\":{\"steps\":[{\"surface\":\"upper\","
     "\"epsilon\":0.01}]}}";
-
-static const char *
-sv(const char *s)
-{
-    return s ? s : "";
-}
 
 /* A 503 problem of slug with an integer Retry-After (R-HTTP-007). */
 static bool
@@ -258,8 +252,8 @@ scenario_drain(int workers)
         cJSON_Delete(j);
         j = h_get_json(d, "/readyz", &ready);
     } while (ready == 200 && h_now() < end);
-    STEP(f, 1, ready == 503 && !strcmp(sv(hj_str(j, "status")), "draining"),
-         "readyz while draining: %ld %s", ready, sv(hj_str(j, "status")));
+    STEP(f, 1, ready == 503 && !strcmp(h_sv(hj_str(j, "status")), "draining"),
+         "readyz while draining: %ld %s", ready, h_sv(hj_str(j, "status")));
     cJSON_Delete(j);
     struct hresp r;
     hc_post(d, "/v1/smooth", small_body, &r);
