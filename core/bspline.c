@@ -112,6 +112,43 @@ basis_values(const struct cf__spline *sp, double x, double v[4])
     return l - 3;
 }
 
+/* Coefficients of derivative r of N_{l-3+jj,3} over the degree 3-r basis
+ * functions l-(3-r)..l, from those of derivative r-1 (c, degree k = 4-r,
+ * basis j = l - k + i, i = 0..k) into c itself (degree k-1). */
+static void
+differentiate(const double *kn, int l, int k, double c[5])
+{
+    double nc[5] = {0};
+    for (int i = 0; i <= k; i++) {
+        int j = l - k + i;
+        if (c[i] == 0.0)
+            continue;
+        double den1 = kn[j + k] - kn[j];
+        double den2 = kn[j + k + 1] - kn[j + 1];
+        if (den1 > 0.0 && i - 1 >= 0)
+            nc[i - 1] += k * c[i] / den1;
+        if (den2 > 0.0 && i <= k - 1)
+            nc[i] -= k * c[i] / den2;
+    }
+    for (int i = 0; i <= k - 1; i++)
+        c[i] = nc[i];
+    c[k] = 0.0;
+}
+
+/* Third derivatives (constant on the span) of the four cubic basis
+ * functions on span l: the jump rows need nothing else. */
+static void
+third_derivatives(const double *kn, int l, double d3[4])
+{
+    for (int jj = 0; jj < 4; jj++) {
+        double c[5] = {0};
+        c[jj] = 1.0;
+        for (int r = 1; r <= 3; r++)
+            differentiate(kn, l, 4 - r, c);
+        d3[jj] = c[0] * 1.0; /* times N_{l,0} = 1 on the span */
+    }
+}
+
 /* Basis derivatives on span l at x: d[k][j] for basis l - 3 + j. */
 static void
 basis_on_span(const double *kn, int l, double x, double d[4][4])
@@ -126,26 +163,10 @@ basis_on_span(const double *kn, int l, double x, double d[4][4])
         d[0][jj] = val[3][jj];
         for (int r = 1; r <= 3; r++) {
             int k = 4 - r; /* order being differentiated is degree k */
-            double nc[5] = {0};
-            /* c holds coefficients for basis j = l - k + i, i = 0..k, at
-             * degree k; result at degree k-1: j = l - k + 1 + i. */
-            for (int i = 0; i <= k; i++) {
-                int j = l - k + i;
-                if (c[i] == 0.0)
-                    continue;
-                double den1 = kn[j + k] - kn[j];
-                double den2 = kn[j + k + 1] - kn[j + 1];
-                if (den1 > 0.0 && i - 1 >= 0)
-                    nc[i - 1] += k * c[i] / den1;
-                if (den2 > 0.0 && i <= k - 1)
-                    nc[i] -= k * c[i] / den2;
-            }
+            differentiate(kn, l, k, c);
             double s = 0.0;
-            for (int i = 0; i <= k - 1; i++) {
-                c[i] = nc[i];
-                s += nc[i] * val[k - 1][i];
-            }
-            c[k] = 0.0;
+            for (int i = 0; i <= k - 1; i++)
+                s += c[i] * val[k - 1][i];
             d[r][jj] = s;
         }
     }
@@ -189,15 +210,15 @@ build_jump_rows_from(struct cf__spline *sp, int first)
     int n = sp->n;
     for (int r = first; r < n - 4; r++) {
         int m = r + 4; /* knot index of this interior knot */
-        double right[4][4], left[4][4];
-        basis_on_span(sp->knots, m, sp->knots[m], right);
-        basis_on_span(sp->knots, m - 1, sp->knots[m], left);
+        double right[4], left[4];
+        third_derivatives(sp->knots, m, right);
+        third_derivatives(sp->knots, m - 1, left);
         double *row = sp->jump + 5 * r; /* columns m-4 .. m */
         for (int j = 0; j < 5; j++)
             row[j] = 0.0;
         for (int j = 0; j < 4; j++) {
-            row[j + 1] += right[3][j]; /* basis m-3+j */
-            row[j] -= left[3][j];      /* basis m-4+j */
+            row[j + 1] += right[j]; /* basis m-3+j */
+            row[j] -= left[j];      /* basis m-4+j */
         }
     }
 }

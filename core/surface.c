@@ -250,7 +250,7 @@ run_surface(cf_smoother *sm, const struct cf_airfoil *af,
         return CF_ERROR(err, CF_EINVAL,
                         "segment [%g, %g] maps to points %d..%d: no free point",
                         s->x_start, s->x_end, info->n1, info->n2);
-    if (o.n > 0) {
+    if (o.n > 0 && need_other) { /* only thickness needs the other side */
         st = prepare_other(sm, &o, err);
         if (st != CF_OK)
             return st;
