@@ -84,6 +84,8 @@ struct store_new_job {
     const char *const *recipes;    /* [n_variants] recipe JSON texts */
     const char *const *parameters; /* [n_variants] parameters JSON ("{}") */
     int64_t now_ms;           /* created_ms */
+    long max_queued;          /* admission: refuse when the queued variants
+                               * would pass this; 0 = no limit */
 };
 
 /* A claimed variant: what a worker needs to run it. Strings owned. */
@@ -138,10 +140,13 @@ struct store_ops {
      * transaction (committed to disk before returning). With an
      * idem_key already stored: same request text -> *replayed = true and
      * *out is the existing job; other text -> CF_EINVAL with message
-     * "idempotency key reused with another body" and *conflict = true. */
+     * "idempotency key reused with another body" and *conflict = true.
+     * Otherwise, when j->max_queued > 0 and the queued variants plus j's
+     * would pass it, nothing is inserted and *full = true (CF_OK). */
     enum cf_status (*put_job)(struct store *st, const struct store_new_job *j,
                               struct store_job *out, bool *replayed,
-                              bool *conflict, struct cf_error *err);
+                              bool *conflict, bool *full,
+                              struct cf_error *err);
 
     /* Looks a job up; *found false (CF_OK) when it does not exist. */
     enum cf_status (*get_job)(struct store *st, const char *id,

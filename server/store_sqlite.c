@@ -94,7 +94,8 @@ enum stmt_id {
     S_VARIANT_INSERT, S_CURSOR, S_LIST_ALL, S_LIST_STATE, S_CLAIM_PICK,
     S_CLAIM_VARIANT, S_CLAIM_JOB, S_RENEW, S_FINISH, S_JOB_TALLY,
     S_CANCEL_VARIANTS, S_CANCEL_JOB, S_VARIANT_GET, S_REQUEUE, S_GIVEUP_PICK,
-    S_RELEASE, S_PURGE, S_COUNT_JOBS, S_COUNT_VARIANTS, STMT_COUNT
+    S_RELEASE, S_PURGE, S_COUNT_JOBS, S_COUNT_VARIANTS, S_COUNT_QUEUED,
+    STMT_COUNT
 };
 
 /* One prepared statement: its text and what it does (for messages). */
@@ -198,6 +199,8 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
     [S_COUNT_VARIANTS] = {"SELECT state, count(*) FROM variants"
                           " GROUP BY state",
                           "count variants"},
+    [S_COUNT_QUEUED] = {"SELECT count(*) FROM variants WHERE state = 0",
+                        "count queued variants"},
 };
 
 struct store {
@@ -605,9 +608,24 @@ job_by_key(struct store *st, const struct store_new_job *j,
     return rc;
 }
 
+/* *full when the queue cannot take j's variants within j->max_queued
+ * (checked inside put_job's transaction, so admission is atomic). */
+static enum cf_status
+admit_locked(struct store *st, const struct store_new_job *j, bool *full,
+             struct cf_error *err)
+{
+    struct query q = q_start(st, S_COUNT_QUEUED);
+    bool row = false;
+    enum cf_status rc = q_step(&q, &row, err);
+    long queued = row ? (long)sqlite3_column_int64(q.s, 0) : 0;
+    q_end(&q);
+    *full = rc == CF_OK && queued + j->n_variants > j->max_queued;
+    return rc;
+}
+
 static enum cf_status
 put_locked(struct store *st, const struct store_new_job *j,
-           struct store_job *out, bool *replayed, bool *conflict,
+           struct store_job *out, bool *replayed, bool *conflict, bool *full,
            struct cf_error *err)
 {
     bool has_key = j->idem_key && j->idem_key[0];
@@ -618,6 +636,11 @@ put_locked(struct store *st, const struct store_new_job *j,
         rc = job_by_key(st, j, out, &found, replayed, conflict, err);
     if (rc != CF_OK || found)
         return rc;
+    if (j->max_queued > 0) {
+        rc = admit_locked(st, j, full, err);
+        if (rc != CF_OK || *full)
+            return rc;
+    }
     struct query q = q_start(st, S_JOB_INSERT);
     q_text(&q, j->id);
     q_text(&q, j->name ? j->name : "");
@@ -643,24 +666,25 @@ put_locked(struct store *st, const struct store_new_job *j,
 
 static enum cf_status
 sq_put_job(struct store *st, const struct store_new_job *j,
-           struct store_job *out, bool *replayed, bool *conflict,
+           struct store_job *out, bool *replayed, bool *conflict, bool *full,
            struct cf_error *err)
 {
     enum cf_status rc;
 
-    if (!st || !j || !out || !replayed || !conflict) {
+    if (!st || !j || !out || !replayed || !conflict || !full) {
         if (out)
             memset(out, 0, sizeof *out);
         return CF_ERROR(err, CF_EINVAL, "put_job: missing argument");
     }
     memset(out, 0, sizeof *out);
-    *replayed = *conflict = false;
+    *replayed = *conflict = *full = false;
     if (check_new_job(j, err) != CF_OK)
         return CF_EINVAL;
     store_lock(st);
     rc = tx_begin(st, err);
     if (rc == CF_OK)
-        rc = tx_end(st, put_locked(st, j, out, replayed, conflict, err), err);
+        rc = tx_end(st, put_locked(st, j, out, replayed, conflict, full, err),
+                    err);
     store_unlock(st);
     if (rc != CF_OK) {
         memset(out, 0, sizeof *out);

@@ -254,31 +254,6 @@ work_compare(struct request *rq)
     free(errs);
 }
 
-/* Whether the store can take n more queued variants. */
-static bool
-admit_variants(struct request *rq, int n)
-{
-    struct server *srv = rq->srv;
-    struct store_counts c;
-    struct cf_error err;
-    cf_error_init(&err);
-    if (srv->ops->counts(srv->store, &c, &err) != CF_OK) {
-        atomic_store(&srv->store_failed, true);
-        reply_problem(rq, PROBLEM_UNAVAILABLE, NULL, "job store: %s",
-                      err.msg);
-        return false;
-    }
-    long waiting = c.variants[STORE_VARIANT_QUEUED];
-    if (waiting + n > srv->cfg.job_queue_max) {
-        metrics_reject(&srv->metrics, METRICS_REJECT_QUEUE_FULL);
-        reply_problem(rq, PROBLEM_OVERLOADED, NULL,
-                      "%ld job variants wait; %d more would pass the limit "
-                      "of %ld", waiting, n, srv->cfg.job_queue_max);
-        return false;
-    }
-    return true;
-}
-
 static void
 store_job(struct request *rq, const struct jobspec *js)
 {
@@ -288,13 +263,21 @@ store_job(struct request *rq, const struct jobspec *js)
     struct store_new_job nj = {
         id, js->name ? js->name : "", rq->idem_key, js->canonical,
         js->airfoil, js->n_variants, (const char *const *)js->recipes,
-        (const char *const *)js->parameters, server_wall_ms()};
+        (const char *const *)js->parameters, server_wall_ms(),
+        srv->cfg.job_queue_max};
     struct store_job job;
-    bool replayed = false, conflict = false;
+    bool replayed = false, conflict = false, full = false;
     struct cf_error err;
     cf_error_init(&err);
     enum cf_status st = srv->ops->put_job(srv->store, &nj, &job, &replayed,
-                                          &conflict, &err);
+                                          &conflict, &full, &err);
+    if (st == CF_OK && full) {
+        metrics_reject(&srv->metrics, METRICS_REJECT_QUEUE_FULL);
+        reply_problem(rq, PROBLEM_OVERLOADED, NULL,
+                      "%d more job variants would pass the queue limit of "
+                      "%ld", js->n_variants, srv->cfg.job_queue_max);
+        return;
+    }
     if (conflict) {
         reply_problem(rq, PROBLEM_IDEMPOTENCY_KEY_REUSE, NULL,
                       "Idempotency-Key %s was used with another body",
@@ -337,7 +320,7 @@ work_submit_job(struct request *rq)
     cJSON_Delete(doc);
     if (st != CF_OK)
         reply_field_errors(rq, st, &errs);
-    else if (admit_variants(rq, js.n_variants))
+    else
         store_job(rq, &js);
     jobspec_clear(&js);
 }

@@ -96,7 +96,7 @@ new_job(const char *id, int n, int64_t now, const char *key,
 {
     return (struct store_new_job){id,        "study",   key,
                                   request,   AIRFOIL,   n,
-                                  recipe_ptr, param_ptr, now};
+                                  recipe_ptr, param_ptr, now, 0};
 }
 
 /* Puts a job without idempotency key; CHECKs success. */
@@ -105,12 +105,12 @@ put_simple(struct store *st, const char *id, int n, int64_t now)
 {
     struct store_new_job j = new_job(id, n, now, NULL, "{}");
     struct store_job out;
-    bool replayed, conflict;
+    bool replayed, conflict, full;
     struct cf_error err;
 
     cf_error_init(&err);
     enum cf_status rc =
-        ops->put_job(st, &j, &out, &replayed, &conflict, &err);
+        ops->put_job(st, &j, &out, &replayed, &conflict, &full, &err);
     CHECK(rc == CF_OK && !replayed && strcmp(out.id, id) == 0,
           "put %s: %s", id, err.msg);
 }
@@ -382,7 +382,8 @@ put_keyed(struct store *st, const char *id, const char *key,
 {
     struct store_new_job j = new_job(id, 2, T0, key, request);
     cf_error_init(err);
-    return ops->put_job(st, &j, out, replayed, conflict, err);
+    bool full = false;
+    return ops->put_job(st, &j, out, replayed, conflict, &full, err);
 }
 
 static void
@@ -427,6 +428,49 @@ test_idempotency(void)
                    &err);
     CHECK(rc == CF_EIO && !replayed && !conflict, "duplicate id: rc %d", rc);
     CHECK(strstr(err.msg, "insert job") != NULL, "message '%s'", err.msg);
+    ops->close_store(st);
+}
+
+/* Admission inside put_job: a job whose variants would pass max_queued is
+ * refused (nothing stored), a replay of a stored key is answered even
+ * when the queue is full, and claimed variants free their places. */
+static void
+test_admission(void)
+{
+    struct store *st = open_named("admit.db", NULL);
+    char a[STORE_ID_SIZE], b[STORE_ID_SIZE], c[STORE_ID_SIZE];
+    make_id(a, 11);
+    make_id(b, 12);
+    make_id(c, 13);
+    struct store_job out;
+    bool replayed, conflict, full, found;
+    struct cf_error err;
+    cf_error_init(&err);
+    struct store_new_job j = new_job(a, 2, T0, "adm-1", "{\"r\":1}");
+    j.max_queued = 3;
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, &err) ==
+                  CF_OK && !full,
+          "2 of 3 places: %s", err.msg);
+    j = new_job(b, 2, T0 + 1, NULL, "{}");
+    j.max_queued = 3;
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, &err) ==
+                  CF_OK && full,
+          "2 more would make 4 > 3: refused");
+    get_job(st, b, &found);
+    CHECK(!found, "a refused job is not stored");
+    j = new_job(c, 2, T0 + 2, "adm-1", "{\"r\":1}");
+    j.max_queued = 3;
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, &err) ==
+                  CF_OK && replayed && !full && !strcmp(out.id, a),
+          "a replay is answered with the queue full");
+    bool claimed = false;
+    struct store_claim cl = claim(st, "w1", T0 + 3, &claimed);
+    store_claim_clear(&cl);
+    j = new_job(b, 2, T0 + 4, NULL, "{}");
+    j.max_queued = 3;
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, &err) ==
+                  CF_OK && !full,
+          "a claimed variant frees its place");
     ops->close_store(st);
 }
 
@@ -1076,47 +1120,47 @@ test_bad_put(void)
     struct store_new_job j = new_job("j-bad", 1, T0, NULL, "{}");
     struct store_job out;
     char name[STORE_NAME_MAX + 2], key[STORE_IDEM_KEY_MAX + 2];
-    bool replayed = true, conflict = true;
+    bool replayed = true, conflict = true, full = true;
 
     memset(&out, 0x55, sizeof out);
-    CHECK(ops->put_job(NULL, &j, &out, &replayed, &conflict, NULL) ==
+    CHECK(ops->put_job(NULL, &j, &out, &replayed, &conflict, &full, NULL) ==
                   CF_EINVAL &&
               out.id[0] == '\0',
           "NULL store");
-    CHECK(ops->put_job(st, NULL, &out, &replayed, &conflict, NULL) ==
+    CHECK(ops->put_job(st, NULL, &out, &replayed, &conflict, &full, NULL) ==
               CF_EINVAL,
           "NULL job");
     j.n_variants = 0;
-    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, NULL) ==
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, NULL) ==
                   CF_EINVAL &&
               !replayed && !conflict,
           "no variants");
     j.n_variants = STORE_MAX_VARIANTS + 1;
-    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, NULL) == CF_EINVAL,
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, NULL) == CF_EINVAL,
           "too many variants");
     j = new_job("j-bad", 1, T0, NULL, "{}");
     j.recipes = NULL;
-    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, NULL) == CF_EINVAL,
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, NULL) == CF_EINVAL,
           "no recipes");
     j = new_job("", 1, T0, NULL, "{}");
-    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, NULL) == CF_EINVAL,
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, NULL) == CF_EINVAL,
           "empty id");
     j = new_job("j-0123456789abcdef0123456789abcdef0", 1, T0, NULL, "{}");
-    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, NULL) == CF_EINVAL,
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, NULL) == CF_EINVAL,
           "long id");
     memset(name, 'n', sizeof name - 1);
     name[sizeof name - 1] = '\0';
     j = new_job("j-bad", 1, T0, NULL, "{}");
     j.name = name;
-    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, NULL) == CF_EINVAL,
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, NULL) == CF_EINVAL,
           "long name");
     memset(key, 'k', sizeof key - 1);
     key[sizeof key - 1] = '\0';
     j = new_job("j-bad", 1, T0, key, "{}");
-    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, NULL) == CF_EINVAL,
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, NULL) == CF_EINVAL,
           "long key");
     j = new_job("j-bad", 1, -1, NULL, "{}");
-    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, NULL) == CF_EINVAL,
+    CHECK(ops->put_job(st, &j, &out, &replayed, &conflict, &full, NULL) == CF_EINVAL,
           "negative time");
     CHECK(counts(st).jobs[STORE_JOB_QUEUED] == 0, "nothing stored");
     ops->close_store(st);
@@ -1236,6 +1280,7 @@ main(void)
     test_open_errors();
     test_put_get_durable();
     test_idempotency();
+    test_admission();
     test_list();
     test_claim_order();
     test_finish();
