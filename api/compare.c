@@ -74,6 +74,7 @@ compare_step(const struct compare_spec *spec, enum recipe_method m,
         memcpy(s->stations, spec->stations, st_bytes);
         s->thickness_max = spec->thickness_max;
         s->rescale_thickness = spec->n_stations > 0 || spec->thickness_max;
+        s->time_limit_ms = spec->time_limit_ms;
     } else {
         struct cf_surface_settings *s = &out->surf;
         cf_surface_settings_default(s);
