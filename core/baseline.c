@@ -63,25 +63,9 @@ cf__bl_epsilon(const double *v, const double *y, int n)
 enum cf_status
 cf__bl_check_common(const struct cf__bl_common *c, struct cf_error *err)
 {
-    if (c->surface != CF_UPPER && c->surface != CF_LOWER)
-        return CF_ERROR(err, CF_EINVAL, "surface must be upper or lower");
-    if (!isfinite(c->x_start) || !isfinite(c->x_end) ||
-        !(c->x_start < c->x_end))
-        return CF_ERROR(err, CF_EINVAL,
-                        "segment [%g, %g] must have finite ends, start < end",
-                        c->x_start, c->x_end);
-    if (c->n_stations < 0 || c->n_stations > CF_MAX_STATIONS)
-        return CF_ERROR(err, CF_ELIMIT, "%d thickness stations (at most %d)",
-                        c->n_stations, CF_MAX_STATIONS);
-    for (int k = 0; k < c->n_stations; k++)
-        if (!isfinite(c->stations[k]) || !(c->stations[k] > 0.0) ||
-            !(c->stations[k] < 1.0))
-            return CF_ERROR(err, CF_EINVAL,
-                            "thickness station %d (%g) must lie in (0, 1)",
-                            k + 1, c->stations[k]);
-    if (!isfinite(c->alpha_bar) || c->alpha_bar < 0.0)
-        return CF_ERROR(err, CF_EINVAL, "alpha_bar must be > 0 (or 0: auto)");
-    return CF_OK;
+    return cf__side_check_settings(c->surface, c->x_start, c->x_end,
+                                   c->n_stations, c->stations, c->alpha_bar,
+                                   err);
 }
 
 /* Thickness at x of the representation: the treated surface's

@@ -8,6 +8,31 @@
 
 #include <math.h>
 
+enum cf_status
+cf__side_check_settings(enum cf_surface surface, double x_start,
+                        double x_end, int n_stations, const double *stations,
+                        double alpha_bar, struct cf_error *err)
+{
+    if (surface != CF_UPPER && surface != CF_LOWER)
+        return CF_ERROR(err, CF_EINVAL, "surface must be upper or lower");
+    if (!isfinite(x_start) || !isfinite(x_end) || !(x_start < x_end))
+        return CF_ERROR(err, CF_EINVAL,
+                        "segment [%g, %g] must have finite ends, start < end",
+                        x_start, x_end);
+    if (n_stations < 0 || n_stations > CF_MAX_STATIONS)
+        return CF_ERROR(err, CF_ELIMIT, "%d thickness stations (at most %d)",
+                        n_stations, CF_MAX_STATIONS);
+    for (int k = 0; k < n_stations; k++)
+        if (!isfinite(stations[k]) || !(stations[k] > 0.0) ||
+            !(stations[k] < 1.0))
+            return CF_ERROR(err, CF_EINVAL,
+                            "thickness station %d (%g) must lie in (0, 1)",
+                            k + 1, stations[k]);
+    if (!isfinite(alpha_bar) || alpha_bar < 0.0)
+        return CF_ERROR(err, CF_EINVAL, "alpha_bar must be > 0 (or 0: auto)");
+    return CF_OK;
+}
+
 double
 cf__side_t(const struct cf__side *sd, double x)
 {

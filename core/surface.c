@@ -37,25 +37,14 @@ now_ms(void)
 static enum cf_status
 check_settings(const struct cf_surface_settings *s, struct cf_error *err)
 {
-    if (s->surface != CF_UPPER && s->surface != CF_LOWER)
-        return CF_ERROR(err, CF_EINVAL, "surface must be upper or lower");
+    enum cf_status st = cf__side_check_settings(
+        s->surface, s->x_start, s->x_end, s->n_stations, s->stations,
+        s->alpha_bar, err);
+    if (st != CF_OK)
+        return st;
     if (!isfinite(s->epsilon) || !(s->epsilon > 0.0))
         return CF_ERROR(err, CF_EINVAL, "epsilon must be > 0 (got %g)",
                         s->epsilon);
-    if (!isfinite(s->x_start) || !isfinite(s->x_end) ||
-        !(s->x_start < s->x_end))
-        return CF_ERROR(err, CF_EINVAL,
-                        "segment [%g, %g] must have finite ends, start < end",
-                        s->x_start, s->x_end);
-    if (s->n_stations < 0 || s->n_stations > CF_MAX_STATIONS)
-        return CF_ERROR(err, CF_ELIMIT, "%d thickness stations (at most %d)",
-                        s->n_stations, CF_MAX_STATIONS);
-    for (int k = 0; k < s->n_stations; k++)
-        if (!isfinite(s->stations[k]) || !(s->stations[k] > 0.0) ||
-            !(s->stations[k] < 1.0))
-            return CF_ERROR(err, CF_EINVAL,
-                            "thickness station %d (%g) must lie in (0, 1)",
-                            k + 1, s->stations[k]);
     if (s->thickness_mode != CF_THICKNESS_NEAREST &&
         s->thickness_mode != CF_THICKNESS_EXACT)
         return CF_ERROR(err, CF_EINVAL, "unknown thickness mode");
@@ -63,8 +52,6 @@ check_settings(const struct cf_surface_settings *s, struct cf_error *err)
         return CF_ERROR(err, CF_EINVAL, "tau0 must be > 0 (got %g)", s->tau0);
     if (s->tau != CF_TAU_PAPER && s->tau != CF_TAU_UNIFORM)
         return CF_ERROR(err, CF_EINVAL, "unknown tau mode");
-    if (!isfinite(s->alpha_bar) || s->alpha_bar < 0.0)
-        return CF_ERROR(err, CF_EINVAL, "alpha_bar must be > 0 (or 0: auto)");
     if (s->knot_reduction != CF_KNOTS_AUTO && s->knot_reduction != CF_KNOTS_OFF &&
         s->knot_reduction != CF_KNOTS_FIXED)
         return CF_ERROR(err, CF_EINVAL, "unknown knot reduction mode");
