@@ -330,9 +330,11 @@ config_usage(void)
            "  --worker-stack BYTES      worker thread stack (8M)\n"
            "  --lease-ms MS             job variant lease (30000)\n"
            "  --retention S             keep finished jobs (604800)\n"
-           "  --max-attempts N          claims of a variant before it fails (3)\n"
+           "  --max-attempts N          claims of a variant before it fails\n"
+           "                            (3)\n"
            "  --drain-timeout-ms MS     SIGTERM: wait for work (30000)\n"
-           "  --cors-origins LIST       comma-separated allowed origins, * = any\n"
+           "  --cors-origins LIST       comma-separated allowed origins\n"
+           "                            (* = any)\n"
            "  --log-format text|json    log line format (text)\n"
            "  --log-requests on|off     one log line per request (on)\n";
 }

@@ -74,8 +74,10 @@ log_variant(struct server *srv, const struct store_claim *c, bool ok,
             bool written, double ms)
 {
     struct log_field f[] = {
-        log_str("job", c->job_id),     log_int("variant", c->variant),
-        log_int("attempt", c->attempt), log_str("outcome", ok ? "ok" : "failed"),
+        log_str("job", c->job_id),
+        log_int("variant", c->variant),
+        log_int("attempt", c->attempt),
+        log_str("outcome", ok ? "ok" : "failed"),
         log_str("written", written ? "yes" : "no (lease lost or cancelled)"),
         log_num("ms", ms)};
     log_write(&srv->log, LOG_INFO, "variant", (int)(sizeof f / sizeof f[0]),

@@ -174,8 +174,11 @@ render_gauges(struct metrics *m, const struct pool_stats *ps,
            "cfacs_workers %d\n"
            "# HELP cfacs_workers_busy Workers running a request or a job "
            "variant.\n# TYPE cfacs_workers_busy gauge\n"
-           "cfacs_workers_busy %d\n",
-        ps->queued, ps->queue_max, ps->workers, ps->busy);
+           "cfacs_workers_busy %d\n"
+           "# HELP cfacs_requests_running Synchronous requests on a worker "
+           "now.\n# TYPE cfacs_requests_running gauge\n"
+           "cfacs_requests_running %d\n",
+        ps->queued, ps->queue_max, ps->workers, ps->busy, ps->busy_tasks);
     add(t, "# HELP cfacs_rejected_total Requests refused before running.\n"
            "# TYPE cfacs_rejected_total counter\n");
     for (int k = 0; k < METRICS_REJECT_COUNT; k++)

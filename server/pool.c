@@ -202,6 +202,7 @@ pool_get_stats(pool *p, struct pool_stats *out)
     pthread_mutex_lock(&p->lock);
     out->workers = p->n_threads;
     out->busy = p->busy;
+    out->busy_tasks = p->busy - p->in_jobs;
     out->queued = p->queued;
     out->queue_max = p->queue_max;
     out->tasks_run = p->tasks_run;

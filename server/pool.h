@@ -46,6 +46,7 @@ struct pool_settings {
 struct pool_stats {
     int workers;      /* threads */
     int busy;         /* threads running a task or a variant */
+    int busy_tasks;   /* of those, running a synchronous task */
     int queued;       /* synchronous tasks waiting (reserved included) */
     int queue_max;    /* capacity */
     long long tasks_run; /* synchronous tasks run since start */

@@ -1,8 +1,8 @@
 /*
  * work.h - the smoothing work of the daemon, run on worker threads only:
  * the synchronous routes (POST /v1/smooth, /v1/curvature, /v1/compare,
- * /v1/jobs) and one job variant, all over api/ (request parsing, run_recipe, the result
- * document). Every failure becomes a problem kind and a detail; nothing
+ * /v1/jobs) and one job variant, all over api/ (request parsing,
+ * run_recipe, the result document). Every failure becomes a problem kind and a detail; nothing
  * here can bring the daemon down on bad input.
  */
 #ifndef CFACS_SERVER_WORK_H

@@ -73,8 +73,8 @@ run_round(int workers, const struct h_scenario *list, size_t n)
     CHECK(D != NULL, "workers %d: the daemon starts", workers);
     if (!D)
         return;
-    CHECK(h_finished_job(D, small_af, CLEANUP, job_id) == 0, "workers %d: a first job succeeds",
-          workers);
+    CHECK(h_finished_job(D, small_af, CLEANUP, job_id) == 0,
+          "workers %d: a first job succeeds", workers);
     h_run_scenarios(D, workers, list, n, workers == 1);
     struct h_round_end e = h_end_round(D);
     D = NULL;
@@ -514,6 +514,7 @@ scenario_metrics(void)
         {"cfacs_variants", "gauge"},
         {"cfacs_workers", "gauge"},
         {"cfacs_workers_busy", "gauge"},
+        {"cfacs_requests_running", "gauge"},
         {"cfacs_rejected_total", "counter"},
         {"cfacs_variant_attempts_total", "counter"}};
     static const char live[] = "cfacs_http_requests_total{route=\"/livez\","

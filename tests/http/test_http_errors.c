@@ -80,8 +80,8 @@ run_round(int workers, const struct h_scenario *list, size_t n)
     CHECK(D != NULL, "workers %d: the daemon starts", workers);
     if (!D)
         return;
-    CHECK(h_finished_job(D, small_af, CLEANUP, job_id) == 0, "workers %d: a first job succeeds",
-          workers);
+    CHECK(h_finished_job(D, small_af, CLEANUP, job_id) == 0,
+          "workers %d: a first job succeeds", workers);
     h_run_scenarios(D, workers, list, n, workers == 1);
     struct h_round_end e = h_end_round(D);
     D = NULL;

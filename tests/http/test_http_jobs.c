@@ -630,8 +630,8 @@ walk_jobs(int limit, const char *state, char (*ids)[40], int cap, int *bad)
     for (int page = 0; page < 500; page++) {
         char path[256];
         snprintf(path, sizeof path, "/v1/jobs?limit=%d%s%s%s%s", limit,
-                 state ? "&state=" : "", h_sv(state), cursor[0] ? "&cursor=" : "",
-                 cursor);
+                 state ? "&state=" : "", h_sv(state),
+                 cursor[0] ? "&cursor=" : "", cursor);
         long st = 0;
         cJSON *l = h_get_json(D, path, &st);
         const cJSON *jobs = cJSON_GetObjectItem(l, "jobs"), *it;

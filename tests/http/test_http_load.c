@@ -330,7 +330,8 @@ scenario_drain_slow_reader(void)
                    raw_send(fd, slow_body, strlen(slow_body)) == 0,
          "send the slow request");
     double end = h_now() + 20;
-    while (h_now() < end && !(h_metric_now(d, "cfacs_workers_busy") >= 1))
+    while (h_now() < end &&
+           !(h_metric_now(d, "cfacs_requests_running") >= 1))
         h_sleep_ms(5);
     hd_signal(d, SIGTERM);
     /* do not read until the smoothing is surely over */
