@@ -80,8 +80,8 @@ row_norm1(const struct cf__qp *qp, int i)
     return s;
 }
 
-static void
-set_penalties(struct cf__qp *qp, double hscale)
+void
+cf__qp_set_penalties(struct cf__qp *qp, double hscale)
 {
     for (int i = 0; i < qp->m; i++) {
         const double *row = qp->row + W * i;
@@ -257,8 +257,8 @@ update_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
     return changes;
 }
 
-static void
-final_residuals(struct cf__qp *qp, struct cf__qp_info *info)
+void
+cf__qp_final_residuals(struct cf__qp *qp, struct cf__qp_info *info)
 {
     int n = qp->n;
     double pr = 0.0;
@@ -288,7 +288,7 @@ cf__qp_solve_active_set(struct cf__qp *qp, const struct cf__qp_settings *s,
     for (int j = 0; j < qp->n; j++)
         hscale = dmax(hscale, qp->h[LD * j]);
     *solved = false;
-    set_penalties(qp, hscale);
+    cf__qp_set_penalties(qp, hscale);
     init_working_set(qp, s->eps_primal);
     /* first with loose tolerances, so that weakly active rows (at their
      * bound with a multiplier near zero, plentiful where the solution
@@ -311,7 +311,7 @@ cf__qp_solve_active_set(struct cf__qp *qp, const struct cf__qp_settings *s,
             changes = update_working_set(qp, s, false, loose);
         }
         if (changes == 0) {
-            final_residuals(qp, info);
+            cf__qp_final_residuals(qp, info);
             info->outcome = CF__QP_SOLVED;
             qp->act_valid = 1;
             if (qp->m > qp->act_m)
@@ -407,7 +407,7 @@ cf__qp_solve_primal(struct cf__qp *qp, const struct cf__qp_settings *s,
     memcpy(x, qp->bfeas, sizeof(double) * (size_t)n);
     if (violation_at(qp, x) > 10.0 * s->eps_primal)
         return CF_OK;
-    set_penalties(qp, hscale);
+    cf__qp_set_penalties(qp, hscale);
     for (int i = 0; i < qp->m; i++) {
         qp->act[i] = qp->lo[i] == qp->hi[i] ? 2 : 0;
         qp->y[i] = 0.0;
@@ -446,7 +446,7 @@ cf__qp_solve_primal(struct cf__qp *qp, const struct cf__qp_settings *s,
          * the wrong sign */
         if (!release_worst(qp)) {
             memcpy(qp->b, x, sizeof(double) * (size_t)n);
-            final_residuals(qp, info);
+            cf__qp_final_residuals(qp, info);
             info->outcome = CF__QP_SOLVED;
             qp->act_valid = 1;
             if (qp->m > qp->act_m)

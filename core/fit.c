@@ -388,7 +388,10 @@ cf__fit_least_distance(cf_smoother *sm, double *e, bool *feasible,
     int nv = qp->n;
     memcpy(qp->h, sm->p1u, sizeof(double) * LD * (size_t)nv);
     memcpy(qp->q, sm->qfu, sizeof(double) * (size_t)nv);
-    return solve_loaded(sm, e, feasible, err);
+    qp->use_dual = 1; /* few rows bind: the dual active-set stage first */
+    enum cf_status st = solve_loaded(sm, e, feasible, err);
+    qp->use_dual = 0;
+    return st;
 }
 
 static void
@@ -486,6 +489,24 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
     return CF_OK;
 }
 
+/* The next step of the bracketing walk in s = ln rho, from the last two
+ * points (s0, f0), (s1, f1) on the same side of the root: the secant
+ * prediction of the root, lengthened by a quarter so that it usually
+ * lands just past the root (a tight bracket for the refinement), kept
+ * between the last step and eight times it. Where the secant says
+ * nothing (f not falling towards the root), the step doubles. */
+static double
+next_step(double s0, double f0, double s1, double f1, double step)
+{
+    double slope = (f1 - f0) / (s1 - s0);
+    double lo = fabs(step), hi = 8.0 * fabs(step), len = 2.0 * fabs(step);
+    if (isfinite(slope) && isfinite(f1) && slope * f1 * step < 0.0) {
+        len = 1.25 * fabs(f1 / slope);
+        len = len < lo ? lo : (len > hi ? hi : len);
+    }
+    return step > 0.0 ? len : -len;
+}
+
 enum cf_status
 cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
                        struct cf_step_info *info, struct cf_error *err)
@@ -531,9 +552,9 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
                                        : CF_EPSILON_TOO_LARGE;
             return CF_OK;
         }
+        step = next_step(sp, fp, sn, fn, step);
         sp = sn;
         fp = fn;
-        step *= 2.0;
     }
     info->outcome = CF_SEARCH_LIMIT;
     return CF_OK;

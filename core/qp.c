@@ -60,9 +60,13 @@ cf__qp_size(int n_max, int m_max)
     size_t n = (size_t)(n_max > 1 ? n_max : 1);
     size_t m = (size_t)(m_max > 1 ? m_max : 1);
     size_t d = sizeof(double);
+    size_t k = CF__QP_DUAL_MAX;
     return align8(d * LD * n) * 2 + align8(d * n) * 9 +
            align8(sizeof(int) * m) + align8(d * W * m) + align8(d * m) * 7 +
-           align8(sizeof(struct event) * 2 * m) + align8(m) * 2 + align8(d * m);
+           align8(sizeof(struct event) * 2 * m) + align8(m) * 2 + align8(d * m) +
+           align8(d * k * k) * 2 + align8(d * 3 * k) + align8(sizeof(int) * k) +
+           align8(k) + align8(sizeof(int) * m) + align8(d * m) * 2 + align8(m) +
+           align8(d * n) * 4;
 }
 
 static void *
@@ -108,6 +112,22 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->in_k = take(&p, m);
     qp->act = take(&p, m);
     qp->pmu = take(&p, d * m);
+    size_t k = CF__QP_DUAL_MAX;
+    qp->dual_s = take(&p, d * k * k);
+    qp->dual_l = take(&p, d * k * k);
+    qp->dual_vec = take(&p, d * 3 * k);
+    qp->dual_row = take(&p, sizeof(int) * k);
+    qp->dual_side = take(&p, k);
+    qp->dual_eq = take(&p, sizeof(int) * m);
+    qp->dual_ye = take(&p, d * m);
+    qp->dual_re = take(&p, d * m);
+    qp->dual_mark = take(&p, m);
+    qp->dual_x = take(&p, d * n);
+    qp->dual_u = take(&p, d * n);
+    qp->dual_z = take(&p, d * n);
+    qp->dual_w = take(&p, d * n);
+    qp->dual_ne = 0;
+    qp->use_dual = 0;
     qp->act_valid = 0;
     qp->k_valid = 0;
     qp->sigma = 0.0;
@@ -564,9 +584,21 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
         return CF_ERROR(err, CF_ENUMERIC, "QP Hessian has no positive diagonal");
     memset(info, 0, sizeof *info);
     bool solved = false;
-    enum cf_status st = cf__qp_solve_active_set(qp, s, info, &solved, err);
+    enum cf_status st = CF_OK;
+    if (qp->use_dual) {
+        st = cf__qp_solve_dual(qp, s, info, &solved, err);
+        if (st != CF_OK || solved)
+            return st;
+    }
+    st = cf__qp_solve_active_set(qp, s, info, &solved, err);
     if (st != CF_OK || solved)
         return st;
+    if (!qp->use_dual) {
+        /* the guesses cycled: the dual method is exact where it applies */
+        st = cf__qp_solve_dual(qp, s, info, &solved, err);
+        if (st != CF_OK || solved)
+            return st;
+    }
     if (qp->has_feas) {
         int fact0 = info->factorizations, newton0 = info->newton;
         st = cf__qp_solve_primal(qp, s, info, &solved, err);

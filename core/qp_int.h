@@ -31,6 +31,7 @@
 #define CF__QP_KD 4        /* half-bandwidth of H and of C^T C */
 #define CF__QP_LDAB 5      /* CF__QP_KD + 1 */
 #define CF__QP_ROW_WIDTH 5 /* nonzeros per constraint row */
+#define CF__QP_DUAL_MAX 64 /* working inequality rows of the dual stage */
 
 /* Stopping rules and limits of one solve. */
 struct cf__qp_settings {
@@ -93,6 +94,18 @@ struct cf__qp {
     double *x;           /* n: primal active-set iterate */
     int k_valid;         /* k holds the factor for in_k, mu and sigma */
     double sigma;    /* proximal weight used in the last solve */
+    int use_dual;    /* try the dual active-set stage first */
+    /* dual active-set stage (dual_active_set.c) */
+    double *dual_s, *dual_l; /* DUAL_MAX^2: N'PN of the working rows, factor */
+    double *dual_vec;        /* 3 DUAL_MAX: multipliers, directions */
+    int *dual_row;           /* DUAL_MAX: working rows */
+    signed char *dual_side;  /* DUAL_MAX: their active side */
+    int *dual_eq;            /* m: the equality rows */
+    int dual_ne;             /* their number */
+    double *dual_ye, *dual_re; /* m: their multipliers and residuals */
+    unsigned char *dual_mark;  /* m: row not a candidate (working, equality
+                                * or unbounded) */
+    double *dual_x, *dual_u, *dual_z, *dual_w; /* n: iterate and directions */
 };
 
 /* Bytes for a solver of n_max variables and m_max rows. */
@@ -134,6 +147,25 @@ enum cf_status cf__qp_solve_primal(struct cf__qp *qp,
                                    const struct cf__qp_settings *s,
                                    struct cf__qp_info *info, bool *solved,
                                    struct cf_error *err) CF_WARN_UNUSED;
+
+/* Solves the loaded problem by the dual active-set method of Goldfarb and
+ * Idnani (dual_active_set.c): one banded factorization, then steps that
+ * each add or drop one inequality row, with the working rows in a dense
+ * Schur complement of at most CF__QP_DUAL_MAX rows. For problems with few
+ * active rows at the solution (least-distance problems). On success b, y
+ * and the working set hold the exact solution; otherwise (*solved false:
+ * the cap, an infeasible row or a numerical failure) they are untouched. */
+enum cf_status cf__qp_solve_dual(struct cf__qp *qp,
+                                 const struct cf__qp_settings *s,
+                                 struct cf__qp_info *info, bool *solved,
+                                 struct cf_error *err) CF_WARN_UNUSED;
+
+/* Penalties pmu of the equality subproblems (active_set.c): 1e10 over
+ * C_i diag(H)^-1 C_i'. */
+void cf__qp_set_penalties(struct cf__qp *qp, double hscale);
+
+/* Primal and dual residuals of (b, y) into info. */
+void cf__qp_final_residuals(struct cf__qp *qp, struct cf__qp_info *info);
 
 /* out = H x for the band H of the solver. */
 void cf__qp_band_times(const double *h, int n, const double *x, double *out);
