@@ -12,7 +12,8 @@
  * sweeps). The median over repeated runs is printed with the QP solves
  * (spline: values of rho; CDISC: sweeps) and factorizations of one run,
  * as a table and as machine-readable "bench step=... method=... n=...
- * median_ms=..." lines.
+ * median_ms=..." lines. The ratio time(8000) / time(1000) is printed from
+ * the table and, steadier on a noisy machine, from interleaved rounds.
  */
 #include "api/airfoil_io.h"
 #include "core/baseline.h"
@@ -154,6 +155,48 @@ run_case(cf_smoother *sm, const double *x, const double *y, int n,
     return res;
 }
 
+/* The ratio time(8000) / time(1000) of the full-chord CFACS step from
+ * rounds that time both sizes back to back (the median of 9 runs at 1000,
+ * one at 8000), so that both see the same state of a noisy machine; the
+ * median over the rounds. 0 on failure. */
+static double
+interleaved_ratio(cf_smoother *sm, double *x, double *y)
+{
+    enum { ROUNDS = 15, SMALL = 9 };
+    double ratios[ROUNDS];
+    for (int k = 0; k < ROUNDS; k++) {
+        double t[2] = {0.0, 0.0};
+        for (int s = 0; s < 2; s++) {
+            int n = s ? 8000 : 1000, reps = s ? 1 : SMALL;
+            double times[SMALL];
+            synthetic(n, x, y);
+            struct cf_airfoil af = {n, x, y, 0, NULL, NULL};
+            double *out = malloc(sizeof(double) * (size_t)n);
+            for (int r = 0; r < reps; r++) {
+                struct cf_step_info info;
+                struct cf_error err;
+                int iters;
+                cf_error_init(&err);
+                double t0 = now_ms();
+                enum cf_status st =
+                    out ? run_once(sm, &af, M_CFACS, 0, out, &info, &iters, &err)
+                        : CF_ENOMEM;
+                times[r] = now_ms() - t0;
+                if (st != CF_OK) {
+                    free(out);
+                    return 0.0;
+                }
+            }
+            free(out);
+            qsort(times, (size_t)reps, sizeof times[0], cmp_double);
+            t[s] = times[reps / 2];
+        }
+        ratios[k] = t[1] / t[0];
+    }
+    qsort(ratios, ROUNDS, sizeof ratios[0], cmp_double);
+    return ratios[ROUNDS / 2];
+}
+
 int
 main(int argc, char **argv)
 {
@@ -209,6 +252,12 @@ main(int argc, char **argv)
     }
     printf("cfacs ratio time(8000)/time(1000) full: %.2f (target <= 10)\n",
            full[6] / full[3]);
+    double ratio = interleaved_ratio(sm, x, y);
+    if (ratio > 0.0)
+        printf("cfacs ratio time(8000)/time(1000) full, interleaved: %.2f "
+               "(target <= 10)\n"
+               "bench ratio n=8000/1000 median=%.3f\n",
+               ratio, ratio);
     printf("sc20714 upper full-chord median: %.4f ms (target <= 1 ms)\n",
            full[0]);
     cf_smoother_destroy(sm);

@@ -80,21 +80,27 @@ row_norm1(const struct cf__qp *qp, int i)
     return s;
 }
 
+/* Penalty of row i: PENALTY over C_i diag(H)^-1 C_i'. */
+static double
+penalty_of(const struct cf__qp *qp, int i, double hscale)
+{
+    const double *row = qp->row + W * i;
+    int c0 = qp->row_start[i];
+    double dual = 0.0;
+    for (int a = 0; a < width_of(qp, i); a++) {
+        double hjj = qp->h[LD * (c0 + a)];
+        if (hjj < 1e-300 * hscale || !(hjj > 0.0))
+            hjj = hscale;
+        dual += row[a] * row[a] / hjj;
+    }
+    return dual > 0.0 ? PENALTY / dual : PENALTY * hscale;
+}
+
 void
 cf__qp_set_penalties(struct cf__qp *qp, double hscale)
 {
-    for (int i = 0; i < qp->m; i++) {
-        const double *row = qp->row + W * i;
-        int c0 = qp->row_start[i];
-        double dual = 0.0;
-        for (int a = 0; a < width_of(qp, i); a++) {
-            double hjj = qp->h[LD * (c0 + a)];
-            if (hjj < 1e-300 * hscale || !(hjj > 0.0))
-                hjj = hscale;
-            dual += row[a] * row[a] / hjj;
-        }
-        qp->pmu[i] = dual > 0.0 ? PENALTY / dual : PENALTY * hscale;
-    }
+    for (int i = 0; i < qp->m; i++)
+        qp->pmu[i] = penalty_of(qp, i, hscale);
 }
 
 /* Starting working set: rows that hold with equality at the current b. */
@@ -140,7 +146,7 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
     qp->k_valid = 0; /* the augmented Lagrangian stage keeps its own */
     struct cf_error local;
     cf_error_init(&local);
-    if (cf__linalg_band_cholesky(n, CF__QP_KD, qp->k, LD, &local) != CF_OK) {
+    if (cf__qp_factor(qp, &local) != CF_OK) {
         *consistent = false;
         return CF_OK;
     }
@@ -322,6 +328,84 @@ cf__qp_solve_active_set(struct cf__qp *qp, const struct cf__qp_settings *s,
     }
     qp->act_valid = 0;
     return CF_OK;
+}
+
+enum cf_status
+cf__qp_solve_equality(struct cf__qp *qp, const struct cf__qp_settings *s,
+                      struct cf__qp_info *info, bool *solved,
+                      struct cf_error *err)
+{
+    double hscale = 0.0;
+    for (int j = 0; j < qp->n; j++)
+        hscale = dmax(hscale, qp->h[LD * j]);
+    *solved = false;
+    for (int i = 0; i < qp->m; i++) {
+        if (qp->lo[i] == qp->hi[i]) {
+            qp->act[i] = 2;
+            qp->pmu[i] = penalty_of(qp, i, hscale);
+        } else {
+            qp->act[i] = 0;
+            qp->y[i] = 0.0;
+        }
+    }
+    bool consistent;
+    enum cf_status st = solve_working_set(qp, s, info, &consistent, err);
+    info->newton++;
+    info->outer = 1;
+    if (st != CF_OK || !consistent)
+        return st;
+    double pr = 0.0, dr = 0.0;
+    cf__qp_band_times(qp->h, qp->n, qp->b, qp->g);
+    for (int j = 0; j < qp->n; j++)
+        qp->g[j] += qp->q[j];
+    for (int i = 0; i < qp->m; i++)
+        if (qp->act[i] == 2) {
+            pr = dmax(pr, fabs(row_dot(qp, i, qp->b) - qp->lo[i]));
+            row_axpy(qp, i, qp->y[i], qp->g);
+        }
+    for (int j = 0; j < qp->n; j++)
+        dr = dmax(dr, fabs(qp->g[j]));
+    info->primal_res = pr;
+    info->dual_res = dr;
+    info->outcome = CF__QP_SOLVED;
+    qp->act_valid = 1;
+    if (qp->m > qp->act_m)
+        qp->act_m = qp->m;
+    *solved = true;
+    return CF_OK;
+}
+
+void
+cf__qp_penalize_equalities(struct cf__qp *qp, double *qt)
+{
+    int n = qp->n;
+    double hscale = 0.0;
+    for (int j = 0; j < n; j++)
+        hscale = dmax(hscale, qp->h[LD * j]);
+    memcpy(qp->k, qp->h, sizeof(double) * LD * (size_t)n);
+    memcpy(qt, qp->q, sizeof(double) * (size_t)n);
+    for (int i = 0; i < qp->m; i++) {
+        if (qp->lo[i] != qp->hi[i])
+            continue;
+        double mu = penalty_of(qp, i, hscale);
+        qp->pmu[i] = mu;
+        cf__qp_add_row_outer(qp, qp->k, i, mu);
+        row_axpy(qp, i, -mu * qp->lo[i], qt);
+    }
+    qp->k_valid = 0;
+}
+
+enum cf_status
+cf__qp_solve_penalized(struct cf__qp *qp, struct cf_error *err)
+{
+    int n = qp->n;
+    cf__qp_penalize_equalities(qp, qp->b);
+    for (int j = 0; j < n; j++)
+        qp->b[j] = -qp->b[j];
+    enum cf_status st = cf__qp_factor(qp, err);
+    if (st != CF_OK)
+        return st;
+    return cf__linalg_band_cholesky_solve(n, CF__QP_KD, qp->k, LD, qp->b, err);
 }
 
 /* Largest violation of the rows at x (0 when feasible). */

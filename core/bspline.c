@@ -266,7 +266,7 @@ cf__spline_setup(struct cf__spline *sp, const double *t, int n,
 
 enum cf_status
 cf__spline_setup_reduced(struct cf__spline *sp, const struct cf__spline *full,
-                         const double *t, int n, int kept,
+                         const double *t, int n, int kept, int valid,
                          struct cf_error *err)
 {
     if (n < 5 || n > sp->n_max || kept < 0 || kept > n - 4)
@@ -283,8 +283,13 @@ cf__spline_setup_reduced(struct cf__spline *sp, const struct cf__spline *full,
     sp->n = nc;
     sp->ns = n;
     /* basis functions 0 .. kept - 1 have the same knots as in the full
-     * basis: rows that only use them are copied from it */
-    for (int i = 0; i < n; i++) {
+     * basis: rows that only use them are copied from it (or are there
+     * already, copied for the previous reduced basis) */
+    int same = full && valid > 0 ? (valid < kept ? valid : kept) : 0;
+    int i0 = 0;
+    while (i0 < n && full && full->col_start[i0] + 3 <= same - 1)
+        i0++;
+    for (int i = i0; i < n; i++) {
         if (full && full->col_start[i] + 3 <= kept - 1) {
             sp->col_start[i] = full->col_start[i];
             memcpy(sp->col + 4 * i, full->col + 4 * i, 4 * sizeof(double));
@@ -293,8 +298,10 @@ cf__spline_setup_reduced(struct cf__spline *sp, const struct cf__spline *full,
         sp->col_start[i] = basis_values(sp, t[i], sp->col + 4 * i);
     }
     int copied = full ? kept - 4 : 0; /* jump rows over shared functions */
-    if (copied > 0)
-        memcpy(sp->jump, full->jump, 5 * sizeof(double) * (size_t)copied);
+    int there = same - 4 > 0 ? same - 4 : 0;
+    if (copied > there)
+        memcpy(sp->jump + 5 * there, full->jump + 5 * there,
+               5 * sizeof(double) * (size_t)(copied - there));
     build_jump_rows_from(sp, copied > 0 ? copied : 0);
     return CF_OK;
 }

@@ -55,10 +55,13 @@ enum cf_status cf__spline_setup(struct cf__spline *sp, const double *t, int n,
  * Collocation rows (ns = n sites) and kept jump rows are built; there is
  * no LU (B is n x (kept + 4)). Sites must have passed cf__spline_setup;
  * full (the full basis of the same sites, or NULL) lends the rows that
- * only involve the basis functions both share. */
+ * only involve the basis functions both share. When sp already holds the
+ * reduced basis of the same sites for `valid` kept knots (0: none), the
+ * rows it shares with the new one are left as they are. */
 enum cf_status cf__spline_setup_reduced(struct cf__spline *sp,
                                         const struct cf__spline *full,
                                         const double *t, int n, int kept,
+                                        int valid,
                                         struct cf_error *err) CF_WARN_UNUSED;
 
 /* Interpolates: solves B a = v for the coefficients a (n values). */

@@ -16,15 +16,15 @@
  * so the iteration ends with an exact solution after about as many steps
  * as rows bind, and a linearly dependent row is never added.
  *
- * Structure: the operator P = "minimiser of 1/2 u'Hu - w'u under the
- * equality rows" is applied by iterative refinement with ONE banded
- * Cholesky of K0 = H + sum_E mu_i C_i'C_i (the equality subproblem of
- * active_set.c with the working set E), factored once per solve. The
- * working inequality rows enter only through the small dense matrix
- * S = N'PN (N: their oriented normals), updated by a row and a column per
- * added row and refactored densely (k^3/6 flops, k <= CF__QP_DUAL_MAX).
- * So one solve costs one banded factorization and two applications of P
- * (a few banded back-solves) per step. When the working set would
+ * Structure: the operator P = H^-1 is one banded back-solve with ONE
+ * Cholesky factor of H per solve (no penalties: the stationarity test is
+ * on the original objective); the equality rows join the working set
+ * first. The
+ * working rows enter only through the small dense matrix S = N'PN (N:
+ * their oriented normals), whose Cholesky factor gains a row per added
+ * row and takes a rank-one update per dropped one (O(k^2), k at most
+ * dual_kmax). So one solve costs one banded factorization and two
+ * back-solves per step. When the working set would
  * outgrow the cap, or a step fails numerically, *solved is false, the
  * caller's warm start (b, y, working set) is left as it was, and the
  * other stages take over.
@@ -38,13 +38,13 @@
 
 #define W CF__QP_ROW_WIDTH
 #define LD CF__QP_LDAB
-#define KMAX CF__QP_DUAL_MAX
 #define PTOL 3.0         /* violations below this (x eps_primal) are 0,
                           * as in the exact phase of active_set.c */
 #define DEPENDENT 1e-10  /* z'n_p below this (x n_p'P n_p): dependent */
-#define MAX_STEPS KMAX   /* rows brought to their bound per solve: past
-                          * this many, the problem has too many active rows
-                          * for this stage (the primal-dual one takes over) */
+#define EXTRA_STEPS 64  /* rows brought to their bound per solve beyond
+                          * the capacity: past that many, the problem has
+                          * too many active rows for this stage (the
+                          * primal-dual one takes over) */
 
 static inline double
 dmax(double a, double b)
@@ -114,44 +114,74 @@ most_violated(const struct cf__qp *qp, const double *x, double tol,
     return best;
 }
 
-/* Dense Cholesky of the k x k matrix S (stride KMAX) into L; false when
- * S is not numerically positive definite. */
+/* The dense factor L (lower, row i at L + i * ld) of S = N'PN is kept
+ * up to date as rows come and go: O(k^2) per change. */
+
+/* Appends row/column k to the factor: d = S(0..k-1, k), npu = S(k, k).
+ * False when the new S is not numerically positive definite. */
 static bool
-dense_factor(const double *S, double *L, int k)
+chol_append(double *L, int ld, int k, const double *d, double npu)
 {
-    for (int j = 0; j < k; j++) {
-        double d = S[j * KMAX + j];
+    double *l = L + (size_t)k * ld, ss = 0.0;
+    for (int i = 0; i < k; i++) {
+        double v = d[i];
+        for (int p = 0; p < i; p++)
+            v -= L[(size_t)i * ld + p] * l[p];
+        l[i] = v / L[(size_t)i * ld + i];
+        ss += l[i] * l[i];
+    }
+    double dd = npu - ss;
+    if (!(dd > DEPENDENT * npu))
+        return false;
+    l[k] = sqrt(dd);
+    return true;
+}
+
+/* Removes row/column j of the k x k factor: the rows below move up and
+ * the trailing block takes the rank-one update with the removed column
+ * (x: k scratch). */
+static void
+chol_delete(double *L, int ld, int k, int j, double *x)
+{
+    int r = k - j - 1;
+    for (int i = 0; i < r; i++)
+        x[i] = L[(size_t)(j + 1 + i) * ld + j];
+    for (int i = j; i < k - 1; i++) {
+        double *dst = L + (size_t)i * ld;
+        const double *src = L + (size_t)(i + 1) * ld;
         for (int p = 0; p < j; p++)
-            d -= L[j * KMAX + p] * L[j * KMAX + p];
-        if (!(d > 1e-14 * S[j * KMAX + j]))
-            return false;
-        d = sqrt(d);
-        L[j * KMAX + j] = d;
-        for (int i = j + 1; i < k; i++) {
-            double v = S[i * KMAX + j];
-            for (int p = 0; p < j; p++)
-                v -= L[i * KMAX + p] * L[j * KMAX + p];
-            L[i * KMAX + j] = v / d;
+            dst[p] = src[p];
+        for (int p = j; p <= i; p++)
+            dst[p] = src[p + 1];
+    }
+    for (int p = 0; p < r; p++) {
+        double *row = L + (size_t)(j + p) * ld;
+        double lpp = row[j + p], rr = hypot(lpp, x[p]);
+        double c = rr / lpp, sn = x[p] / lpp;
+        row[j + p] = rr;
+        for (int i = p + 1; i < r; i++) {
+            double *li = L + (size_t)(j + i) * ld + (j + p);
+            *li = (*li + sn * x[i]) / c;
+            x[i] = c * x[i] - sn * *li;
         }
     }
-    return true;
 }
 
 /* r = S^-1 d with the factor L. */
 static void
-dense_solve(const double *L, int k, const double *d, double *r)
+dense_solve(const double *L, int ld, int k, const double *d, double *r)
 {
     for (int i = 0; i < k; i++) {
         double v = d[i];
         for (int p = 0; p < i; p++)
-            v -= L[i * KMAX + p] * r[p];
-        r[i] = v / L[i * KMAX + i];
+            v -= L[(size_t)i * ld + p] * r[p];
+        r[i] = v / L[(size_t)i * ld + i];
     }
     for (int i = k - 1; i >= 0; i--) {
         double v = r[i];
         for (int p = i + 1; p < k; p++)
-            v -= L[p * KMAX + i] * r[p];
-        r[i] = v / L[i * KMAX + i];
+            v -= L[(size_t)p * ld + i] * r[p];
+        r[i] = v / L[(size_t)i * ld + i];
     }
 }
 
@@ -165,8 +195,9 @@ struct dual {
     signed char *side;  /* +1: C_i b >= lo_i (or = for equalities),
                          * -1: C_i b <= hi_i */
     double *lam;        /* their multipliers */
-    double *S, *L;      /* N'PN and its factor */
-    double *r, *d;      /* dual direction, N'P n_p */
+    double *L;          /* factor of N'PN, row stride ld */
+    int ld;             /* capacity of the working set */
+    double *r, *d, *t;  /* dual direction, N'P n_p, scratch */
     double *x, *u, *z, *w; /* iterate, P n_p, primal direction, scratch */
 };
 
@@ -186,7 +217,7 @@ oriented_residual(const struct cf__qp *qp, int i, signed char side,
 }
 
 /* Removes working row j (its multiplier has reached zero). */
-static bool
+static void
 drop_row(struct cf__qp *qp, struct dual *ds, int j)
 {
     qp->dual_mark[ds->row[j]] = 0;
@@ -195,33 +226,25 @@ drop_row(struct cf__qp *qp, struct dual *ds, int j)
         ds->side[a] = ds->side[a + 1];
         ds->lam[a] = ds->lam[a + 1];
     }
-    for (int a = 0; a < ds->k; a++)
-        for (int b = j; b + 1 < ds->k; b++)
-            ds->S[a * KMAX + b] = ds->S[a * KMAX + b + 1];
-    for (int a = j; a + 1 < ds->k; a++)
-        memcpy(ds->S + a * KMAX, ds->S + (a + 1) * KMAX,
-               sizeof(double) * (size_t)ds->k);
+    chol_delete(ds->L, ds->ld, ds->k, j, ds->t);
     ds->k--;
-    return dense_factor(ds->S, ds->L, ds->k);
 }
 
-/* Adds row p (side sp, multiplier lp) with d = N'P n_p, npu = n_p'P n_p. */
+/* Adds row p (side sp, multiplier lp) with d = N'P n_p, npu = n_p'P n_p;
+ * false when the working set is full or S would not stay definite. */
 static bool
 add_row(struct cf__qp *qp, struct dual *ds, int p, signed char sp, double lp,
         double npu)
 {
     int k = ds->k;
-    if (k >= KMAX)
+    if (k >= ds->ld || !chol_append(ds->L, ds->ld, k, ds->d, npu))
         return false;
-    for (int a = 0; a < k; a++)
-        ds->S[a * KMAX + k] = ds->S[k * KMAX + a] = ds->d[a];
-    ds->S[k * KMAX + k] = npu;
     ds->row[k] = p;
     ds->side[k] = sp;
     ds->lam[k] = lp;
     qp->dual_mark[p] = 1;
     ds->k = k + 1;
-    return dense_factor(ds->S, ds->L, ds->k);
+    return true;
 }
 
 /* c = -(n_p - sum_j r_j n_j) (apply_p(c) is then P of the bracket). */
@@ -251,7 +274,7 @@ directions(struct cf__qp *qp, struct dual *ds, int p, signed char sp,
     *npu = sp * cf__qp_row_value(qp, p, ds->u);
     *z = ds->u;
     if (ds->k > 0) {
-        dense_solve(ds->L, ds->k, ds->d, ds->r);
+        dense_solve(ds->L, ds->ld, ds->k, ds->d, ds->r);
         direction_rhs(qp, ds, p, sp, true, ds->w);
         st = apply_p(qp, ds->w, ds->z, err);
         if (st != CF_OK)
@@ -289,7 +312,7 @@ satisfy_row(struct cf__qp *qp, struct dual *ds, int p, signed char sp,
 {
     bool eq = is_equality(qp, p);
     double lp = 0.0;
-    for (int guard = 0; guard <= KMAX + 1; guard++) {
+    for (int guard = 0; guard <= ds->ld + 1; guard++) {
         const double *z;
         double npu, zn;
         *st = directions(qp, ds, p, sp, &z, &npu, &zn, err);
@@ -326,25 +349,24 @@ satisfy_row(struct cf__qp *qp, struct dual *ds, int p, signed char sp,
          * when p depends on the working rows */
         take_step(qp, ds, z, isfinite(t2) ? t1 : 0.0, t1, &lp);
         ds->lam[drop] = 0.0;
-        if (!drop_row(qp, ds, drop))
-            return 0;
+        drop_row(qp, ds, drop);
     }
     return 0;
 }
 
-/* The solution of the finished iteration into the solver's state. */
+/* The solution of the finished iteration into the solver's state (the
+ * multipliers from original_multipliers). */
 static void
 commit(struct cf__qp *qp, const struct dual *ds)
 {
     for (int i = 0; i < qp->m; i++) {
         qp->act[i] = is_equality(qp, i) ? 2 : 0;
-        qp->y[i] = 0.0;
+        qp->y[i] = qp->dual_ye[i]; /* Hb + q + C'y = 0 */
     }
     for (int j = 0; j < ds->k; j++) {
         int i = ds->row[j];
         if (!is_equality(qp, i))
             qp->act[i] = ds->side[j] > 0 ? -1 : 1;
-        qp->y[i] = -ds->side[j] * ds->lam[j]; /* Hb + q + C'y = 0 */
     }
     memcpy(qp->b, ds->x, sizeof(double) * (size_t)qp->n);
     qp->act_valid = 1;
@@ -352,35 +374,104 @@ commit(struct cf__qp *qp, const struct dual *ds)
         qp->act_m = qp->m;
 }
 
+/* x = -H^-1 c, with up to two steps of iterative refinement on the
+ * residual c + H x: the iterate must meet the stationarity test, and H
+ * can be ill-conditioned (theta near 0). */
+static enum cf_status
+solve_refined(struct cf__qp *qp, const double *c, double *x, double *r,
+              struct cf_error *err)
+{
+    int n = qp->n;
+    enum cf_status st = apply_p(qp, c, x, err);
+    for (int it = 0; it < 2 && st == CF_OK; it++) {
+        cf__qp_band_times(qp->h, n, x, r);
+        for (int j = 0; j < n; j++)
+            r[j] += c[j];
+        double *dx = r; /* in place: r becomes the correction */
+        st = apply_p(qp, r, dx, err);
+        double dmx = 0.0, xmx = 0.0;
+        for (int j = 0; j < n; j++) {
+            x[j] += dx[j];
+            dmx = dmax(dmx, fabs(dx[j]));
+            xmx = dmax(xmx, fabs(x[j]));
+        }
+        if (dmx <= 1e-15 * xmx)
+            break;
+    }
+    return st;
+}
+
 /* x = P(N lam - q) from the multipliers alone, then refinement of the
  * multipliers (lam += S^-1 (beta - N'x)) until the working rows hold to
- * eps_primal. False when they do not. */
+ * 1e-3 tol (tol: eps_primal), or at least to tol when that stalls. False
+ * when they do not. */
 static enum cf_status
-recompute(struct cf__qp *qp, const struct cf__qp_settings *s, struct dual *ds,
-          bool *ok, struct cf_error *err)
+recompute(struct cf__qp *qp, double tol, struct dual *ds, bool *ok,
+          struct cf_error *err)
 {
     *ok = false;
-    for (int it = 0; it < 4; it++) {
+    double prev = HUGE_VAL;
+    for (int it = 0; it < 6; it++) {
         memcpy(ds->w, qp->q, sizeof(double) * (size_t)qp->n);
         for (int j = 0; j < ds->k; j++)
             row_axpy(qp, ds->row[j], -ds->side[j] * ds->lam[j], ds->w);
-        enum cf_status st = apply_p(qp, ds->w, ds->x, err);
+        enum cf_status st = solve_refined(qp, ds->w, ds->x, ds->u, err);
         if (st != CF_OK)
             return st;
-        double res = 0.0;
+        double res = 0.0; /* in units of tol */
         for (int j = 0; j < ds->k; j++) {
             ds->d[j] = -oriented_residual(qp, ds->row[j], ds->side[j], ds->x);
-            res = dmax(res, fabs(ds->d[j]));
+            res = dmax(res, fabs(ds->d[j]) / tol);
         }
-        if (res <= s->eps_primal) {
+        if (res <= 1e-3 || (res <= 1.0 && res > 0.5 * prev)) {
             *ok = true;
             return CF_OK;
         }
-        dense_solve(ds->L, ds->k, ds->d, ds->r);
+        prev = res;
+        dense_solve(ds->L, ds->ld, ds->k, ds->d, ds->r);
         for (int j = 0; j < ds->k; j++)
             ds->lam[j] += ds->r[j];
     }
     return CF_OK;
+}
+
+/* The multipliers into qp->dual_ye (m): y = -side lam on the working
+ * rows, 0 elsewhere. */
+static void
+original_multipliers(struct cf__qp *qp, const struct dual *ds)
+{
+    memset(qp->dual_ye, 0, sizeof(double) * (size_t)qp->m);
+    for (int j = 0; j < ds->k; j++)
+        qp->dual_ye[ds->row[j]] += -ds->side[j] * ds->lam[j];
+}
+
+/* Whether x and the multipliers (original_multipliers) meet the original
+ * problem's stationarity H x + q + C'y = 0 to the primal-dual stage's own
+ * test: 1e-11 of the largest term. */
+static bool
+stationary(const struct cf__qp *qp, const struct dual *ds)
+{
+    int n = qp->n;
+    double *g = ds->u;
+    cf__qp_band_times(qp->h, n, ds->x, g);
+    double scale = 0.0;
+    for (int j = 0; j < n; j++) {
+        scale = dmax(scale, fabs(g[j]) + fabs(qp->q[j]));
+        g[j] += qp->q[j];
+    }
+    for (int i = 0; i < qp->m; i++) {
+        double y = qp->dual_ye[i];
+        if (y == 0.0)
+            continue;
+        row_axpy(qp, i, y, g);
+        const double *row = qp->row + W * i;
+        for (int a = 0; a < width_of(qp, i); a++)
+            scale = dmax(scale, fabs(y * row[a]));
+    }
+    double gmax = 0.0;
+    for (int j = 0; j < n; j++)
+        gmax = dmax(gmax, fabs(g[j]));
+    return gmax <= 1e-11 * scale;
 }
 
 /* Whether the inequality multipliers kept their sign through the
@@ -417,7 +508,7 @@ prepare(struct cf__qp *qp, struct cf__qp_info *info)
     memcpy(qp->k, qp->h, sizeof(double) * LD * (size_t)qp->n);
     qp->k_valid = 0;
     info->factorizations++;
-    if (cf__linalg_band_cholesky(qp->n, CF__QP_KD, qp->k, LD, NULL) != CF_OK)
+    if (cf__qp_factor(qp, NULL) != CF_OK)
         return -1;
     return ne;
 }
@@ -444,17 +535,24 @@ cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
                   struct cf__qp_info *info, bool *solved, struct cf_error *err)
 {
     *solved = false;
-    int ne = prepare(qp, info);
-    if (ne < 0 || ne > KMAX / 2)
+    bool bounded = false;
+    for (int i = 0; i < qp->m && !bounded; i++)
+        bounded = qp->lo[i] != qp->hi[i] &&
+                  (isfinite(qp->lo[i]) || isfinite(qp->hi[i]));
+    if (!bounded)
+        return CF_OK; /* equality rows only: cf__qp_solve_equality */
+    int kmax = qp->dual_kmax, ne = prepare(qp, info);
+    if (ne < 0 || ne > kmax / 2)
         return CF_OK; /* many equality rows: the other stages */
     struct dual ds = {.k = 0,
                       .row = qp->dual_row,
                       .side = qp->dual_side,
                       .lam = qp->dual_vec,
-                      .S = qp->dual_s,
                       .L = qp->dual_l,
-                      .r = qp->dual_vec + KMAX,
-                      .d = qp->dual_vec + 2 * KMAX,
+                      .ld = kmax,
+                      .r = qp->dual_vec + kmax,
+                      .d = qp->dual_vec + 2 * kmax,
+                      .t = qp->dual_vec + 3 * kmax,
                       .x = qp->dual_x,
                       .u = qp->dual_u,
                       .z = qp->dual_z,
@@ -463,7 +561,7 @@ cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
     double tol = PTOL * s->eps_primal;
     if (st != CF_OK || !add_equalities(qp, &ds, tol, info, &st, err))
         return st;
-    for (int it = 0; it < MAX_STEPS; it++) {
+    for (int it = 0; it < 2 * kmax + EXTRA_STEPS; it++) {
         info->outer = it + 1;
         signed char sp = 0;
         int p = most_violated(qp, ds.x, tol, &sp);
@@ -471,10 +569,15 @@ cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
             /* the iterate accumulated its steps: recompute it from the
              * multipliers and check that point */
             bool ok;
-            st = recompute(qp, s, &ds, &ok, err);
+            st = recompute(qp, s->eps_primal, &ds, &ok, err);
             if (st != CF_OK || !ok || !signs_hold(qp, &ds))
                 return st;
             p = most_violated(qp, ds.x, tol, &sp);
+            if (p < 0) {
+                original_multipliers(qp, &ds);
+                if (!stationary(qp, &ds))
+                    return CF_OK; /* not accurate enough: other stages */
+            }
             if (p < 0) {
                 commit(qp, &ds);
                 cf__qp_final_residuals(qp, info);

@@ -22,30 +22,51 @@
 #define LOG_RHO_MIN (-20.7) /* rho ~ 1e-9: theta -> 0 */
 #define LOG_RHO_MAX (39.0)  /* rho ~ 8.7e16: theta -> 1 */
 #define EPS_REL_TOL 1e-6    /* |E / epsilon - 1| */
+#define LN10 2.302585092994046
 
+/* Adds w row'row (row: width entries from column c0) to the band, only
+ * the entries whose lower column is >= from. */
 static void
 band_add_outer(double *band, int c0, const double *row, int width, int n,
-               double w)
+               double w, int from)
 {
     for (int a = 0; a < width && c0 + a < n; a++) {
-        if (row[a] == 0.0)
+        if (row[a] == 0.0 || c0 + a < from)
             continue;
         for (int b = a; b < width && c0 + b < n; b++)
             band[(b - a) + LD * (c0 + a)] += w * row[a] * row[b];
     }
 }
 
+/* The first band column that differs between the reduced bases of
+ * n0 = a and n0 = b (both > 0): their first min(a, b) - 1 interior knots
+ * agree, so the basis functions, and with them every band column, agree
+ * up to a few columns before the first knot that differs. */
+static int
+first_changed_column(int a, int b)
+{
+    int kept = (a < b ? a : b) - 1;
+    return kept > 8 ? kept - 8 : 0;
+}
+
 /* Builds the bands and linear terms for the basis of the current n0.
  * Variables x: the change of the full coefficients (n0 = 0; a0 = a_y, so
  * the fit target e is 0 and the jump offset c0 is c), or the reduced
- * coefficients themselves (n0 > 0; a0 = 0, e = y, c0 = 0). */
+ * coefficients themselves (n0 > 0; a0 = 0, e = y, c0 = 0). Moving between
+ * two reduced bases (the n0 search) rebuilds only the columns from the
+ * first one that differs: O(n - n0) instead of O(n). */
 static enum cf_status
 assemble_bands(cf_smoother *sm, struct cf_error *err)
 {
     int n = sm->n;
+    int from = sm->n0 > 0 && sm->basis_n0 > 0
+                   ? first_changed_column(sm->n0, sm->basis_n0)
+                   : 0;
     if (sm->n0 > 0) {
         enum cf_status st =
-            cf__spline_setup_reduced(&sm->red, &sm->sp, sm->t, n, sm->n0 - 1, err);
+            cf__spline_setup_reduced(&sm->red, &sm->sp, sm->t, n, sm->n0 - 1,
+                                     sm->basis_n0 > 0 ? sm->basis_n0 - 1 : 0,
+                                     err);
         if (st != CF_OK)
             return st;
         sm->basis = &sm->red;
@@ -55,32 +76,38 @@ assemble_bands(cf_smoother *sm, struct cf_error *err)
     const struct cf__spline *sp = sm->basis;
     int nv = sp->n;
     sm->nj = nv - 4;
-    size_t bytes = sizeof(double) * LD * (size_t)nv;
-    memset(sm->p1, 0, bytes);
-    memset(sm->p1u, 0, bytes);
-    memset(sm->p2, 0, bytes);
-    memset(sm->q, 0, sizeof(double) * (size_t)nv);
-    memset(sm->qf, 0, sizeof(double) * (size_t)nv);
-    memset(sm->qfu, 0, sizeof(double) * (size_t)nv);
-    for (int i = 0; i < n; i++) {
+    size_t cols = (size_t)(nv - from);
+    memset(sm->p1 + LD * from, 0, sizeof(double) * LD * cols);
+    memset(sm->p1u + LD * from, 0, sizeof(double) * LD * cols);
+    memset(sm->p2 + LD * from, 0, sizeof(double) * LD * cols);
+    memset(sm->q + from, 0, sizeof(double) * cols);
+    memset(sm->qf + from, 0, sizeof(double) * cols);
+    memset(sm->qfu + from, 0, sizeof(double) * cols);
+    int first = n; /* sites whose row reaches column from */
+    while (first > 0 && sp->col_start[first - 1] + 3 >= from)
+        first--;
+    for (int i = from > 0 ? first : 0; i < n; i++) {
         const double *row = sp->col + 4 * i;
         int c0 = sp->col_start[i];
         sm->e[i] = sm->n0 > 0 ? sm->y[i] : 0.0;
-        band_add_outer(sm->p1, c0, row, 4, nv, sm->w[i]);
-        band_add_outer(sm->p1u, c0, row, 4, nv, 1.0);
+        band_add_outer(sm->p1, c0, row, 4, nv, sm->w[i], from);
+        band_add_outer(sm->p1u, c0, row, 4, nv, 1.0, from);
         for (int j = 0; j < 4 && c0 + j < nv; j++) {
+            if (c0 + j < from)
+                continue;
             sm->qf[c0 + j] -= sm->w[i] * sm->e[i] * row[j];
             sm->qfu[c0 + j] -= sm->e[i] * row[j];
         }
     }
-    for (int r = 0; r < sm->nj; r++) {
+    for (int r = from > 4 ? from - 4 : 0; r < sm->nj; r++) {
         double g[5];
         double c0 = sm->n0 > 0 ? 0.0 : sm->c[r];
         for (int j = 0; j < 5; j++)
             g[j] = sm->dw[r] * sp->jump[5 * r + j];
-        band_add_outer(sm->p2, r, g, 5, nv, 1.0);
+        band_add_outer(sm->p2, r, g, 5, nv, 1.0, from);
         for (int j = 0; j < 5; j++)
-            sm->q[r + j] += g[j] * c0;
+            if (r + j >= from)
+                sm->q[r + j] += g[j] * c0;
     }
     sm->basis_n0 = sm->n0;
     return CF_OK;
@@ -113,6 +140,7 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     sm->n_exact = 0;
     sm->n0 = 0;
     sm->basis_n0 = -1;
+    sm->rows_n0 = 0;
     sm->basis = &sm->sp;
     sm->nj = n - 4;
     sm->lo_ok = sm->hi_ok = false;
@@ -256,13 +284,22 @@ cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
          * row states (same functionals, same order) stay a warm start */
         memset(qp->b, 0, sizeof(double) * (size_t)sm->basis->n);
         qp->k_valid = 0;
+        qp->has_feas = 0;
     }
+    int rows_n0 = sm->rows_n0, frozen_lo = sm->frozen_lo;
     choose_frozen(sm);
     const struct cf__spline *sp = sm->basis;
     int n = sm->n, nv = sp->n, m = 0;
     qp->n = nv;
-    /* jump rows first, so that row r is always jump r (warm starts) */
-    for (int r = 0; r < sm->nj; r++) {
+    /* jump rows first, so that row r is always jump r (warm starts); the
+     * rows two reduced bases share are in place already */
+    if (sm->n0 > 0 && rows_n0 > 0 && frozen_lo == sm->frozen_lo &&
+        sm->frozen_hi == 0)
+        m = first_changed_column(sm->n0, rows_n0) > 4
+                ? first_changed_column(sm->n0, rows_n0) - 4
+                : 0;
+    sm->rows_n0 = sm->n0;
+    for (int r = m; r < sm->nj; r++) {
         double c = sm->c[r], c0 = sm->n0 > 0 ? 0.0 : c;
         double lo = -fabs(c) - c0, hi = fabs(c) - c0;
         if (row_in_frozen(sm, r, r + 4))
@@ -303,6 +340,25 @@ max_abs(const double *v, int n)
     return m;
 }
 
+/* v from the solver's b (fixed points copied) and E = 100 |v - y| / sqrt(n). */
+static enum cf_status
+values_and_error(cf_smoother *sm, double *e, struct cf_error *err)
+{
+    int n = sm->n;
+    cf__spline_values(sm->basis, sm->qp.b, sm->scratch1);
+    double ss = 0.0;
+    for (int i = 0; i < n; i++) {
+        double d = sm->scratch1[i] - sm->e[i]; /* v - y */
+        sm->v[i] = sm->fixed[i] ? sm->y[i] : sm->y[i] + d;
+        double dv = sm->v[i] - sm->y[i];
+        ss += dv * dv;
+    }
+    *e = 100.0 * sqrt(ss / n);
+    if (!isfinite(*e))
+        return CF_ERROR(err, CF_ENUMERIC, "QP solution is not finite");
+    return CF_OK;
+}
+
 /* Solves the loaded QP with tolerances scaled to the data, then forms v
  * and E. */
 static enum cf_status
@@ -325,7 +381,24 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
             hs = qp->h[LD * j];
     s.eps_dual = 1e-12 * (qs > hs * scale ? qs : hs * scale);
     struct cf__qp_info info;
-    enum cf_status st = cf__qp_solve(qp, &s, &info, err);
+    memset(&info, 0, sizeof info);
+    enum cf_status st = CF_OK;
+    bool solved = false;
+    if (qp->use_dual && sm->feas_lazy) {
+        /* the dual stage alone first: when it solves the problem the
+         * primal stage's feasible start (a factorization) is not needed */
+        st = cf__qp_solve_dual(qp, &s, &info, &solved, err);
+        if (st == CF_OK && !solved) {
+            int fact = info.factorizations;
+            cf__fit_set_feasible_start(sm, sm->feas_v);
+            qp->use_dual = 2; /* tried */
+            st = cf__qp_solve(qp, &s, &info, err);
+            info.factorizations += fact + 1;
+        }
+    } else {
+        st = cf__qp_solve(qp, &s, &info, err);
+    }
+    sm->feas_lazy = false;
     sm->qp_solves++;
     sm->factorizations += info.factorizations;
     if (st == CF_OK && info.outcome != CF__QP_SOLVED &&
@@ -353,18 +426,7 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
                             info.outer, info.primal_res);
         }
     }
-    cf__spline_values(sm->basis, qp->b, sm->scratch1);
-    double ss = 0.0;
-    for (int i = 0; i < n; i++) {
-        double d = sm->scratch1[i] - sm->e[i]; /* v - y */
-        sm->v[i] = sm->fixed[i] ? sm->y[i] : sm->y[i] + d;
-        double dv = sm->v[i] - sm->y[i];
-        ss += dv * dv;
-    }
-    *e = 100.0 * sqrt(ss / n);
-    if (!isfinite(*e))
-        return CF_ERROR(err, CF_ENUMERIC, "QP solution is not finite");
-    return CF_OK;
+    return values_and_error(sm, e, err);
 }
 
 enum cf_status
@@ -377,7 +439,10 @@ cf__fit_solve_rho(cf_smoother *sm, double rho, double *e, bool *feasible,
         qp->h[k] = rho * sm->p1[k] + sm->p2[k];
     for (int j = 0; j < nv; j++)
         qp->q[j] = sm->q[j] + rho * sm->qf[j];
-    return solve_loaded(sm, e, feasible, err);
+    qp->use_dual = sm->exact_qp;
+    enum cf_status st = solve_loaded(sm, e, feasible, err);
+    qp->use_dual = 0;
+    return st;
 }
 
 enum cf_status
@@ -389,8 +454,9 @@ cf__fit_least_distance(cf_smoother *sm, double *e, bool *feasible,
     memcpy(qp->h, sm->p1u, sizeof(double) * LD * (size_t)nv);
     memcpy(qp->q, sm->qfu, sizeof(double) * (size_t)nv);
     qp->use_dual = 1; /* few rows bind: the dual active-set stage first */
+    qp->reuse_factor = 1; /* the n0 search's bases differ near the TE */
     enum cf_status st = solve_loaded(sm, e, feasible, err);
-    qp->use_dual = 0;
+    qp->use_dual = qp->reuse_factor = 0;
     return st;
 }
 
@@ -442,7 +508,7 @@ static enum cf_status
 refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
        double fb, struct cf_step_info *info, struct cf_error *err)
 {
-    int side = 0, cold_retry = 0;
+    int side = 0;
     double s = sb, e = 0.0;
     while (budget_left(sm)) {
         double fa_c = isfinite(fa) ? fa : 50.0, fb_c = isfinite(fb) ? fb : -50.0;
@@ -455,21 +521,18 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
             return st;
         record_theta(info, s);
         info->epsilon_achieved = e;
-        if (fabs(e / epsilon - 1.0) <= EPS_REL_TOL) {
+        if (fabs(e / epsilon - 1.0) <= sm->search_tol) {
             info->outcome = CF_REACHED;
             return CF_OK;
         }
-        if (fabs(sb - sa) < 1e-13) {
+        if (fabs(sb - sa) < 1e-10 * fmax(1.0, fabs(s))) {
             /* E jumps across the bracket: a warm-started QP stopped at a
-             * non-optimal working set. Once more from cold, then give up */
-            if (cold_retry++ > 0)
-                break;
-            cf__qp_reset(&sm->qp, sm->qp.n, sm->qp.m);
-            sa -= 1e-6;
-            sb += 1e-6;
-            fa = 50.0;
-            fb = -50.0;
-            continue;
+             * working set that meets the tolerances but is not optimal
+             * (a near-zero multiplier of the wrong sign along a direction
+             * the objective hardly sees, which moves E). The caller
+             * searches again with the dual stage first */
+            sm->jumped = true;
+            break;
         }
         if (f > 0.0) {
             sa = s;
@@ -507,23 +570,24 @@ next_step(double s0, double f0, double s1, double f1, double step)
     return step > 0.0 ? len : -len;
 }
 
-enum cf_status
-cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
-                       struct cf_step_info *info, struct cf_error *err)
+/* The search from s = ln rho: decades (then secant steps) until E -
+ * epsilon changes sign, then the refinement, to |E/eps - 1| <=
+ * sm->search_tol. */
+static enum cf_status
+search(cf_smoother *sm, double epsilon, double s, double step0,
+       struct cf_step_info *info, struct cf_error *err)
 {
-    cf__fit_set_feasible_start(sm, sm->hi_ok ? sm->v_hi : NULL);
-    double s = info->rho > 0.0 ? log(info->rho) : 0.0;
     double f, e;
     enum cf_status st = eval_log(sm, s, epsilon, &f, &e, err);
     if (st != CF_OK)
         return st;
     record_theta(info, s);
     info->epsilon_achieved = e;
-    if (fabs(e / epsilon - 1.0) <= EPS_REL_TOL) {
+    if (fabs(e / epsilon - 1.0) <= sm->search_tol) {
         info->outcome = CF_REACHED;
         return CF_OK;
     }
-    double step = f > 0.0 ? 2.302585092994046 : -2.302585092994046;
+    double step = f > 0.0 ? step0 : -step0;
     double sp = s, fp = f;
     while (budget_left(sm)) {
         double sn = sp + step;
@@ -538,7 +602,7 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
             return st;
         record_theta(info, sn);
         info->epsilon_achieved = e;
-        if (fabs(e / epsilon - 1.0) <= EPS_REL_TOL) {
+        if (fabs(e / epsilon - 1.0) <= sm->search_tol) {
             info->outcome = CF_REACHED;
             return CF_OK;
         }
@@ -558,6 +622,68 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
     }
     info->outcome = CF_SEARCH_LIMIT;
     return CF_OK;
+}
+
+/* The start of the search: the root of E(rho) = epsilon without the
+ * jump bounds, to 1e-3 (each of its QPs is one equality-constrained
+ * solve, no working set to find). The bounds keep v nearer y, so the
+ * constrained root lies below; it is the better start all the same. */
+static enum cf_status
+relaxed_start(cf_smoother *sm, double epsilon, double *s,
+              struct cf_step_info *info, struct cf_error *err)
+{
+    struct cf__qp *qp = &sm->qp;
+    int m = qp->m, nj = sm->nj;
+    double *lo = sm->y_save + sm->m_save, *hi = lo + sm->m_save;
+    memcpy(lo, qp->lo, sizeof(double) * (size_t)nj);
+    memcpy(hi, qp->hi, sizeof(double) * (size_t)nj);
+    memcpy(sm->y_save, qp->y, sizeof(double) * (size_t)m);
+    memcpy(sm->act_save, qp->act, (size_t)m);
+    int act_valid = qp->act_valid, act_m = qp->act_m;
+    for (int r = 0; r < nj; r++) {
+        qp->lo[r] = -HUGE_VAL;
+        qp->hi[r] = HUGE_VAL;
+    }
+    qp->act_valid = 0;
+    struct cf_step_info pre = *info;
+    sm->search_tol = 1e-3;
+    enum cf_status st = search(sm, epsilon, *s, LN10, &pre, err);
+    sm->search_tol = EPS_REL_TOL;
+    memcpy(qp->lo, lo, sizeof(double) * (size_t)nj);
+    memcpy(qp->hi, hi, sizeof(double) * (size_t)nj);
+    memcpy(qp->y, sm->y_save, sizeof(double) * (size_t)m);
+    memcpy(qp->act, sm->act_save, (size_t)m);
+    qp->act_valid = act_valid;
+    qp->act_m = act_m;
+    qp->k_valid = 0;
+    if (st == CF_OK && pre.outcome == CF_REACHED)
+        *s = log(pre.rho);
+    return st;
+}
+
+enum cf_status
+cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
+                       struct cf_step_info *info, struct cf_error *err)
+{
+    cf__fit_set_feasible_start(sm, sm->hi_ok ? sm->v_hi : NULL);
+    double s = info->rho > 0.0 ? log(info->rho) : 0.0;
+    sm->search_tol = EPS_REL_TOL;
+    sm->exact_qp = sm->jumped = false;
+    double s0 = s, step0 = LN10;
+    enum cf_status st = relaxed_start(sm, epsilon, &s, info, err);
+    if (st != CF_OK)
+        return st;
+    if (s != s0)
+        step0 = 0.1; /* the constrained root is near */
+    st = search(sm, epsilon, s, step0, info, err);
+    if (st == CF_OK && sm->jumped && budget_left(sm)) {
+        /* once more from where it stopped, every QP solved by the dual
+         * stage first: exact and independent of the warm start, so E is
+         * continuous in rho again */
+        sm->exact_qp = true;
+        st = search(sm, epsilon, log(info->rho), 0.01, info, err);
+    }
+    return st;
 }
 
 void
@@ -634,6 +760,28 @@ relaxed_bound(cf_smoother *sm, double *e, bool *exact, struct cf_error *err)
     return st;
 }
 
+/* A cheaper lower bound than relaxed_bound: the least-distance problem
+ * with the jump bounds dropped and the equality rows only penalised, one
+ * factorization (mostly kept from the last n0) and one solve. Its minimum
+ * is at most the relaxation's (the penalty vanishes on the relaxation's
+ * feasible set), so its E bounds E_min(n0) from below as well. */
+static enum cf_status
+penalized_bound(cf_smoother *sm, double *e, struct cf_error *err)
+{
+    struct cf__qp *qp = &sm->qp;
+    int nv = qp->n;
+    memcpy(qp->h, sm->p1u, sizeof(double) * LD * (size_t)nv);
+    memcpy(qp->q, sm->qfu, sizeof(double) * (size_t)nv);
+    qp->reuse_factor = 1;
+    enum cf_status st = cf__qp_solve_penalized(qp, err);
+    qp->reuse_factor = 0;
+    sm->qp_solves++;
+    sm->factorizations++;
+    if (st != CF_OK)
+        return st;
+    return values_and_error(sm, e, err);
+}
+
 static void
 record_try(struct cf_step_info *info, int n0, double e, bool bound)
 {
@@ -647,13 +795,26 @@ record_try(struct cf_step_info *info, int n0, double e, bool bound)
 
 /* The relaxed problem at n0: *e is its minimum E (a lower bound on
  * E_min(n0)); when *exact its solution keeps the bounds and is the
- * least-distance solution (then it is also recorded as a feasible point). */
+ * least-distance solution (then it is also recorded as a feasible point).
+ * Without need_exact only the penalised bound is solved (unless it falls
+ * within rounding of the target), and the result is never exact. */
 static enum cf_status
-try_relaxed(cf_smoother *sm, int n0, double target, double *e, bool *exact,
-            struct cf_step_info *info, struct cf_error *err)
+try_relaxed(cf_smoother *sm, int n0, double target, bool need_exact,
+            double *e, bool *exact, struct cf_step_info *info,
+            struct cf_error *err)
 {
     sm->n0 = n0;
+    *exact = false;
     enum cf_status st = cf__fit_load_rows(sm, err);
+    if (st == CF_OK && !need_exact) {
+        st = penalized_bound(sm, e, err);
+        /* a margin far above its rounding: a bound this close to the
+         * target is left to the exact relaxation */
+        if (st == CF_OK && fabs(*e / target - 1.0) > 1e-6) {
+            record_try(info, n0, *e, true);
+            return CF_OK;
+        }
+    }
     if (st == CF_OK)
         st = relaxed_bound(sm, e, exact, err);
     if (st != CF_OK)
@@ -670,23 +831,43 @@ try_relaxed(cf_smoother *sm, int n0, double target, double *e, bool *exact,
     return CF_OK;
 }
 
+/* The relaxation's entry for n0 in the history (-1: none). */
+static int
+relaxed_entry(const struct cf_step_info *info, int n0)
+{
+    for (int k = info->n0_tries - 1; k >= 0; k--)
+        if (info->n0_history[k] == n0)
+            return k;
+    return -1;
+}
+
 /* The least-distance problem at n0, exactly (the relaxation first when it
- * already decides). */
+ * already decides; a relaxation solved before is not solved again). */
 static enum cf_status
 try_n0(cf_smoother *sm, int n0, double target, bool *good,
        struct cf_step_info *info, struct cf_error *err)
 {
     double e;
     bool exact;
-    enum cf_status st = try_relaxed(sm, n0, target, &e, &exact, info, err);
+    int k = relaxed_entry(info, n0);
+    enum cf_status st;
+    if (k >= 0) {
+        e = info->n0_error[k];
+        exact = !info->n0_bound[k];
+        sm->n0 = n0;
+        st = exact || e > target ? CF_OK : cf__fit_load_rows(sm, err);
+    } else {
+        st = try_relaxed(sm, n0, target, true, &e, &exact, info, err);
+        k = info->n0_tries - 1;
+    }
     if (st != CF_OK)
         return st;
     if (exact || e > target) {
         *good = e <= target;
         return CF_OK;
     }
-    info->n0_tries--; /* replaced by the exact value below */
-    cf__fit_set_feasible_start(sm, sm->lo_ok ? sm->v_lo : NULL);
+    sm->feas_v = sm->lo_ok ? sm->v_lo : NULL; /* set when needed */
+    sm->feas_lazy = true;
     bool feasible = true;
     st = cf__fit_least_distance(sm, &e, &feasible, err);
     if (st != CF_OK)
@@ -700,8 +881,60 @@ try_n0(cf_smoother *sm, int n0, double target, bool *good,
         memcpy(sm->v_lo, sm->v, sizeof(double) * (size_t)sm->n);
         sm->lo_ok = true;
     }
-    record_try(info, n0, e, false);
+    if (k >= 0 && k < CF_N0_HISTORY) { /* the exact value replaces the bound */
+        info->n0_error[k] = e;
+        info->n0_bound[k] = false;
+    }
     *good = e <= target;
+    return CF_OK;
+}
+
+/* The relaxation's part of the n0 search: from the top down, the
+ * largest n0 whose relaxation bound already exceeds the target (*bad,
+ * everything below it is bad too) next to the smallest one it admits.
+ * Near the top E_relax(n0)^2 grows about linearly as knots go (each
+ * removed knot of noisy data costs about the same error energy), so the
+ * steps down follow the secant of E^2 over the last two admitted n0,
+ * lengthened by a quarter and at most four times the last step; once a
+ * bad n0 is found, bisection. An admitted n0 whose relaxed solution
+ * keeps the bounds is proven good (*top). Most searches end within a
+ * few knots of n - 4, in a handful of relaxed solves. */
+static enum cf_status
+relaxed_descent(cf_smoother *sm, double target, int *bad, int *top,
+                struct cf_step_info *info, struct cf_error *err)
+{
+    int adm = *top, prev = -1, step = 1;
+    double t2 = target * target, g_adm = 0.0, g_prev = 0.0;
+    if (info->n0_tries > 0)
+        g_adm = info->n0_error[info->n0_tries - 1] *
+                info->n0_error[info->n0_tries - 1]; /* the n0 = n - 4 try */
+    bool descending = true;
+    while (adm - *bad > 1) {
+        int c = descending ? adm - step : *bad + (adm - *bad) / 2;
+        if (c <= *bad)
+            c = *bad + (adm - *bad) / 2;
+        double e;
+        bool exact;
+        enum cf_status st =
+            try_relaxed(sm, c, target, false, &e, &exact, info, err);
+        if (st != CF_OK)
+            return st;
+        if (e > target) {
+            *bad = c;
+            descending = false;
+            continue;
+        }
+        if (exact && c < *top)
+            *top = c;
+        prev = adm;
+        g_prev = g_adm;
+        adm = c;
+        g_adm = e * e;
+        double kappa = (g_adm - g_prev) / (double)(prev - adm);
+        double knots = kappa > 0.0 ? 1.25 * (t2 - g_adm) / kappa : 2.0 * step;
+        int next = knots < 1.0 ? 1 : (knots > 4.0 * step ? 4 * step : (int)ceil(knots));
+        step = next;
+    }
     return CF_OK;
 }
 
@@ -717,62 +950,67 @@ cf__fit_search_n0(cf_smoother *sm, int lo, double target,
         lo = hi;
     /* E_min(n0) falls as n0 grows (nested feasible sets), and the
      * relaxation without jump bounds bounds it from below. So: the
-     * smallest n0 (its solution, a cubic when lo = 1, is feasible for
-     * every larger n0), then n0 = n - 4, then a bisection on the cheap
-     * relaxation finds the smallest n0 whose bound admits 0.05 epsilon,
-     * below which every n0 is bad; exact solves then step up from there
-     * to the first good one (usually at once). */
-    enum cf_status st = try_n0(sm, lo, target, &good, info, err);
-    if (st != CF_OK)
-        return st;
-    if (good || lo == hi) {
+     * relaxation of n0 = n - 4, then relaxations down from the top to the
+     * largest n0 whose bound exceeds 0.05 epsilon (every n0 below is bad
+     * as well); exact solves then step up from there to the first good
+     * one (usually at once). The smallest n0 is solved only when the
+     * search gets down to it. */
+    if (lo == hi) {
+        enum cf_status st = try_n0(sm, lo, target, &good, info, err);
         sm->n0 = good ? lo : 0;
-        return CF_OK;
+        return st;
     }
-    st = try_n0(sm, hi, target, &good, info, err);
+    /* n - 4 by its relaxation only: bad already there means no n0 is
+     * good; its exact solve waits until nothing smaller proves good */
+    double e;
+    bool exact;
+    enum cf_status st = try_relaxed(sm, hi, target, true, &e, &exact, info, err);
     if (st != CF_OK)
         return st;
-    if (!good) {
+    if (e > target) {
         sm->n0 = 0;
         return CF_OK;
     }
-    int bad = lo, top = hi; /* E_LS(bad) > target or exact bad; top good */
-    while (top - bad > 1) {
-        int mid = bad + (top - bad) / 2;
-        double e;
-        bool exact;
-        st = try_relaxed(sm, mid, target, &e, &exact, info, err);
-        if (st != CF_OK)
-            return st;
-        if (e > target)
-            bad = mid;
-        else if (exact)
-            top = mid;
-        else
-            break; /* the bound admits mid: exact solves from here */
-    }
+    /* bad: proven bad (lo - 1: below the range); top: good when top_ok */
+    int bad = lo - 1, top = hi;
+    st = relaxed_descent(sm, target, &bad, &top, info, err);
+    if (st != CF_OK)
+        return st;
+    bool top_ok = top < hi || exact;
     /* every n0 <= bad is bad; exact solves between bad and top */
-    int k = bad + (top - bad) / 2 > bad ? bad + 1 : top;
+    int k = bad + 1;
     for (int stride = 1; k < top; stride *= 2) {
         st = try_n0(sm, k, target, &good, info, err);
         if (st != CF_OK)
             return st;
         if (good) {
             top = k;
+            top_ok = true;
             break;
         }
-        bad = k;
-        k = bad + stride * 2 < top ? bad + stride * 2 : top;
+        bad = k; /* up by 1, 1, 2, 4, ...: the answer is usually near */
+        k = bad + stride < top ? bad + stride : top;
     }
     while (top - bad > 1) {
         int mid = bad + (top - bad) / 2;
         st = try_n0(sm, mid, target, &good, info, err);
         if (st != CF_OK)
             return st;
-        if (good)
+        if (good) {
             top = mid;
-        else
+            top_ok = true;
+        } else {
             bad = mid;
+        }
+    }
+    if (!top_ok) {
+        st = try_n0(sm, top, target, &good, info, err);
+        if (st != CF_OK)
+            return st;
+        if (!good) {
+            sm->n0 = 0;
+            return CF_OK;
+        }
     }
     sm->n0 = top;
     return CF_OK;

@@ -6,10 +6,12 @@
  * and keeps the band. With B = L U the solve is U^T w = J_r^T (forward,
  * starting at the first column of J_r) and L^T z = w (backward). Both
  * sweeps are cut off once three consecutive entries (the band width) fall
- * below CF__JUMPMAP_DECAY of the running maximum (rounding level: smaller
- * entries cannot change the maximum); the neglected tail is far below
- * the 1e-12 relative accuracy the weights need (they only scale
- * the objective). Rows of short splines simply run to the ends.
+ * below CF__JUMPMAP_DECAY (1e-8) of the running maximum: the entries decay
+ * geometrically on both sides of their peak, so smaller ones cannot
+ * change the maximum, and the forward sweep's neglected tail moves the
+ * backward sweep's peak by about DECAY^2 = 1e-16 relative, far below the
+ * 1e-12 the weights need (they only scale the objective). Rows of short
+ * splines simply run to the ends.
  */
 #include "jumpmap_int.h"
 

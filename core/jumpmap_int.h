@@ -17,7 +17,10 @@
 
 #include <stddef.h>
 
-#define CF__JUMPMAP_DECAY 1e-17
+/* The forward sweep's neglected tail, below DECAY of the peak, reaches the
+ * peak of the backward sweep only through the same geometric decay again:
+ * its effect on the maximum is about DECAY^2 relative, 1e-16 here. */
+#define CF__JUMPMAP_DECAY 1e-8
 
 /* Bytes of scratch cf__jumpmap_weights needs for up to n_max points. */
 size_t cf__jumpmap_scratch_size(int n_max);

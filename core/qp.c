@@ -54,19 +54,28 @@ align8(size_t bytes)
     return (bytes + 7u) & ~(size_t)7u;
 }
 
+/* Working rows the dual stage can hold: independent rows number at most
+ * the variables. */
+static int
+dual_capacity(int n_max)
+{
+    int k = n_max + 4;
+    return k < CF__QP_DUAL_MAX ? k : CF__QP_DUAL_MAX;
+}
+
 size_t
 cf__qp_size(int n_max, int m_max)
 {
     size_t n = (size_t)(n_max > 1 ? n_max : 1);
     size_t m = (size_t)(m_max > 1 ? m_max : 1);
     size_t d = sizeof(double);
-    size_t k = CF__QP_DUAL_MAX;
+    size_t k = (size_t)dual_capacity(n_max);
     return align8(d * LD * n) * 2 + align8(d * n) * 9 +
            align8(sizeof(int) * m) + align8(d * W * m) + align8(d * m) * 7 +
            align8(sizeof(struct event) * 2 * m) + align8(m) * 2 + align8(d * m) +
-           align8(d * k * k) * 2 + align8(d * 3 * k) + align8(sizeof(int) * k) +
+           align8(d * k * k) + align8(d * 4 * k) + align8(sizeof(int) * k) +
            align8(k) + align8(sizeof(int) * m) + align8(d * m) * 2 + align8(m) +
-           align8(d * n) * 4;
+           align8(d * n) * 4 + align8(d * LD * n) * 2;
 }
 
 static void *
@@ -112,10 +121,10 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->in_k = take(&p, m);
     qp->act = take(&p, m);
     qp->pmu = take(&p, d * m);
-    size_t k = CF__QP_DUAL_MAX;
-    qp->dual_s = take(&p, d * k * k);
+    size_t k = (size_t)dual_capacity(n_max);
+    qp->dual_kmax = (int)k;
     qp->dual_l = take(&p, d * k * k);
-    qp->dual_vec = take(&p, d * 3 * k);
+    qp->dual_vec = take(&p, d * 4 * k);
     qp->dual_row = take(&p, sizeof(int) * k);
     qp->dual_side = take(&p, k);
     qp->dual_eq = take(&p, sizeof(int) * m);
@@ -126,6 +135,10 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->dual_u = take(&p, d * n);
     qp->dual_z = take(&p, d * n);
     qp->dual_w = take(&p, d * n);
+    qp->kraw = take(&p, d * LD * n);
+    qp->kfac = take(&p, d * LD * n);
+    qp->kprev_n = 0;
+    qp->reuse_factor = 0;
     qp->dual_ne = 0;
     qp->use_dual = 0;
     qp->act_valid = 0;
@@ -207,6 +220,53 @@ cf__qp_band_times(const double *h, int n, const double *x, double *out)
         }
         out[i] = s;
     }
+}
+
+/* Columns at the start of the band matrices a (n columns) and b (nb)
+ * that are equal, entry for entry. */
+static int
+equal_prefix(const double *a, int n, const double *b, int nb)
+{
+    int lim = (n < nb ? n : nb) - LD;
+    int j = 0;
+    while (j < lim && memcmp(a + LD * j, b + LD * j, sizeof(double) * LD) == 0)
+        j++;
+    return j > 0 ? j : 0;
+}
+
+enum cf_status
+cf__qp_factor(struct cf__qp *qp, struct cf_error *err)
+{
+    int n = qp->n;
+    double *k = qp->k;
+    if (!qp->reuse_factor) {
+        qp->kprev_n = 0;
+        return cf__linalg_band_cholesky(n, CF__QP_KD, k, LD, err);
+    }
+    int f = qp->kprev_n > 0 ? equal_prefix(k, n, qp->kraw, qp->kprev_n) : 0;
+    if (f < 2 * LD)
+        f = 0;
+    size_t tail = sizeof(double) * LD * (size_t)(n - f);
+    memcpy(qp->kraw + LD * f, k + LD * f, tail);
+    qp->kprev_n = 0; /* until the factorization below succeeds */
+    if (f > 0) {
+        memcpy(k, qp->kfac, sizeof(double) * LD * (size_t)f);
+        /* the updates the kept columns p < f make to the entries (i, j),
+         * i, j >= f, in the order and form dpbtf2's dsyr applies them */
+        for (int j = f; j < f + CF__QP_KD && j < n; j++)
+            for (int i = j; i <= j + CF__QP_KD && i < n; i++)
+                for (int p = i - CF__QP_KD; p < f; p++)
+                    if (p >= 0)
+                        k[(i - j) + LD * j] +=
+                            k[(i - p) + LD * p] * -k[(j - p) + LD * p];
+    }
+    enum cf_status st =
+        cf__linalg_band_cholesky(n - f, CF__QP_KD, k + LD * f, LD, err);
+    if (st != CF_OK)
+        return st;
+    memcpy(qp->kfac + LD * f, k + LD * f, tail);
+    qp->kprev_n = n;
+    return CF_OK;
 }
 
 static double
@@ -585,7 +645,16 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
     memset(info, 0, sizeof *info);
     bool solved = false;
     enum cf_status st = CF_OK;
-    if (qp->use_dual) {
+    bool bounded = false;
+    for (int i = 0; i < qp->m && !bounded; i++)
+        bounded = qp->lo[i] != qp->hi[i] &&
+                  (isfinite(qp->lo[i]) || isfinite(qp->hi[i]));
+    if (!bounded) {
+        st = cf__qp_solve_equality(qp, s, info, &solved, err);
+        if (st != CF_OK || solved)
+            return st;
+    }
+    if (qp->use_dual == 1 && bounded) {
         st = cf__qp_solve_dual(qp, s, info, &solved, err);
         if (st != CF_OK || solved)
             return st;

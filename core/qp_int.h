@@ -31,7 +31,7 @@
 #define CF__QP_KD 4        /* half-bandwidth of H and of C^T C */
 #define CF__QP_LDAB 5      /* CF__QP_KD + 1 */
 #define CF__QP_ROW_WIDTH 5 /* nonzeros per constraint row */
-#define CF__QP_DUAL_MAX 64 /* working inequality rows of the dual stage */
+#define CF__QP_DUAL_MAX 256 /* working rows of the dual stage (at most) */
 
 /* Stopping rules and limits of one solve. */
 struct cf__qp_settings {
@@ -94,12 +94,19 @@ struct cf__qp {
     double *x;           /* n: primal active-set iterate */
     int k_valid;         /* k holds the factor for in_k, mu and sigma */
     double sigma;    /* proximal weight used in the last solve */
-    int use_dual;    /* try the dual active-set stage first */
+    int use_dual;    /* the dual active-set stage: 0 after the primal-dual
+                      * one, 1 first, 2 not (already tried) */
+    /* the last matrix factored by cf__qp_factor and its factor */
+    double *kraw, *kfac; /* LDAB x n_max each */
+    int kprev_n;         /* its size; 0: none */
+    int reuse_factor;    /* keep them (a caller's hint: the next problem
+                          * differs only in its last columns) */
     /* dual active-set stage (dual_active_set.c) */
-    double *dual_s, *dual_l; /* DUAL_MAX^2: N'PN of the working rows, factor */
-    double *dual_vec;        /* 3 DUAL_MAX: multipliers, directions */
-    int *dual_row;           /* DUAL_MAX: working rows */
-    signed char *dual_side;  /* DUAL_MAX: their active side */
+    int dual_kmax;           /* capacity: min(CF__QP_DUAL_MAX, n_max) */
+    double *dual_l;          /* kmax^2: factor of N'PN of the working rows */
+    double *dual_vec;        /* 4 kmax: multipliers, directions, scratch */
+    int *dual_row;           /* kmax: working rows */
+    signed char *dual_side;  /* kmax: their active side */
     int *dual_eq;            /* m: the equality rows */
     int dual_ne;             /* their number */
     double *dual_ye, *dual_re; /* m: their multipliers and residuals */
@@ -151,7 +158,7 @@ enum cf_status cf__qp_solve_primal(struct cf__qp *qp,
 /* Solves the loaded problem by the dual active-set method of Goldfarb and
  * Idnani (dual_active_set.c): one banded factorization, then steps that
  * each add or drop one inequality row, with the working rows in a dense
- * Schur complement of at most CF__QP_DUAL_MAX rows. For problems with few
+ * Schur complement of at most dual_kmax rows. For problems with few
  * active rows at the solution (least-distance problems). On success b, y
  * and the working set hold the exact solution; otherwise (*solved false:
  * the cap, an infeasible row or a numerical failure) they are untouched. */
@@ -159,6 +166,41 @@ enum cf_status cf__qp_solve_dual(struct cf__qp *qp,
                                  const struct cf__qp_settings *s,
                                  struct cf__qp_info *info, bool *solved,
                                  struct cf_error *err) CF_WARN_UNUSED;
+
+/* Factors the band matrix held in qp->k (qp->n columns, unfactored on
+ * entry) in place, like cf__linalg_band_cholesky, with the same result
+ * bit for bit: leading columns equal to those of the matrix this function
+ * factored last keep their factor, and only the rest is factored (after
+ * the Schur update its first columns take from the kept ones). The n0
+ * search's problems differ only near the TE, so there most of the work
+ * is skipped. */
+enum cf_status cf__qp_factor(struct cf__qp *qp, struct cf_error *err)
+    CF_WARN_UNUSED;
+
+/* Solves a problem whose rows are equalities or unbounded (the
+ * relaxations of the n0 search) by one equality subproblem of the
+ * primal-dual stage, without its working-set passes over every row.
+ * *solved false when the subproblem does not converge. */
+enum cf_status cf__qp_solve_equality(struct cf__qp *qp,
+                                     const struct cf__qp_settings *s,
+                                     struct cf__qp_info *info, bool *solved,
+                                     struct cf_error *err) CF_WARN_UNUSED;
+
+/* k = H + sum over the equality rows of mu_i C_i'C_i (the penalties of
+ * the equality subproblems, also set in pmu) and qt = q - sum mu_i lo_i
+ * C_i': the objective that equals the original one wherever the equality
+ * rows hold; its matrix is the one the equality subproblem factors (so
+ * cf__qp_factor can keep it across both). */
+void cf__qp_penalize_equalities(struct cf__qp *qp, double *qt);
+
+/* b = minimiser of 1/2 b'Hb + q'b + sum over the equality rows of
+ * mu_i/2 (C_i b - lo_i)^2, the equality subproblem's penalties without
+ * its refinement: one factorization, one solve. Its objective is a lower
+ * bound on the equality-constrained minimum. The working set and the
+ * multipliers are left as they were. CF_ENUMERIC when the factorization
+ * fails. */
+enum cf_status cf__qp_solve_penalized(struct cf__qp *qp, struct cf_error *err)
+    CF_WARN_UNUSED;
 
 /* Penalties pmu of the equality subproblems (active_set.c): 1e10 over
  * C_i diag(H)^-1 C_i'. */

@@ -31,6 +31,8 @@ struct cf_smoother {
     struct cf__spline red;     /* reduced basis when n0 > 0 (knot reduction) */
     const struct cf__spline *basis; /* sp or red: the QP's variables */
     int basis_n0;              /* n0 the bands were built for; -1 none */
+    int rows_n0;               /* n0 the jump rows were loaded for; 0 none
+                                * (or the full basis) */
     int nj;                    /* jump rows kept (not reduced) */
     int frozen_lo, frozen_hi;  /* coefficients frozen at each end */
     double *v_lo, *v_hi;       /* least-distance solutions of the n0
@@ -63,6 +65,13 @@ struct cf_smoother {
     double deadline_ms;        /* CLOCK_MONOTONIC ms the epsilon search
                                 * stops at (CF_SEARCH_LIMIT); 0 = none */
     double kkt;                /* last QP's dual residual */
+    double search_tol;         /* |E/eps - 1| the epsilon search stops at */
+    bool exact_qp;             /* the epsilon search solves with the dual
+                                * stage first (after E jumped) */
+    bool jumped;               /* the refinement met a jump of E */
+    const double *feas_v;      /* a feasible point for the next solve ... */
+    bool feas_lazy;            /* ... to be given only if the dual stage
+                                * does not solve it */
 };
 
 /* Prepares a fit of values y at sites t with fit weights w (all n):

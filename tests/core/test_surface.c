@@ -184,7 +184,10 @@ check_run(const struct run *rc)
             nonzero += fabs(av[r]) > 1e-9 * amax;
             continue;
         }
-        over += fabs(av[r]) > fabs(ay[r]) * (1 + 1e-10) + 1e-11 * amax;
+        /* 1e-10 relative to the scale of A y: a row's value carries a
+         * rounding error of about 1e-16 of its terms, far above 1e-10 of
+         * the tiniest jumps themselves */
+        over += fabs(av[r]) > fabs(ay[r]) + 1e-10 * amax;
         int knot = r + 3; /* 1-based knot of row r + 1 */
         if (knot + 1 <= info.n1 || knot - 1 >= info.n2)
             changed_out += fabs(av[r] - ay[r]) > 1e-9 * amax;
