@@ -78,37 +78,32 @@ apply_p(struct cf__qp *qp, const double *c, double *u, struct cf_error *err)
     return cf__linalg_band_cholesky_solve(qp->n, CF__QP_KD, qp->k, LD, u, err);
 }
 
-/* Violation of inequality row i at x (0 when within its bounds); *side
- * is +1 when the lower bound is violated, -1 for the upper one. */
-static double
-violation(const struct cf__qp *qp, int i, const double *x, signed char *side)
-{
-    double v = cf__qp_row_value(qp, i, x);
-    if (v < qp->lo[i]) {
-        *side = 1;
-        return qp->lo[i] - v;
-    }
-    *side = -1;
-    return v > qp->hi[i] ? v - qp->hi[i] : 0.0;
-}
-
 /* The most violated inequality row outside the working set (-1: none
  * above tol). */
 static int
 most_violated(const struct cf__qp *qp, const double *x, double tol,
               signed char *side)
 {
-    int best = -1;
+    int best = -1, n = qp->n;
     double worst = tol;
     for (int i = 0; i < qp->m; i++) {
         if (qp->dual_mark[i])
             continue;
-        signed char sd;
-        double v = violation(qp, i, x, &sd);
-        if (v > worst) {
-            worst = v;
+        /* the row product inline: this scan runs once per step over
+         * every row */
+        const double *row = qp->row + W * i, *xi = x + qp->row_start[i];
+        double v = 0.0;
+        if (qp->row_start[i] + W <= n)
+            v = row[0] * xi[0] + row[1] * xi[1] + row[2] * xi[2] +
+                row[3] * xi[3] + row[4] * xi[4];
+        else
+            v = cf__qp_row_value(qp, i, x);
+        double over = v < qp->lo[i] ? qp->lo[i] - v
+                      : v > qp->hi[i] ? v - qp->hi[i] : 0.0;
+        if (over > worst) {
+            worst = over;
             best = i;
-            *side = sd;
+            *side = v < qp->lo[i] ? 1 : -1;
         }
     }
     return best;
@@ -199,6 +194,13 @@ struct dual {
     int ld;             /* capacity of the working set */
     double *r, *d, *t;  /* dual direction, N'P n_p, scratch */
     double *x, *u, *z, *w; /* iterate, P n_p, primal direction, scratch */
+    /* P n_j of the first working rows, kept while they fit: then the
+     * primal direction needs no second back-solve */
+    int ucap;           /* columns the pool holds (0: none) */
+    bool use_u;         /* every working row has its column */
+    int *uslot;         /* pool column of working row j */
+    int *ufree, nfree;  /* free pool columns */
+    double *upool;      /* ucap columns of n */
 };
 
 static bool
@@ -227,6 +229,11 @@ drop_row(struct cf__qp *qp, struct dual *ds, int j)
         ds->lam[a] = ds->lam[a + 1];
     }
     chol_delete(ds->L, ds->ld, ds->k, j, ds->t);
+    if (ds->use_u) {
+        ds->ufree[ds->nfree++] = ds->uslot[j];
+        for (int a = j; a + 1 < ds->k; a++)
+            ds->uslot[a] = ds->uslot[a + 1];
+    }
     ds->k--;
 }
 
@@ -244,6 +251,14 @@ add_row(struct cf__qp *qp, struct dual *ds, int p, signed char sp, double lp,
     ds->lam[k] = lp;
     qp->dual_mark[p] = 1;
     ds->k = k + 1;
+    if (ds->use_u && ds->nfree > 0) { /* ds->u holds P n_p */
+        int slot = ds->ufree[--ds->nfree];
+        ds->uslot[k] = slot;
+        memcpy(ds->upool + (size_t)slot * qp->n, ds->u,
+               sizeof(double) * (size_t)qp->n);
+    } else {
+        ds->use_u = false;
+    }
     return true;
 }
 
@@ -275,10 +290,21 @@ directions(struct cf__qp *qp, struct dual *ds, int p, signed char sp,
     *z = ds->u;
     if (ds->k > 0) {
         dense_solve(ds->L, ds->ld, ds->k, ds->d, ds->r);
-        direction_rhs(qp, ds, p, sp, true, ds->w);
-        st = apply_p(qp, ds->w, ds->z, err);
-        if (st != CF_OK)
-            return st;
+        if (ds->use_u) { /* z = P n_p - sum_j r_j P n_j */
+            int n = qp->n;
+            memcpy(ds->z, ds->u, sizeof(double) * (size_t)n);
+            for (int j = 0; j < ds->k; j++) {
+                const double *uj = ds->upool + (size_t)ds->uslot[j] * n;
+                double rj = ds->r[j];
+                for (int i = 0; i < n; i++)
+                    ds->z[i] -= rj * uj[i];
+            }
+        } else {
+            direction_rhs(qp, ds, p, sp, true, ds->w);
+            st = apply_p(qp, ds->w, ds->z, err);
+            if (st != CF_OK)
+                return st;
+        }
         *z = ds->z;
     }
     *zn = sp * cf__qp_row_value(qp, p, *z);
@@ -556,7 +582,15 @@ cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
                       .x = qp->dual_x,
                       .u = qp->dual_u,
                       .z = qp->dual_z,
-                      .w = qp->dual_w};
+                      .w = qp->dual_w,
+                      .ucap = qp->dual_ucap,
+                      .use_u = qp->dual_ucap > 0,
+                      .uslot = qp->dual_uslot,
+                      .ufree = qp->dual_ufree,
+                      .nfree = qp->dual_ucap,
+                      .upool = qp->dual_upool};
+    for (int j = 0; j < ds.ucap; j++)
+        ds.ufree[j] = ds.ucap - 1 - j;
     enum cf_status st = apply_p(qp, qp->q, ds.x, err);
     double tol = PTOL * s->eps_primal;
     if (st != CF_OK || !add_equalities(qp, &ds, tol, info, &st, err))

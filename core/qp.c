@@ -75,7 +75,8 @@ cf__qp_size(int n_max, int m_max)
            align8(sizeof(struct event) * 2 * m) + align8(m) * 2 + align8(d * m) +
            align8(d * k * k) + align8(d * 4 * k) + align8(sizeof(int) * k) +
            align8(k) + align8(sizeof(int) * m) + align8(d * m) * 2 + align8(m) +
-           align8(d * n) * 4 + align8(d * LD * n) * 2;
+           align8(d * n) * 4 + align8(d * LD * n) * 2 +
+           align8(d * n * CF__QP_DUAL_UCOLS) + align8(sizeof(int) * CF__QP_DUAL_UCOLS) * 2;
 }
 
 static void *
@@ -135,6 +136,10 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->dual_u = take(&p, d * n);
     qp->dual_z = take(&p, d * n);
     qp->dual_w = take(&p, d * n);
+    qp->dual_ucap = CF__QP_DUAL_UCOLS;
+    qp->dual_upool = take(&p, d * n * CF__QP_DUAL_UCOLS);
+    qp->dual_uslot = take(&p, sizeof(int) * CF__QP_DUAL_UCOLS);
+    qp->dual_ufree = take(&p, sizeof(int) * CF__QP_DUAL_UCOLS);
     qp->kraw = take(&p, d * LD * n);
     qp->kfac = take(&p, d * LD * n);
     qp->kprev_n = 0;
@@ -169,19 +174,6 @@ cf__qp_reset(struct cf__qp *qp, int n, int m)
     qp->act_m = 0;
 }
 
-double
-cf__qp_row_value(const struct cf__qp *qp, int i, const double *b)
-{
-    const double *row = qp->row + W * i;
-    const double *bi = b + qp->row_start[i];
-    int width = qp->n - qp->row_start[i];
-    if (width > W)
-        width = W;
-    double s = 0.0;
-    for (int j = 0; j < width; j++)
-        s += row[j] * bi[j];
-    return s;
-}
 
 void
 cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r)

@@ -32,6 +32,7 @@
 #define CF__QP_LDAB 5      /* CF__QP_KD + 1 */
 #define CF__QP_ROW_WIDTH 5 /* nonzeros per constraint row */
 #define CF__QP_DUAL_MAX 256 /* working rows of the dual stage (at most) */
+#define CF__QP_DUAL_UCOLS 16 /* of them with a stored column P n_j */
 
 /* Stopping rules and limits of one solve. */
 struct cf__qp_settings {
@@ -113,6 +114,9 @@ struct cf__qp {
     unsigned char *dual_mark;  /* m: row not a candidate (working, equality
                                 * or unbounded) */
     double *dual_x, *dual_u, *dual_z, *dual_w; /* n: iterate and directions */
+    int dual_ucap;           /* columns of dual_upool */
+    double *dual_upool;      /* ucap x n: P n_j of working rows */
+    int *dual_uslot, *dual_ufree; /* ucap: their slots, free slots */
 };
 
 /* Bytes for a solver of n_max variables and m_max rows. */
@@ -216,7 +220,27 @@ void cf__qp_band_times(const double *h, int n, const double *x, double *out);
 void cf__qp_add_row_outer(const struct cf__qp *qp, double *k, int i, double w);
 
 /* C_i b for one row. */
-double cf__qp_row_value(const struct cf__qp *qp, int i, const double *b);
+static inline double
+cf__qp_row_value(const struct cf__qp *qp, int i, const double *b)
+{
+    /* inline: the working-set scans call it for every row; the sum runs
+     * from 0 in column order either way (same bits) */
+    const double *row = qp->row + CF__QP_ROW_WIDTH * i;
+    const double *bi = b + qp->row_start[i];
+    int width = qp->n - qp->row_start[i];
+    double s = 0.0;
+    if (width >= CF__QP_ROW_WIDTH) {
+        s += row[0] * bi[0];
+        s += row[1] * bi[1];
+        s += row[2] * bi[2];
+        s += row[3] * bi[3];
+        s += row[4] * bi[4];
+        return s;
+    }
+    for (int j = 0; j < width; j++)
+        s += row[j] * bi[j];
+    return s;
+}
 
 /* r = C b for the current rows (m values). */
 void cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r);
