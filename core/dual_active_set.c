@@ -19,13 +19,14 @@
  * Structure: the operator P = H^-1 is one banded back-solve with ONE
  * Cholesky factor of H per solve (no penalties: the stationarity test is
  * on the original objective); the equality rows join the working set
- * first. The
- * working rows enter only through the small dense matrix S = N'PN (N:
- * their oriented normals), whose Cholesky factor gains a row per added
- * row and takes a rank-one update per dropped one (O(k^2), k at most
- * dual_kmax). So one solve costs one banded factorization and two
- * back-solves per step. When the working set would
- * outgrow the cap, or a step fails numerically, *solved is false, the
+ * first. The working rows enter only through the small dense matrix
+ * S = N'PN (N: their oriented normals), whose Cholesky factor gains a row
+ * per added row and takes a rank-one update per dropped one (O(k^2), k at
+ * most dual_kmax); the first CF__QP_DUAL_UCOLS working rows also keep
+ * their column P n_j. So one solve costs one banded factorization and one
+ * or two back-solves per step. The result must pass the primal-dual
+ * stage's stationarity test. When the working set would outgrow the cap,
+ * a step fails numerically or the test fails, *solved is false, the
  * caller's warm start (b, y, working set) is left as it was, and the
  * other stages take over.
  */
@@ -41,10 +42,13 @@
 #define PTOL 3.0         /* violations below this (x eps_primal) are 0,
                           * as in the exact phase of active_set.c */
 #define DEPENDENT 1e-10  /* z'n_p below this (x n_p'P n_p): dependent */
-#define EXTRA_STEPS 64  /* rows brought to their bound per solve beyond
-                          * the capacity: past that many, the problem has
-                          * too many active rows for this stage (the
-                          * primal-dual one takes over) */
+#define INFEASIBLE 1e6   /* a violation above this (x eps_primal, i.e.
+                          * 1e-7 of the data) that no step can remove is
+                          * reported as infeasibility */
+#define EXTRA_STEPS 64   /* rows brought to their bound per solve beyond
+                          * twice the capacity: past that many, the
+                          * problem has too many active rows for this
+                          * stage (the primal-dual one takes over) */
 
 static inline double
 dmax(double a, double b)
@@ -84,20 +88,12 @@ static int
 most_violated(const struct cf__qp *qp, const double *x, double tol,
               signed char *side)
 {
-    int best = -1, n = qp->n;
+    int best = -1;
     double worst = tol;
     for (int i = 0; i < qp->m; i++) {
         if (qp->dual_mark[i])
             continue;
-        /* the row product inline: this scan runs once per step over
-         * every row */
-        const double *row = qp->row + W * i, *xi = x + qp->row_start[i];
-        double v = 0.0;
-        if (qp->row_start[i] + W <= n)
-            v = row[0] * xi[0] + row[1] * xi[1] + row[2] * xi[2] +
-                row[3] * xi[3] + row[4] * xi[4];
-        else
-            v = cf__qp_row_value(qp, i, x);
+        double v = cf__qp_row_value(qp, i, x);
         double over = v < qp->lo[i] ? qp->lo[i] - v
                       : v > qp->hi[i] ? v - qp->hi[i] : 0.0;
         if (over > worst) {
@@ -541,7 +537,7 @@ prepare(struct cf__qp *qp, struct cf__qp_info *info)
 
 /* Adds every equality row (full steps of either sign); 1 when done. */
 static int
-add_equalities(struct cf__qp *qp, struct dual *ds, double tol,
+add_equalities(struct cf__qp *qp, struct dual *ds, double tol, double eps,
                struct cf__qp_info *info, enum cf_status *st,
                struct cf_error *err)
 {
@@ -549,6 +545,11 @@ add_equalities(struct cf__qp *qp, struct dual *ds, double tol,
         if (!is_equality(qp, i))
             continue;
         int added = satisfy_row(qp, ds, i, 1, tol, info, st, err);
+        if (*st == CF_OK && added < 0 && qp->may_be_infeasible &&
+            fabs(oriented_residual(qp, i, 1, ds->x)) > INFEASIBLE * eps) {
+            info->outcome = CF__QP_INFEASIBLE; /* conflicting equalities */
+            info->primal_res = fabs(oriented_residual(qp, i, 1, ds->x));
+        }
         if (*st != CF_OK || added <= 0)
             return 0;
         qp->dual_mark[i] = 1; /* also when dependent and skipped */
@@ -561,6 +562,7 @@ cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
                   struct cf__qp_info *info, bool *solved, struct cf_error *err)
 {
     *solved = false;
+    info->outcome = CF__QP_MAX_ITER; /* until solved or proven infeasible */
     bool bounded = false;
     for (int i = 0; i < qp->m && !bounded; i++)
         bounded = qp->lo[i] != qp->hi[i] &&
@@ -568,8 +570,8 @@ cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
     if (!bounded)
         return CF_OK; /* equality rows only: cf__qp_solve_equality */
     int kmax = qp->dual_kmax, ne = prepare(qp, info);
-    if (ne < 0 || ne > kmax / 2)
-        return CF_OK; /* many equality rows: the other stages */
+    if (ne < 0 || ne > kmax - 8)
+        return CF_OK; /* too many equality rows: the other stages */
     struct dual ds = {.k = 0,
                       .row = qp->dual_row,
                       .side = qp->dual_side,
@@ -593,7 +595,7 @@ cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
         ds.ufree[j] = ds.ucap - 1 - j;
     enum cf_status st = apply_p(qp, qp->q, ds.x, err);
     double tol = PTOL * s->eps_primal;
-    if (st != CF_OK || !add_equalities(qp, &ds, tol, info, &st, err))
+    if (st != CF_OK || !add_equalities(qp, &ds, tol, s->eps_primal, info, &st, err))
         return st;
     for (int it = 0; it < 2 * kmax + EXTRA_STEPS; it++) {
         info->outer = it + 1;
@@ -621,8 +623,22 @@ cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
             }
         }
         int added = satisfy_row(qp, &ds, p, sp, tol, info, &st, err);
-        if (st != CF_OK || added <= 0)
-            return st; /* infeasible or stuck: the other stages decide */
+        if (st == CF_OK && added < 0) {
+            /* p cannot be met while the working rows hold: a certificate
+             * of infeasibility, trusted where the violation is far above
+             * rounding (the caller's own threshold for "infeasible"), in
+             * the problems the caller says may be infeasible (the
+             * least-distance ones, H well conditioned; the epsilon
+             * search's are feasible by design) */
+            double viol = -oriented_residual(qp, p, sp, ds.x);
+            if (qp->may_be_infeasible && viol > INFEASIBLE * s->eps_primal) {
+                info->outcome = CF__QP_INFEASIBLE;
+                info->primal_res = viol;
+            }
+            return CF_OK;
+        }
+        if (st != CF_OK || added == 0)
+            return st; /* stuck: the other stages decide */
     }
     return CF_OK;
 }

@@ -23,6 +23,7 @@
 #define LOG_RHO_MAX (39.0)  /* rho ~ 8.7e16: theta -> 1 */
 #define EPS_REL_TOL 1e-6    /* |E / epsilon - 1| */
 #define LN10 2.302585092994046
+#define PRE_SEARCH_QPS 16   /* QPs the relaxed start may take */
 
 /* Adds w row'row (row: width entries from column c0) to the band, only
  * the entries whose lower column is >= from. */
@@ -388,7 +389,7 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
         /* the dual stage alone first: when it solves the problem the
          * primal stage's feasible start (a factorization) is not needed */
         st = cf__qp_solve_dual(qp, &s, &info, &solved, err);
-        if (st == CF_OK && !solved) {
+        if (st == CF_OK && !solved && info.outcome != CF__QP_INFEASIBLE) {
             int fact = info.factorizations;
             cf__fit_set_feasible_start(sm, sm->feas_v);
             qp->use_dual = 2; /* tried */
@@ -455,8 +456,9 @@ cf__fit_least_distance(cf_smoother *sm, double *e, bool *feasible,
     memcpy(qp->q, sm->qfu, sizeof(double) * (size_t)nv);
     qp->use_dual = 1; /* few rows bind: the dual active-set stage first */
     qp->reuse_factor = 1; /* the n0 search's bases differ near the TE */
+    qp->may_be_infeasible = 1; /* knot reduction against fixed points */
     enum cf_status st = solve_loaded(sm, e, feasible, err);
-    qp->use_dual = qp->reuse_factor = 0;
+    qp->use_dual = qp->reuse_factor = qp->may_be_infeasible = 0;
     return st;
 }
 
@@ -626,8 +628,11 @@ search(cf_smoother *sm, double epsilon, double s, double step0,
 
 /* The start of the search: the root of E(rho) = epsilon without the
  * jump bounds, to 1e-3 (each of its QPs is one equality-constrained
- * solve, no working set to find). The bounds keep v nearer y, so the
- * constrained root lies below; it is the better start all the same. */
+ * solve, no working set to find). The constrained root lies near it
+ * (within a few percent of rho on the benchmark data), where the
+ * constrained QPs from a distant start would each cost several
+ * working-set iterations. The working set and multipliers are restored
+ * for the constrained search. */
 static enum cf_status
 relaxed_start(cf_smoother *sm, double epsilon, double *s,
               struct cf_step_info *info, struct cf_error *err)
@@ -647,8 +652,15 @@ relaxed_start(cf_smoother *sm, double epsilon, double *s,
     qp->act_valid = 0;
     struct cf_step_info pre = *info;
     sm->search_tol = 1e-3;
+    /* a start is worth a few solves, not many: near rho = 1e-9 the
+     * relaxation can be too ill-conditioned for E to settle */
+    int max_qp = sm->max_qp;
+    if (sm->qp_solves + PRE_SEARCH_QPS < max_qp)
+        sm->max_qp = sm->qp_solves + PRE_SEARCH_QPS;
     enum cf_status st = search(sm, epsilon, *s, LN10, &pre, err);
+    sm->max_qp = max_qp;
     sm->search_tol = EPS_REL_TOL;
+    sm->jumped = false; /* a jump of the relaxation says nothing here */
     memcpy(qp->lo, lo, sizeof(double) * (size_t)nj);
     memcpy(qp->hi, hi, sizeof(double) * (size_t)nj);
     memcpy(qp->y, sm->y_save, sizeof(double) * (size_t)m);
@@ -676,7 +688,8 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
     if (s != s0)
         step0 = 0.1; /* the constrained root is near */
     st = search(sm, epsilon, s, step0, info, err);
-    if (st == CF_OK && sm->jumped && budget_left(sm)) {
+    if (st == CF_OK && sm->jumped && info->outcome == CF_SEARCH_LIMIT &&
+        budget_left(sm)) {
         /* once more from where it stopped, every QP solved by the dual
          * stage first: exact and independent of the warm start, so E is
          * continuous in rho again */

@@ -146,6 +146,7 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->reuse_factor = 0;
     qp->dual_ne = 0;
     qp->use_dual = 0;
+    qp->may_be_infeasible = 0;
     qp->act_valid = 0;
     qp->k_valid = 0;
     qp->sigma = 0.0;
@@ -648,7 +649,7 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
     }
     if (qp->use_dual == 1 && bounded) {
         st = cf__qp_solve_dual(qp, s, info, &solved, err);
-        if (st != CF_OK || solved)
+        if (st != CF_OK || solved || info->outcome == CF__QP_INFEASIBLE)
             return st;
     }
     st = cf__qp_solve_active_set(qp, s, info, &solved, err);
@@ -657,7 +658,7 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
     if (!qp->use_dual) {
         /* the guesses cycled: the dual method is exact where it applies */
         st = cf__qp_solve_dual(qp, s, info, &solved, err);
-        if (st != CF_OK || solved)
+        if (st != CF_OK || solved || info->outcome == CF__QP_INFEASIBLE)
             return st;
     }
     if (qp->has_feas) {

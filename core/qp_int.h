@@ -97,6 +97,7 @@ struct cf__qp {
     double sigma;    /* proximal weight used in the last solve */
     int use_dual;    /* the dual active-set stage: 0 after the primal-dual
                       * one, 1 first, 2 not (already tried) */
+    int may_be_infeasible; /* the dual stage may report infeasibility */
     /* the last matrix factored by cf__qp_factor and its factor */
     double *kraw, *kfac; /* LDAB x n_max each */
     int kprev_n;         /* its size; 0: none */
