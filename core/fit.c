@@ -572,9 +572,9 @@ next_step(double s0, double f0, double s1, double f1, double step)
     return step > 0.0 ? len : -len;
 }
 
-/* The search from s = ln rho: decades (then secant steps) until E -
- * epsilon changes sign, then the refinement, to |E/eps - 1| <=
- * sm->search_tol. */
+/* The search from s = ln rho: steps of step0 (0: 0.1 if E is within 10%
+ * of epsilon at s, else a decade), then secant steps, until E - epsilon
+ * changes sign, then the refinement, to |E/eps - 1| <= sm->search_tol. */
 static enum cf_status
 search(cf_smoother *sm, double epsilon, double s, double step0,
        struct cf_step_info *info, struct cf_error *err)
@@ -589,6 +589,8 @@ search(cf_smoother *sm, double epsilon, double s, double step0,
         info->outcome = CF_REACHED;
         return CF_OK;
     }
+    if (step0 <= 0.0) /* near a root found elsewhere */
+        step0 = fabs(f) < 0.1 ? 0.1 : LN10;
     double step = f > 0.0 ? step0 : -step0;
     double sp = s, fp = f;
     while (budget_left(sm)) {
@@ -686,7 +688,7 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
     if (st != CF_OK)
         return st;
     if (s != s0)
-        step0 = 0.1; /* the constrained root is near */
+        step0 = 0.0; /* the constrained root is near: search decides */
     st = search(sm, epsilon, s, step0, info, err);
     if (st == CF_OK && sm->jumped && info->outcome == CF_SEARCH_LIMIT &&
         budget_left(sm)) {
