@@ -407,8 +407,14 @@ solve_refined(struct cf__qp *qp, const double *c, double *x, double *r,
     enum cf_status st = apply_p(qp, c, x, err);
     for (int it = 0; it < 2 && st == CF_OK; it++) {
         cf__qp_band_times(qp->h, n, x, r);
-        for (int j = 0; j < n; j++)
+        double rmax = 0.0, scale = 0.0;
+        for (int j = 0; j < n; j++) {
+            scale = dmax(scale, fabs(r[j]) + fabs(c[j]));
             r[j] += c[j];
+            rmax = dmax(rmax, fabs(r[j]));
+        }
+        if (rmax <= 1e-14 * scale)
+            break; /* at rounding level already: no correction */
         double *dx = r; /* in place: r becomes the correction */
         st = apply_p(qp, r, dx, err);
         double dmx = 0.0, xmx = 0.0;

@@ -9,9 +9,11 @@
  * dual stage holds. The dual stage (Goldfarb-Idnani) and the primal-dual
  * stage must reach the same unique minimiser, and each result must meet
  * the KKT conditions: feasibility, stationarity, multiplier signs and
- * complementarity.
+ * complementarity. The factorization that keeps equal leading columns
+ * must match a full one bit for bit.
  */
 #include "../check.h"
+#include "core/linalg.h"
 #include "core/qp_int.h"
 
 #include <stdlib.h>
@@ -326,6 +328,47 @@ too_many_active(void)
     problem_clear(&p);
 }
 
+/* cf__qp_factor with its leading columns kept gives the same factor, bit
+ * for bit, as a full banded Cholesky: two matrices equal in their first
+ * columns (the n0 search's case), factored one after the other. */
+static void
+factor_reuse(void)
+{
+    int n = 300;
+    struct problem p;
+    problem_init(&p, n, 1);
+    unsigned long long st = 5;
+    fill_objective(&p, &st, 1.0);
+    struct cf__qp *qp = &p.qp;
+    double *second = malloc(sizeof(double) * LD * n);
+    double *full = malloc(sizeof(double) * LD * n);
+    struct cf_error err;
+    cf_error_init(&err);
+    qp->reuse_factor = 1;
+    memcpy(qp->k, qp->h, sizeof(double) * LD * n);
+    CHECK(cf__qp_factor(qp, &err) == CF_OK, "reuse: first factor");
+    /* the second matrix differs from column 240 on, and is 20 smaller */
+    memcpy(second, qp->h, sizeof(double) * LD * n);
+    for (int j = 240; j < n; j++)
+        second[LD * j] += 0.75;
+    qp->n = n - 20;
+    memcpy(qp->k, second, sizeof(double) * LD * (n - 20));
+    CHECK(cf__qp_factor(qp, &err) == CF_OK, "reuse: second factor");
+    memcpy(full, second, sizeof(double) * LD * (n - 20));
+    CHECK(cf__linalg_band_cholesky(n - 20, CF__QP_KD, full, LD, &err) == CF_OK,
+          "reuse: reference factor");
+    int differ = 0;
+    for (int j = 0; j < n - 20; j++)
+        for (int a = 0; a < LD && j + a < n - 20; a++)
+            differ += memcmp(&qp->k[a + LD * j], &full[a + LD * j],
+                             sizeof(double)) != 0;
+    CHECK(differ == 0, "reuse: %d factor entries differ from a full "
+                       "factorization", differ);
+    free(second);
+    free(full);
+    problem_clear(&p);
+}
+
 int
 main(void)
 {
@@ -346,5 +389,6 @@ main(void)
     CHECK(binding_max >= 16, "up to %d rows bound", binding_max);
     conflict();
     too_many_active();
+    factor_reuse();
     return check_summary("test_qp");
 }
