@@ -48,26 +48,10 @@ dmax(double a, double b)
     return a > b ? a : b;
 }
 
-static int
-width_of(const struct cf__qp *qp, int i)
-{
-    int w = qp->n - qp->row_start[i];
-    return w < W ? w : W;
-}
-
 static double
 row_dot(const struct cf__qp *qp, int i, const double *x)
 {
     return cf__qp_row_value(qp, i, x);
-}
-
-static void
-row_axpy(const struct cf__qp *qp, int i, double alpha, double *x)
-{
-    const double *row = qp->row + W * i;
-    double *xi = x + qp->row_start[i];
-    for (int a = 0; a < width_of(qp, i); a++)
-        xi[a] += alpha * row[a];
 }
 
 static double
@@ -75,7 +59,7 @@ row_norm1(const struct cf__qp *qp, int i)
 {
     const double *row = qp->row + W * i;
     double s = 0.0;
-    for (int a = 0; a < width_of(qp, i); a++)
+    for (int a = 0; a < cf__qp_row_width(qp, i); a++)
         s = dmax(s, fabs(row[a]));
     return s;
 }
@@ -87,7 +71,7 @@ penalty_of(const struct cf__qp *qp, int i, double hscale)
     const double *row = qp->row + W * i;
     int c0 = qp->row_start[i];
     double dual = 0.0;
-    for (int a = 0; a < width_of(qp, i); a++) {
+    for (int a = 0; a < cf__qp_row_width(qp, i); a++) {
         double hjj = qp->h[LD * (c0 + a)];
         if (hjj < 1e-300 * hscale || !(hjj > 0.0))
             hjj = hscale;
@@ -168,7 +152,7 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
         for (int i = 0; i < qp->m; i++) {
             if (qp->act[i] == 0)
                 continue;
-            row_axpy(qp, i, qp->y[i], g);
+            cf__qp_row_axpy(qp, i, qp->y[i], g);
             gscale = dmax(gscale, fabs(qp->y[i]) * row_norm1(qp, i));
             double r = row_dot(qp, i, qp->b) - target(qp, i);
             qp->cb[i] = r;
@@ -187,7 +171,7 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
         }
         for (int i = 0; i < qp->m; i++)
             if (qp->act[i] != 0)
-                row_axpy(qp, i, -qp->pmu[i] * qp->cb[i], rhs);
+                cf__qp_row_axpy(qp, i, -qp->pmu[i] * qp->cb[i], rhs);
         enum cf_status st =
             cf__linalg_band_cholesky_solve(n, CF__QP_KD, qp->k, LD, rhs, err);
         if (st != CF_OK)
@@ -277,7 +261,7 @@ cf__qp_final_residuals(struct cf__qp *qp, struct cf__qp_info *info)
         qp->g[j] += qp->q[j];
     for (int i = 0; i < qp->m; i++)
         if (qp->y[i] != 0.0)
-            row_axpy(qp, i, qp->y[i], qp->g);
+            cf__qp_row_axpy(qp, i, qp->y[i], qp->g);
     double dr = 0.0;
     for (int j = 0; j < n; j++)
         dr = dmax(dr, fabs(qp->g[j]));
@@ -361,7 +345,7 @@ cf__qp_solve_equality(struct cf__qp *qp, const struct cf__qp_settings *s,
     for (int i = 0; i < qp->m; i++)
         if (qp->act[i] == 2) {
             pr = dmax(pr, fabs(row_dot(qp, i, qp->b) - qp->lo[i]));
-            row_axpy(qp, i, qp->y[i], qp->g);
+            cf__qp_row_axpy(qp, i, qp->y[i], qp->g);
         }
     for (int j = 0; j < qp->n; j++)
         dr = dmax(dr, fabs(qp->g[j]));
@@ -390,7 +374,7 @@ cf__qp_penalize_equalities(struct cf__qp *qp, double *qt)
         double mu = penalty_of(qp, i, hscale);
         qp->pmu[i] = mu;
         cf__qp_add_row_outer(qp, qp->k, i, mu);
-        row_axpy(qp, i, -mu * qp->lo[i], qt);
+        cf__qp_row_axpy(qp, i, -mu * qp->lo[i], qt);
     }
     qp->k_valid = 0;
 }

@@ -56,22 +56,6 @@ dmax(double a, double b)
     return a > b ? a : b;
 }
 
-static int
-width_of(const struct cf__qp *qp, int i)
-{
-    int w = qp->n - qp->row_start[i];
-    return w < W ? w : W;
-}
-
-static void
-row_axpy(const struct cf__qp *qp, int i, double alpha, double *x)
-{
-    const double *row = qp->row + W * i;
-    double *xi = x + qp->row_start[i];
-    for (int a = 0; a < width_of(qp, i); a++)
-        xi[a] += alpha * row[a];
-}
-
 /* u = P w with w = -c, i.e. u = -H^-1 c: one banded back-solve with the
  * factor of H in qp->k. */
 static enum cf_status
@@ -264,10 +248,10 @@ direction_rhs(const struct cf__qp *qp, const struct dual *ds, int p,
               signed char sp, bool with_working, double *c)
 {
     memset(c, 0, sizeof(double) * (size_t)qp->n);
-    row_axpy(qp, p, -(double)sp, c);
+    cf__qp_row_axpy(qp, p, -(double)sp, c);
     if (with_working)
         for (int j = 0; j < ds->k; j++)
-            row_axpy(qp, ds->row[j], ds->r[j] * ds->side[j], c);
+            cf__qp_row_axpy(qp, ds->row[j], ds->r[j] * ds->side[j], c);
 }
 
 /* The primal direction z = P(n_p - N r) for candidate p, with u = P n_p,
@@ -442,7 +426,7 @@ recompute(struct cf__qp *qp, double tol, struct dual *ds, bool *ok,
     for (int it = 0; it < 6; it++) {
         memcpy(ds->w, qp->q, sizeof(double) * (size_t)qp->n);
         for (int j = 0; j < ds->k; j++)
-            row_axpy(qp, ds->row[j], -ds->side[j] * ds->lam[j], ds->w);
+            cf__qp_row_axpy(qp, ds->row[j], -ds->side[j] * ds->lam[j], ds->w);
         enum cf_status st = solve_refined(qp, ds->w, ds->x, ds->u, err);
         if (st != CF_OK)
             return st;
@@ -491,9 +475,9 @@ stationary(const struct cf__qp *qp, const struct dual *ds)
         double y = qp->dual_ye[i];
         if (y == 0.0)
             continue;
-        row_axpy(qp, i, y, g);
+        cf__qp_row_axpy(qp, i, y, g);
         const double *row = qp->row + W * i;
-        for (int a = 0; a < width_of(qp, i); a++)
+        for (int a = 0; a < cf__qp_row_width(qp, i); a++)
             scale = dmax(scale, fabs(y * row[a]));
     }
     double gmax = 0.0;

@@ -628,6 +628,50 @@ search(cf_smoother *sm, double epsilon, double s, double step0,
     return CF_OK;
 }
 
+/* What drop_jump_bounds keeps aside besides the arrays in sm->y_save
+ * (bounds, multipliers) and sm->act_save (working set). */
+struct kept_state {
+    int act_valid, act_m;
+};
+
+/* The relaxation of the loaded problem: the jump rows' bounds dropped,
+ * the working set cleared; bounds, multipliers and working set kept
+ * aside for restore_jump_bounds. */
+static struct kept_state
+drop_jump_bounds(cf_smoother *sm)
+{
+    struct cf__qp *qp = &sm->qp;
+    int m = qp->m, nj = sm->nj;
+    double *lo = sm->y_save + sm->m_save, *hi = lo + sm->m_save;
+    memcpy(lo, qp->lo, sizeof(double) * (size_t)nj);
+    memcpy(hi, qp->hi, sizeof(double) * (size_t)nj);
+    memcpy(sm->y_save, qp->y, sizeof(double) * (size_t)m);
+    memcpy(sm->act_save, qp->act, (size_t)m);
+    struct kept_state kept = {qp->act_valid, qp->act_m};
+    for (int r = 0; r < nj; r++) {
+        qp->lo[r] = -HUGE_VAL;
+        qp->hi[r] = HUGE_VAL;
+    }
+    qp->act_valid = 0;
+    return kept;
+}
+
+/* Undoes drop_jump_bounds (the primal iterate b stays the relaxation's). */
+static void
+restore_jump_bounds(cf_smoother *sm, struct kept_state kept)
+{
+    struct cf__qp *qp = &sm->qp;
+    int m = qp->m, nj = sm->nj;
+    const double *lo = sm->y_save + sm->m_save, *hi = lo + sm->m_save;
+    memcpy(qp->lo, lo, sizeof(double) * (size_t)nj);
+    memcpy(qp->hi, hi, sizeof(double) * (size_t)nj);
+    memcpy(qp->y, sm->y_save, sizeof(double) * (size_t)m);
+    memcpy(qp->act, sm->act_save, (size_t)m);
+    qp->act_valid = kept.act_valid;
+    qp->act_m = kept.act_m;
+    qp->k_valid = 0;
+}
+
 /* The start of the search: the root of E(rho) = epsilon without the
  * jump bounds, to 1e-3 (each of its QPs is one equality-constrained
  * solve, no working set to find). The constrained root lies near it
@@ -639,19 +683,7 @@ static enum cf_status
 relaxed_start(cf_smoother *sm, double epsilon, double *s,
               struct cf_step_info *info, struct cf_error *err)
 {
-    struct cf__qp *qp = &sm->qp;
-    int m = qp->m, nj = sm->nj;
-    double *lo = sm->y_save + sm->m_save, *hi = lo + sm->m_save;
-    memcpy(lo, qp->lo, sizeof(double) * (size_t)nj);
-    memcpy(hi, qp->hi, sizeof(double) * (size_t)nj);
-    memcpy(sm->y_save, qp->y, sizeof(double) * (size_t)m);
-    memcpy(sm->act_save, qp->act, (size_t)m);
-    int act_valid = qp->act_valid, act_m = qp->act_m;
-    for (int r = 0; r < nj; r++) {
-        qp->lo[r] = -HUGE_VAL;
-        qp->hi[r] = HUGE_VAL;
-    }
-    qp->act_valid = 0;
+    struct kept_state kept = drop_jump_bounds(sm);
     struct cf_step_info pre = *info;
     sm->search_tol = 1e-3;
     /* a start is worth a few solves, not many: near rho = 1e-9 the
@@ -663,13 +695,7 @@ relaxed_start(cf_smoother *sm, double epsilon, double *s,
     sm->max_qp = max_qp;
     sm->search_tol = EPS_REL_TOL;
     sm->jumped = false; /* a jump of the relaxation says nothing here */
-    memcpy(qp->lo, lo, sizeof(double) * (size_t)nj);
-    memcpy(qp->hi, hi, sizeof(double) * (size_t)nj);
-    memcpy(qp->y, sm->y_save, sizeof(double) * (size_t)m);
-    memcpy(qp->act, sm->act_save, (size_t)m);
-    qp->act_valid = act_valid;
-    qp->act_m = act_m;
-    qp->k_valid = 0;
+    restore_jump_bounds(sm, kept);
     if (st == CF_OK && pre.outcome == CF_REACHED)
         *s = log(pre.rho);
     return st;
@@ -738,22 +764,11 @@ static enum cf_status
 relaxed_bound(cf_smoother *sm, double *e, bool *exact, struct cf_error *err)
 {
     struct cf__qp *qp = &sm->qp;
-    int m = qp->m, nj = sm->nj;
-    double *lo = sm->y_save + sm->m_save, *hi = lo + sm->m_save;
-    memcpy(lo, qp->lo, sizeof(double) * (size_t)nj);
-    memcpy(hi, qp->hi, sizeof(double) * (size_t)nj);
-    memcpy(sm->y_save, qp->y, sizeof(double) * (size_t)m);
-    memcpy(sm->act_save, qp->act, (size_t)m);
-    int act_valid = qp->act_valid, act_m = qp->act_m;
-    for (int r = 0; r < nj; r++) {
-        qp->lo[r] = -HUGE_VAL;
-        qp->hi[r] = HUGE_VAL;
-    }
-    qp->act_valid = 0;
+    int nj = sm->nj;
+    struct kept_state kept = drop_jump_bounds(sm);
     bool feasible = true;
     enum cf_status st = cf__fit_least_distance(sm, e, &feasible, err);
-    memcpy(qp->lo, lo, sizeof(double) * (size_t)nj);
-    memcpy(qp->hi, hi, sizeof(double) * (size_t)nj);
+    restore_jump_bounds(sm, kept);
     *exact = false;
     if (st == CF_OK && feasible) {
         /* does the relaxed solution keep every jump bound? */
@@ -765,11 +780,6 @@ relaxed_bound(cf_smoother *sm, double *e, bool *exact, struct cf_error *err)
         }
         *exact = inside;
     }
-    memcpy(qp->y, sm->y_save, sizeof(double) * (size_t)m);
-    memcpy(qp->act, sm->act_save, (size_t)m);
-    qp->act_valid = act_valid;
-    qp->act_m = act_m;
-    qp->k_valid = 0;
     if (st == CF_OK && !feasible)
         *e = 0.0; /* no information */
     return st;

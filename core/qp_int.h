@@ -221,6 +221,24 @@ void cf__qp_band_times(const double *h, int n, const double *x, double *out);
 void cf__qp_add_row_outer(const struct cf__qp *qp, double *k, int i, double w);
 
 /* C_i b for one row. */
+/* Entries of row i inside the variables (5, fewer at the last columns). */
+static inline int
+cf__qp_row_width(const struct cf__qp *qp, int i)
+{
+    int w = qp->n - qp->row_start[i];
+    return w < CF__QP_ROW_WIDTH ? w : CF__QP_ROW_WIDTH;
+}
+
+/* x += alpha C_i'. */
+static inline void
+cf__qp_row_axpy(const struct cf__qp *qp, int i, double alpha, double *x)
+{
+    const double *row = qp->row + CF__QP_ROW_WIDTH * i;
+    double *xi = x + qp->row_start[i];
+    for (int a = 0; a < cf__qp_row_width(qp, i); a++)
+        xi[a] += alpha * row[a];
+}
+
 static inline double
 cf__qp_row_value(const struct cf__qp *qp, int i, const double *b)
 {
