@@ -224,7 +224,7 @@ equal_prefix(const double *a, int n, const double *b, int nb)
     int j = 0;
     while (j < lim && memcmp(a + LD * j, b + LD * j, sizeof(double) * LD) == 0)
         j++;
-    return j > 0 ? j : 0;
+    return j;
 }
 
 enum cf_status
