@@ -921,14 +921,14 @@ try_n0(cf_smoother *sm, int n0, double target, bool *good,
  * removed knot of noisy data costs about the same error energy), so the
  * steps down follow the secant of E^2 over the last two admitted n0,
  * lengthened by a quarter and at most four times the last step; once a
- * bad n0 is found, bisection. An admitted n0 whose relaxed solution
- * keeps the bounds is proven good (*top). Most searches end within a
- * few knots of n - 4, in a handful of relaxed solves. */
+ * bad n0 is found, bisection. The bounds are the penalised ones, so an
+ * admitted n0 is never proven good here. Most searches end within a few
+ * knots of n - 4 (top), in a handful of solves. */
 static enum cf_status
-relaxed_descent(cf_smoother *sm, double target, int *bad, int *top,
+relaxed_descent(cf_smoother *sm, double target, int *bad, int top,
                 struct cf_step_info *info, struct cf_error *err)
 {
-    int adm = *top, prev = -1, step = 1;
+    int adm = top, prev = -1, step = 1;
     double t2 = target * target, g_adm = 0.0, g_prev = 0.0;
     if (info->n0_tries > 0)
         g_adm = info->n0_error[info->n0_tries - 1] *
@@ -949,8 +949,6 @@ relaxed_descent(cf_smoother *sm, double target, int *bad, int *top,
             descending = false;
             continue;
         }
-        if (exact && c < *top)
-            *top = c;
         prev = adm;
         g_prev = g_adm;
         adm = c;
@@ -998,10 +996,10 @@ cf__fit_search_n0(cf_smoother *sm, int lo, double target,
     }
     /* bad: proven bad (lo - 1: below the range); top: good when top_ok */
     int bad = lo - 1, top = hi;
-    st = relaxed_descent(sm, target, &bad, &top, info, err);
+    st = relaxed_descent(sm, target, &bad, top, info, err);
     if (st != CF_OK)
         return st;
-    bool top_ok = top < hi || exact;
+    bool top_ok = exact; /* n - 4's relaxation kept the bounds */
     /* every n0 <= bad is bad; exact solves between bad and top */
     int k = bad + 1;
     for (int stride = 1; k < top; stride *= 2) {
