@@ -39,6 +39,8 @@
 #define YTOL 1e-11       /* multipliers below this (x max |y|) are 0 */
 #define PTOL 3.0         /* violations below this (x eps_primal) are 0 */
 #define LOOSE 1e6        /* both scaled up in the first phase */
+#define LOOSE_REL 1e-6   /* the first phase's violation threshold at most
+                          * this fraction of the row's own bound */
 #define MAX_REFINE 60    /* multiplier updates per equality subproblem */
 
 /* max without libm's NaN handling (fmax is a library call at -O2) */
@@ -46,6 +48,12 @@ static inline double
 dmax(double a, double b)
 {
     return a > b ? a : b;
+}
+
+static inline double
+dmin(double a, double b)
+{
+    return a < b ? a : b;
 }
 
 static double
@@ -218,9 +226,17 @@ update_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
             na = 0, score = qp->y[i], kind = 1;
         } else if (a == 0) {
             double v = row_dot(qp, i, qp->b);
-            if (v > qp->hi[i] + ptol)
+            /* a row with a small bound (near the LE) must not hide a
+             * violation that is large for it behind the loose threshold:
+             * left free, it flips in and out in the exact phase */
+            double pt = ptol;
+            if (loose > 1.0)
+                pt = dmax(PTOL * s->eps_primal,
+                          dmin(ptol, LOOSE_REL * dmax(fabs(qp->hi[i]),
+                                                      fabs(qp->lo[i]))));
+            if (v > qp->hi[i] + pt)
                 na = 1, score = v - qp->hi[i], kind = 2;
-            else if (v < qp->lo[i] - ptol)
+            else if (v < qp->lo[i] - pt)
                 na = -1, score = qp->lo[i] - v, kind = 2;
         }
         if (na == a)

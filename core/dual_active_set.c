@@ -25,10 +25,15 @@
  * most dual_kmax); the first CF__QP_DUAL_UCOLS working rows also keep
  * their column P n_j. So one solve costs one banded factorization and one
  * or two back-solves per step. The result must pass the primal-dual
- * stage's stationarity test. When the working set would outgrow the cap,
- * a step fails numerically or the test fails, *solved is false, the
- * caller's warm start (b, y, working set) is left as it was, and the
- * other stages take over.
+ * stage's stationarity test. When the working set would outgrow the cap
+ * or a step fails numerically, *solved is false, the caller's warm start
+ * (b, y, working set) is left as it was, and the other stages take over.
+ * When the iteration finished but its answer fails the accuracy tests
+ * (nearly dependent working rows: fixed points with the jump rows next
+ * to them), its working set, multipliers and iterate become that warm
+ * start instead (qp->dual_handoff): the primal-dual stage's regularised
+ * solves cope with such rows and usually settle from there in one or two
+ * updates, where from the caller's guess they tend to cycle.
  */
 #include "qp_int.h"
 
@@ -547,11 +552,23 @@ add_equalities(struct cf__qp *qp, struct dual *ds, double tol, double eps,
     return 1;
 }
 
+/* The finished iteration's working set, multipliers and iterate into the
+ * solver's state as the primal-dual stage's warm start, when they are not
+ * accurate enough to be the answer (see the top of this file). */
+static void
+hand_off(struct cf__qp *qp, const struct dual *ds)
+{
+    original_multipliers(qp, ds);
+    commit(qp, ds);
+    qp->dual_handoff = 1;
+}
+
 enum cf_status
 cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
                   struct cf__qp_info *info, bool *solved, struct cf_error *err)
 {
     *solved = false;
+    qp->dual_handoff = 0;
     info->outcome = CF__QP_MAX_ITER; /* until solved or proven infeasible */
     bool bounded = false;
     for (int i = 0; i < qp->m && !bounded; i++)
@@ -596,13 +613,19 @@ cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
              * multipliers and check that point */
             bool ok;
             st = recompute(qp, s->eps_primal, &ds, &ok, err);
-            if (st != CF_OK || !ok || !signs_hold(qp, &ds))
+            if (st != CF_OK)
                 return st;
+            if (!ok || !signs_hold(qp, &ds)) {
+                hand_off(qp, &ds);
+                return CF_OK;
+            }
             p = most_violated(qp, ds.x, tol, &sp);
             if (p < 0) {
                 original_multipliers(qp, &ds);
-                if (!stationary(qp, &ds))
-                    return CF_OK; /* not accurate enough: other stages */
+                if (!stationary(qp, &ds)) {
+                    hand_off(qp, &ds); /* not accurate enough */
+                    return CF_OK;
+                }
             }
             if (p < 0) {
                 commit(qp, &ds);

@@ -918,10 +918,12 @@ try_n0(cf_smoother *sm, int n0, double target, bool *good,
  * largest n0 whose relaxation bound already exceeds the target (*bad,
  * everything below it is bad too) next to the smallest one it admits.
  * Near the top E_relax(n0)^2 grows about linearly as knots go (each
- * removed knot of noisy data costs about the same error energy), so the
- * steps down follow the secant of E^2 over the last two admitted n0,
- * lengthened by a quarter and at most four times the last step; once a
- * bad n0 is found, bisection. The bounds are the penalised ones, so an
+ * removed knot of noisy data costs about the same error energy), and a
+ * little faster further down, so the secant of E^2 over the last two
+ * admitted n0 overestimates the knots that may go: the step down is the
+ * whole number of knots it predicts (at least 1, at most four times the
+ * last step), which usually lands just past the last admitted n0; once
+ * a bad n0 is found, bisection. The bounds are the penalised ones, so an
  * admitted n0 is never proven good here. Most searches end within a few
  * knots of n - 4 (top), in a handful of solves. */
 static enum cf_status
@@ -954,8 +956,8 @@ relaxed_descent(cf_smoother *sm, double target, int *bad, int top,
         adm = c;
         g_adm = e * e;
         double kappa = (g_adm - g_prev) / (double)(prev - adm);
-        double knots = kappa > 0.0 ? 1.25 * (t2 - g_adm) / kappa : 2.0 * step;
-        int next = knots < 1.0 ? 1 : (knots > 4.0 * step ? 4 * step : (int)ceil(knots));
+        double knots = kappa > 0.0 ? (t2 - g_adm) / kappa : 2.0 * step;
+        int next = knots < 1.0 ? 1 : (knots > 4.0 * step ? 4 * step : (int)knots);
         step = next;
     }
     return CF_OK;

@@ -137,6 +137,7 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->dual_z = take(&p, d * n);
     qp->dual_w = take(&p, d * n);
     qp->dual_ucap = CF__QP_DUAL_UCOLS;
+    qp->dual_handoff = 0;
     qp->dual_upool = take(&p, d * n * CF__QP_DUAL_UCOLS);
     qp->dual_uslot = take(&p, sizeof(int) * CF__QP_DUAL_UCOLS);
     qp->dual_ufree = take(&p, sizeof(int) * CF__QP_DUAL_UCOLS);
@@ -660,6 +661,12 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
         st = cf__qp_solve_dual(qp, s, info, &solved, err);
         if (st != CF_OK || solved || info->outcome == CF__QP_INFEASIBLE)
             return st;
+        if (qp->dual_handoff) {
+            /* its working set is close: the primal-dual method again */
+            st = cf__qp_solve_active_set(qp, s, info, &solved, err);
+            if (st != CF_OK || solved)
+                return st;
+        }
     }
     if (qp->has_feas) {
         int fact0 = info->factorizations, newton0 = info->newton;

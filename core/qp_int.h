@@ -116,6 +116,8 @@ struct cf__qp {
                                 * or unbounded) */
     double *dual_x, *dual_u, *dual_z, *dual_w; /* n: iterate and directions */
     int dual_ucap;           /* columns of dual_upool */
+    int dual_handoff;        /* the last dual solve ended inaccurate and
+                              * left its working set as the warm start */
     double *dual_upool;      /* ucap x n: P n_j of working rows */
     int *dual_uslot, *dual_ufree; /* ucap: their slots, free slots */
 };
@@ -165,8 +167,11 @@ enum cf_status cf__qp_solve_primal(struct cf__qp *qp,
  * each add or drop one inequality row, with the working rows in a dense
  * Schur complement of at most dual_kmax rows. For problems with few
  * active rows at the solution (least-distance problems). On success b, y
- * and the working set hold the exact solution; otherwise (*solved false:
- * the cap, an infeasible row or a numerical failure) they are untouched. */
+ * and the working set hold the exact solution. Otherwise (*solved false)
+ * they are untouched after the cap, an infeasible row or a numerical
+ * failure; after an iteration that finished but failed the accuracy
+ * tests they hold its working set as a warm start and qp->dual_handoff
+ * is 1 (0 in every other case). */
 enum cf_status cf__qp_solve_dual(struct cf__qp *qp,
                                  const struct cf__qp_settings *s,
                                  struct cf__qp_info *info, bool *solved,
