@@ -557,6 +557,11 @@ main(void)
         {"rae2822_grid.dat", CF_UPPER, 0.005, 0.0, 1.0},
         {"naca0012_inv_grid.dat", CF_UPPER, 0.001, 0.1, 0.9},
         {"se2a_root.dat", CF_UPPER, 0.01, 0.0, 1.0},
+        /* fixed points next to free jump rows: the dual stage's answer is
+         * inaccurate there and hands its working set on (the second
+         * stopped at the QP budget before) */
+        {"prefoil_rae2822.dat", CF_LOWER, 0.05, 0.04, 0.96},
+        {"s1223.dat", CF_LOWER, 0.02, 0.5, 1.0},
     };
     for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++)
         check_run(&runs[k]);
