@@ -114,6 +114,8 @@ assemble_bands(cf_smoother *sm, struct cf_error *err)
     return CF_OK;
 }
 
+static void feasible_start_now(void *ctx);
+
 enum cf_status
 cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
                 const double *w, int n, struct cf_error *err)
@@ -147,6 +149,9 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     sm->lo_ok = sm->hi_ok = false;
     cf__qp_reset(&sm->qp, n, 2 * n + CF_MAX_STATIONS + 1);
     sm->qp.has_feas = 0;
+    sm->qp.feas_source = feasible_start_now;
+    sm->qp.feas_ctx = sm;
+    sm->feas_pending = false;
     return CF_OK;
 }
 
@@ -286,6 +291,7 @@ cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
         memset(qp->b, 0, sizeof(double) * (size_t)sm->basis->n);
         qp->k_valid = 0;
         qp->has_feas = 0;
+        sm->feas_pending = false;
     }
     int rows_n0 = sm->rows_n0, frozen_lo = sm->frozen_lo;
     choose_frozen(sm);
@@ -383,23 +389,7 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
     s.eps_dual = 1e-12 * (qs > hs * scale ? qs : hs * scale);
     struct cf__qp_info info;
     memset(&info, 0, sizeof info);
-    enum cf_status st = CF_OK;
-    bool solved = false;
-    if (qp->use_dual && sm->feas_lazy) {
-        /* the dual stage alone first: when it solves the problem the
-         * primal stage's feasible start (a factorization) is not needed */
-        st = cf__qp_solve_dual(qp, &s, &info, &solved, err);
-        if (st == CF_OK && !solved && info.outcome != CF__QP_INFEASIBLE) {
-            int fact = info.factorizations;
-            cf__fit_set_feasible_start(sm, sm->feas_v);
-            qp->use_dual = 2; /* tried */
-            st = cf__qp_solve(qp, &s, &info, err);
-            info.factorizations += fact + 1;
-        }
-    } else {
-        st = cf__qp_solve(qp, &s, &info, err);
-    }
-    sm->feas_lazy = false;
+    enum cf_status st = cf__qp_solve(qp, &s, &info, err);
     sm->qp_solves++;
     sm->factorizations += info.factorizations;
     if (st == CF_OK && info.outcome != CF__QP_SOLVED &&
@@ -705,7 +695,7 @@ enum cf_status
 cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
                        struct cf_step_info *info, struct cf_error *err)
 {
-    cf__fit_set_feasible_start(sm, sm->hi_ok ? sm->v_hi : NULL);
+    cf__fit_request_feasible_start(sm, sm->hi_ok ? sm->v_hi : NULL);
     double s = info->rho > 0.0 ? log(info->rho) : 0.0;
     sm->search_tol = EPS_REL_TOL;
     sm->exact_qp = sm->jumped = false;
@@ -724,23 +714,38 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
         sm->exact_qp = true;
         st = search(sm, epsilon, log(info->rho), 0.01, info, err);
     }
+    sm->feas_pending = false;
     return st;
 }
 
 void
-cf__fit_set_feasible_start(cf_smoother *sm, const double *v)
+cf__fit_request_feasible_start(cf_smoother *sm, const double *v)
 {
     struct cf__qp *qp = &sm->qp;
-    const struct cf__spline *sp = sm->basis;
-    int nv = sp->n;
     qp->has_feas = 0;
-    if (sp == &sm->sp) {
-        memset(qp->bfeas, 0, sizeof(double) * (size_t)nv);
+    sm->feas_v = v;
+    sm->feas_pending = false;
+    if (sm->basis == &sm->sp) {
+        memset(qp->bfeas, 0, sizeof(double) * (size_t)sm->basis->n);
         qp->has_feas = 1;
-        return;
+    } else if (v) {
+        sm->feas_pending = true;
     }
-    if (!v)
+}
+
+/* The qp's feas_source: the requested point's coefficients, now. */
+static void
+feasible_start_now(void *ctx)
+{
+    cf_smoother *sm = ctx;
+    struct cf__qp *qp = &sm->qp;
+    const struct cf__spline *sp = sm->basis;
+    const double *v = sm->feas_v;
+    int nv = sp->n;
+    if (!sm->feas_pending)
         return;
+    sm->feas_pending = false;
+    sm->factorizations++;
     /* v lies in this basis' span: the normal equations recover it */
     memset(qp->bfeas, 0, sizeof(double) * (size_t)nv);
     for (int i = 0; i < sm->n; i++)
@@ -891,10 +896,10 @@ try_n0(cf_smoother *sm, int n0, double target, bool *good,
         *good = e <= target;
         return CF_OK;
     }
-    sm->feas_v = sm->lo_ok ? sm->v_lo : NULL; /* set when needed */
-    sm->feas_lazy = true;
+    cf__fit_request_feasible_start(sm, sm->lo_ok ? sm->v_lo : NULL);
     bool feasible = true;
     st = cf__fit_least_distance(sm, &e, &feasible, err);
+    sm->feas_pending = false; /* v_lo changes below */
     if (st != CF_OK)
         return st;
     if (!feasible)

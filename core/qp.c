@@ -109,6 +109,8 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->bfeas = take(&p, d * n);
     qp->x = take(&p, d * n);
     qp->has_feas = 0;
+    qp->feas_source = NULL;
+    qp->feas_ctx = NULL;
     qp->row_start = take(&p, sizeof(int) * m);
     qp->row = take(&p, d * W * m);
     qp->lo = take(&p, d * m);
@@ -668,6 +670,8 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
                 return st;
         }
     }
+    if (!qp->has_feas && qp->feas_source)
+        qp->feas_source(qp->feas_ctx);
     if (qp->has_feas) {
         int fact0 = info->factorizations, newton0 = info->newton;
         st = cf__qp_solve_primal(qp, s, info, &solved, err);

@@ -92,6 +92,12 @@ struct cf__qp {
     double *rhs;         /* n: right-hand side scratch */
     double *bfeas;       /* n: a feasible point supplied by the caller */
     int has_feas;        /* bfeas is set (enables the primal stage) */
+    /* called by cf__qp_solve when the primal stage is reached and
+     * has_feas is 0; may set bfeas and has_feas (a feasible point can
+     * cost a factorization that the other stages mostly make needless).
+     * NULL: none */
+    void (*feas_source)(void *ctx);
+    void *feas_ctx;
     double *x;           /* n: primal active-set iterate */
     int k_valid;         /* k holds the factor for in_k, mu and sigma */
     double sigma;    /* proximal weight used in the last solve */

@@ -69,9 +69,10 @@ struct cf_smoother {
     bool exact_qp;             /* the epsilon search solves with the dual
                                 * stage first (after E jumped) */
     bool jumped;               /* the refinement met a jump of E */
-    const double *feas_v;      /* a feasible point for the next solve ... */
-    bool feas_lazy;            /* ... to be given only if the dual stage
-                                * does not solve it */
+    const double *feas_v;      /* a feasible point (values) ... */
+    bool feas_pending;         /* ... to give the solver when its primal
+                                * stage needs one (cf__fit_request_
+                                * feasible_start) */
 };
 
 /* Prepares a fit of values y at sites t with fit weights w (all n):
@@ -98,10 +99,12 @@ enum cf_status cf__fit_least_distance(cf_smoother *sm, double *e,
                                       bool *feasible, struct cf_error *err)
     CF_WARN_UNUSED;
 
-/* Gives the solver a feasible starting point: 0 in the full basis (v = y
- * is feasible there), else the least-squares coefficients of v (a
- * solution for a smaller n0, feasible for this one) or none (v NULL). */
-void cf__fit_set_feasible_start(cf_smoother *sm, const double *v);
+/* Gives the solver a feasible starting point for the solves that follow,
+ * until the basis changes: 0 in the full basis (v = y is feasible there),
+ * else the least-squares coefficients of v (a solution for a smaller n0,
+ * feasible for this one; a factorization, made only if a solve reaches
+ * the primal stage) or none (v NULL; v must stay valid while pending). */
+void cf__fit_request_feasible_start(cf_smoother *sm, const double *v);
 
 /* Searches rho so that E = epsilon (|E/eps - 1| <= 1e-6); fills theta,
  * rho, outcome and epsilon_achieved of info; sm->v holds the result. */
