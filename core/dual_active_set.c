@@ -265,8 +265,11 @@ static enum cf_status
 directions(struct cf__qp *qp, struct dual *ds, int p, signed char sp,
            const double **z, double *npu, double *zn, struct cf_error *err)
 {
-    direction_rhs(qp, ds, p, sp, false, ds->w);
-    enum cf_status st = apply_p(qp, ds->w, ds->u, err);
+    /* u = P (sp n_p): the row into a zero vector, one back-solve */
+    memset(ds->u, 0, sizeof(double) * (size_t)qp->n);
+    cf__qp_row_axpy(qp, p, (double)sp, ds->u);
+    enum cf_status st = cf__linalg_band_cholesky_solve(qp->n, CF__QP_KD,
+                                                       qp->k, LD, ds->u, err);
     if (st != CF_OK)
         return st;
     for (int j = 0; j < ds->k; j++)
@@ -275,14 +278,16 @@ directions(struct cf__qp *qp, struct dual *ds, int p, signed char sp,
     *z = ds->u;
     if (ds->k > 0) {
         dense_solve(ds->L, ds->ld, ds->k, ds->d, ds->r);
-        if (ds->use_u) { /* z = P n_p - sum_j r_j P n_j */
-            int n = qp->n;
-            memcpy(ds->z, ds->u, sizeof(double) * (size_t)n);
-            for (int j = 0; j < ds->k; j++) {
-                const double *uj = ds->upool + (size_t)ds->uslot[j] * n;
-                double rj = ds->r[j];
-                for (int i = 0; i < n; i++)
-                    ds->z[i] -= rj * uj[i];
+        if (ds->use_u) { /* z = P n_p - sum_j r_j P n_j, in one pass */
+            int n = qp->n, k = ds->k;
+            const double *uj[CF__QP_DUAL_UCOLS];
+            for (int j = 0; j < k; j++)
+                uj[j] = ds->upool + (size_t)ds->uslot[j] * n;
+            for (int i = 0; i < n; i++) {
+                double zi = ds->u[i];
+                for (int j = 0; j < k; j++)
+                    zi -= ds->r[j] * uj[j][i];
+                ds->z[i] = zi;
             }
         } else {
             direction_rhs(qp, ds, p, sp, true, ds->w);
