@@ -200,9 +200,20 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
     return CF_OK;
 }
 
+static void
+release(struct cf__qp *qp, int i)
+{
+    qp->act[i] = 0;
+    qp->y[i] = 0.0;
+}
+
 /* Updates the working set from the multipliers and the violated rows;
- * returns the number of rows changed. In the late phase only the single
- * worst row changes (violations before wrong-signed multipliers). */
+ * returns the number of rows changed. Of wrong-signed rows whose columns
+ * overlap, only the one with the largest multiplier is released: coupled
+ * neighbours (the small jumps next to the LE, the rows of a segment end)
+ * otherwise leave together and come back one by one, an iteration each.
+ * In the late phase only the single worst row changes (violations before
+ * wrong-signed multipliers). */
 static int
 update_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
                    bool single, double loose)
@@ -216,6 +227,8 @@ update_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
     double ytol = YTOL * loose * ymax, ptol = PTOL * s->eps_primal * loose;
     int changes = 0, worst = -1, worst_kind = 0;
     double worst_score = 0.0;
+    int held = -1, held_end = -1; /* the release waiting for its overlaps */
+    double held_score = 0.0;
     for (int i = 0; i < qp->m; i++) {
         signed char a = qp->act[i], na = a;
         double score = 0.0;
@@ -241,21 +254,33 @@ update_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
         }
         if (na == a)
             continue;
+        if (!single && kind == 1) {
+            int c0 = qp->row_start[i], end = c0 + cf__qp_row_width(qp, i) - 1;
+            if (held >= 0 && c0 <= held_end) { /* overlaps: the larger */
+                if (score > held_score)
+                    held = i, held_end = end, held_score = score;
+                continue;
+            }
+            if (held >= 0)
+                release(qp, held);
+            held = i, held_end = end, held_score = score;
+            changes++;
+            continue;
+        }
         changes++;
         if (!single) {
             qp->act[i] = na;
-            if (na == 0)
-                qp->y[i] = 0.0;
         } else if (kind > worst_kind ||
                    (kind == worst_kind && score > worst_score)) {
             worst = i, worst_kind = kind, worst_score = score;
         }
     }
+    if (held >= 0)
+        release(qp, held);
     if (single && worst >= 0) {
         int i = worst;
         if (qp->act[i] != 0) {
-            qp->act[i] = 0;
-            qp->y[i] = 0.0;
+            release(qp, i);
         } else {
             qp->act[i] = row_dot(qp, i, qp->b) > qp->hi[i] ? 1 : -1;
         }
