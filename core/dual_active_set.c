@@ -250,13 +250,12 @@ add_row(struct cf__qp *qp, struct dual *ds, int p, signed char sp, double lp,
 /* c = -(n_p - sum_j r_j n_j) (apply_p(c) is then P of the bracket). */
 static void
 direction_rhs(const struct cf__qp *qp, const struct dual *ds, int p,
-              signed char sp, bool with_working, double *c)
+              signed char sp, double *c)
 {
     memset(c, 0, sizeof(double) * (size_t)qp->n);
     cf__qp_row_axpy(qp, p, -(double)sp, c);
-    if (with_working)
-        for (int j = 0; j < ds->k; j++)
-            cf__qp_row_axpy(qp, ds->row[j], ds->r[j] * ds->side[j], c);
+    for (int j = 0; j < ds->k; j++)
+        cf__qp_row_axpy(qp, ds->row[j], ds->r[j] * ds->side[j], c);
 }
 
 /* The primal direction z = P(n_p - N r) for candidate p, with u = P n_p,
@@ -290,7 +289,7 @@ directions(struct cf__qp *qp, struct dual *ds, int p, signed char sp,
                 ds->z[i] = zi;
             }
         } else {
-            direction_rhs(qp, ds, p, sp, true, ds->w);
+            direction_rhs(qp, ds, p, sp, ds->w);
             st = apply_p(qp, ds->w, ds->z, err);
             if (st != CF_OK)
                 return st;

@@ -102,7 +102,7 @@ struct cf__qp {
     int k_valid;         /* k holds the factor for in_k, mu and sigma */
     double sigma;    /* proximal weight used in the last solve */
     int use_dual;    /* the dual active-set stage: 0 after the primal-dual
-                      * one, 1 first, 2 not (already tried) */
+                      * one (when its guesses cycle), 1 first */
     int may_be_infeasible; /* the dual stage may report infeasibility */
     /* the last matrix factored by cf__qp_factor and its factor */
     double *kraw, *kfac; /* LDAB x n_max each */
