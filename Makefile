@@ -69,7 +69,7 @@ TEST_BIN      := $(TEST_CORE_BIN) $(TEST_API_BIN) $(TEST_CLI_BIN) \
 
 CLI_BIN   := $(BUILD)/cfacs-check $(BUILD)/cfacs $(BUILD)/cfacsd
 BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw \
-             $(BUILD)/bench-document $(BUILD)/bench-inproc
+             $(BUILD)/bench-document $(BUILD)/bench-inproc $(BUILD)/bench-sweep
 
 .PHONY: all deps test bench asan clean check-layers format check-format run
 .DEFAULT_GOAL := all
@@ -155,6 +155,9 @@ $(BUILD)/bench-document: $(BUILD)/bench/bench_document.o $(API_LIB) $(CORE_LIB)
 $(BUILD)/bench-inproc: $(BUILD)/bench/bench_inproc.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -lpthread -o $@
 
+$(BUILD)/bench-sweep: $(BUILD)/bench/bench_sweep.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
+
 # The daemon with its embedded defaults: 127.0.0.1:8080, one worker per
 # core, the SQLite job store in data/ (created on first start). Flags go in
 # ARGS, e.g. make run ARGS="--listen 127.0.0.1:9000 --workers 4".
@@ -171,6 +174,13 @@ bench: all
 	@$(BUILD)/bench-numfmt
 	@$(BUILD)/bench-jsonw
 	@$(BUILD)/bench-document tests/data/airfoils/sc20714.dat
+
+# The solver over every shipped airfoil file (x surfaces, epsilons and
+# segments): outcomes, QP solves and factorizations per case, and totals.
+# SWEEP_BASE=FILE compares with an earlier run's output.
+.PHONY: sweep
+sweep: all
+	@$(BUILD)/bench-sweep $(if $(SWEEP_BASE),--compare $(SWEEP_BASE)) tests/data/airfoils
 
 # HTTP overhead: wrk against a real cfacsd (2 workers) on /v1/smooth, next
 # to the same request's work in-process (build/bench-inproc); see
