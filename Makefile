@@ -24,7 +24,8 @@ CXXFLAGS_ALL := -std=c++17 -Wall -Wextra -Werror $(OPT) $(SANITIZE) -MMD -MP \
                 -I. $(CXXFLAGS)
 LDFLAGS_ALL := $(SANITIZE) $(LDFLAGS)
 
-LAPACK_LIBS = $(shell $(PKG_CONFIG) --libs lapack 2>/dev/null || echo -llapack -lblas)
+# LAPACK, and BLAS itself: core/linalg.c calls dtbsv directly
+LAPACK_LIBS = $(shell $(PKG_CONFIG) --libs lapack blas 2>/dev/null || echo -llapack -lblas)
 CJSON_CFLAGS = $(shell $(PKG_CONFIG) --cflags libcjson 2>/dev/null)
 CJSON_LIBS = $(shell $(PKG_CONFIG) --libs libcjson 2>/dev/null || echo -lcjson)
 DC_LIBS =

@@ -264,11 +264,12 @@ static enum cf_status
 directions(struct cf__qp *qp, struct dual *ds, int p, signed char sp,
            const double **z, double *npu, double *zn, struct cf_error *err)
 {
-    /* u = P (sp n_p): the row into a zero vector, one back-solve */
+    /* u = P (sp n_p): the row into a zero vector, one back-solve whose
+     * forward part starts at the row's first column */
     memset(ds->u, 0, sizeof(double) * (size_t)qp->n);
     cf__qp_row_axpy(qp, p, (double)sp, ds->u);
-    enum cf_status st = cf__linalg_band_cholesky_solve(qp->n, CF__QP_KD,
-                                                       qp->k, LD, ds->u, err);
+    enum cf_status st = cf__linalg_band_cholesky_solve_from(
+        qp->n, CF__QP_KD, qp->k, LD, ds->u, qp->row_start[p], err);
     if (st != CF_OK)
         return st;
     for (int j = 0; j < ds->k; j++)

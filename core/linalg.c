@@ -15,6 +15,10 @@ void dpbtrf_(const char *uplo, const int *n, const int *kd, double *ab,
 void dpbtrs_(const char *uplo, const int *n, const int *kd, const int *nrhs,
              const double *ab, const int *ldab, double *b, const int *ldb,
              int *info, size_t uplo_len);
+void dtbsv_(const char *uplo, const char *trans, const char *diag,
+            const int *n, const int *k, const double *a, const int *lda,
+            double *x, const int *incx, size_t uplo_len, size_t trans_len,
+            size_t diag_len);
 void dgbtrf_(const int *m, const int *n, const int *kl, const int *ku,
              double *ab, const int *ldab, int *ipiv, int *info);
 void dgbtrs_(const char *trans, const int *n, const int *kl, const int *ku,
@@ -48,6 +52,26 @@ cf__linalg_band_cholesky_solve(int n, int kd, const double *ab, int ldab,
     if (info != 0)
         return CF_ERROR(err, CF_EINTERNAL, "dpbtrs: argument %d invalid",
                         -info);
+    return CF_OK;
+}
+
+enum cf_status
+cf__linalg_band_cholesky_solve_from(int n, int kd, const double *ab, int ldab,
+                                    double *b, int first,
+                                    struct cf_error *err)
+{
+    if (n < 0 || kd < 0 || ldab < kd + 1 || first < 0 || first > n)
+        return CF_ERROR(err, CF_EINTERNAL,
+                        "band solve: n=%d kd=%d ldab=%d first=%d invalid", n,
+                        kd, ldab, first);
+    /* dpbtrs with uplo 'L' is L y = b (dtbsv 'N') then L' x = y ('T');
+     * the rows of L y = b before first see only zeros */
+    const int inc = 1, tail = n - first;
+    if (tail > 0)
+        dtbsv_("L", "N", "N", &tail, &kd, ab + (size_t)ldab * first, &ldab,
+               b + first, &inc, 1, 1, 1);
+    if (n > 0)
+        dtbsv_("L", "T", "N", &n, &kd, ab, &ldab, b, &inc, 1, 1, 1);
     return CF_OK;
 }
 

@@ -2,8 +2,9 @@
  * linalg.h - the only door from core/ to LAPACK (internal to core).
  *
  * Thin wrappers over the banded routines the solver needs: symmetric
- * positive definite band Cholesky (dpbtrf/dpbtrs) and general band LU
- * (dgbtrf/dgbtrs). Storage is LAPACK's column-major band layout; callers
+ * positive definite band Cholesky (dpbtrf/dpbtrs, and BLAS's triangular
+ * band solve dtbsv for right-hand sides with leading zeros) and general
+ * band LU (dgbtrf/dgbtrs). Storage is LAPACK's column-major band layout; callers
  * own every array. LAPACK's info codes become cf_status values with a
  * message naming the routine and the info value. Reentrant: reference
  * LAPACK keeps no state between calls.
@@ -26,6 +27,17 @@ enum cf_status cf__linalg_band_cholesky(int n, int kd, double *ab, int ldab,
 enum cf_status cf__linalg_band_cholesky_solve(int n, int kd, const double *ab,
                                               int ldab, double *b,
                                               struct cf_error *err)
+    CF_WARN_UNUSED;
+
+/* As cf__linalg_band_cholesky_solve for a right-hand side that is zero
+ * before index first (0 <= first <= n): the forward substitution starts
+ * there (its leading part would only produce those zeros), the backward
+ * one runs over all of x. Bit for bit the same x; O((n - first) kd) +
+ * O(n kd). For the solves with one constraint row (5 nonzeros). */
+enum cf_status cf__linalg_band_cholesky_solve_from(int n, int kd,
+                                                   const double *ab, int ldab,
+                                                   double *b, int first,
+                                                   struct cf_error *err)
     CF_WARN_UNUSED;
 
 /* LU factorization with partial pivoting of an n x n band matrix with kl
