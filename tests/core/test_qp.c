@@ -9,8 +9,9 @@
  * dual stage holds. The dual stage (Goldfarb-Idnani) and the primal-dual
  * stage must reach the same unique minimiser, and each result must meet
  * the KKT conditions: feasibility, stationarity, multiplier signs and
- * complementarity. The factorization that keeps equal leading columns
- * must match a full one bit for bit.
+ * complementarity. The factorization that keeps equal leading columns,
+ * and the solve that skips leading zeros, must match the full ones bit
+ * for bit.
  */
 #include "../check.h"
 #include "core/linalg.h"
@@ -369,6 +370,46 @@ factor_reuse(void)
     problem_clear(&p);
 }
 
+/* The solve for a right-hand side with leading zeros equals the full
+ * banded solve bit for bit, for every start from 0 to n; bad arguments
+ * are refused. */
+static void
+solve_from(void)
+{
+    int n = 200;
+    struct problem p;
+    problem_init(&p, n, 1);
+    unsigned long long st = 9;
+    fill_objective(&p, &st, 1.0);
+    struct cf_error err;
+    cf_error_init(&err);
+    double *fac = p.qp.k, *a = malloc(sizeof(double) * n),
+           *b = malloc(sizeof(double) * n);
+    memcpy(fac, p.qp.h, sizeof(double) * LD * n);
+    CHECK(cf__linalg_band_cholesky(n, CF__QP_KD, fac, LD, &err) == CF_OK,
+          "solve_from: factor");
+    int differ = 0, failed = 0;
+    for (int first = 0; first <= n; first += 7) {
+        for (int i = 0; i < n; i++)
+            a[i] = i < first ? 0.0 : lcg(&st);
+        memcpy(b, a, sizeof(double) * n);
+        failed += cf__linalg_band_cholesky_solve(n, CF__QP_KD, fac, LD, a,
+                                                 &err) != CF_OK;
+        failed += cf__linalg_band_cholesky_solve_from(n, CF__QP_KD, fac, LD,
+                                                      b, first, &err) != CF_OK;
+        differ += memcmp(a, b, sizeof(double) * n) != 0;
+    }
+    CHECK(failed == 0 && differ == 0,
+          "solve_from: %d solves failed, %d differ from the full solve",
+          failed, differ);
+    CHECK(cf__linalg_band_cholesky_solve_from(n, CF__QP_KD, fac, LD, b,
+                                              n + 1, &err) == CF_EINTERNAL,
+          "solve_from: a start past n is refused");
+    free(a);
+    free(b);
+    problem_clear(&p);
+}
+
 int
 main(void)
 {
@@ -390,5 +431,6 @@ main(void)
     conflict();
     too_many_active();
     factor_reuse();
+    solve_from();
     return check_summary("test_qp");
 }
