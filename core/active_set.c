@@ -423,14 +423,34 @@ cf__qp_penalize_equalities(struct cf__qp *qp, double *qt)
 enum cf_status
 cf__qp_solve_penalized(struct cf__qp *qp, struct cf_error *err)
 {
-    int n = qp->n;
-    cf__qp_penalize_equalities(qp, qp->b);
+    int n = qp->n, prev = qp->pen_n; /* cf__qp_factor clears pen_n */
+    double *b = qp->b, *z = qp->pen_z;
+    cf__qp_penalize_equalities(qp, b);
     for (int j = 0; j < n; j++)
-        qp->b[j] = -qp->b[j];
+        b[j] = -b[j];
     enum cf_status st = cf__qp_factor(qp, err);
     if (st != CF_OK)
         return st;
-    return cf__linalg_band_cholesky_solve(n, CF__QP_KD, qp->k, LD, qp->b, err);
+    /* L z = b: the leading part where the factor and b equal the last
+     * penalised solve's is that solve's z (neighbouring n0 differ near
+     * the TE only); the rest gets the kept part's updates in dtbsv's
+     * column order, then the usual substitution, so z is bit for bit the
+     * full one's (reference BLAS's dtbsv works column by column) */
+    int f = qp->kept_cols < prev ? qp->kept_cols : prev, g = 0;
+    while (g < f && memcmp(&b[g], &qp->pen_r[g], sizeof(double)) == 0)
+        g++;
+    memcpy(qp->pen_r, b, sizeof(double) * (size_t)n);
+    memcpy(z + g, b + g, sizeof(double) * (size_t)(n - g));
+    const double *k = qp->k;
+    for (int j = g > CF__QP_KD ? g - CF__QP_KD : 0; j < g; j++)
+        for (int i = g; i <= j + CF__QP_KD && i < n; i++)
+            z[i] -= z[j] * k[(i - j) + LD * j];
+    cf__linalg_band_triangular_solve(n - g, CF__QP_KD, k + LD * g, LD, 0,
+                                     z + g);
+    qp->pen_n = n;
+    memcpy(b, z, sizeof(double) * (size_t)n);
+    cf__linalg_band_triangular_solve(n, CF__QP_KD, k, LD, 1, b);
+    return CF_OK;
 }
 
 /* Largest violation of the rows at x (0 when feasible). */

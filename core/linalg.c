@@ -66,13 +66,20 @@ cf__linalg_band_cholesky_solve_from(int n, int kd, const double *ab, int ldab,
                         kd, ldab, first);
     /* dpbtrs with uplo 'L' is L y = b (dtbsv 'N') then L' x = y ('T');
      * the rows of L y = b before first see only zeros */
-    const int inc = 1, tail = n - first;
-    if (tail > 0)
-        dtbsv_("L", "N", "N", &tail, &kd, ab + (size_t)ldab * first, &ldab,
-               b + first, &inc, 1, 1, 1);
-    if (n > 0)
-        dtbsv_("L", "T", "N", &n, &kd, ab, &ldab, b, &inc, 1, 1, 1);
+    cf__linalg_band_triangular_solve(n - first, kd, ab + (size_t)ldab * first,
+                                     ldab, 0, b + first);
+    cf__linalg_band_triangular_solve(n, kd, ab, ldab, 1, b);
     return CF_OK;
+}
+
+void
+cf__linalg_band_triangular_solve(int n, int kd, const double *ab, int ldab,
+                                 int trans, double *x)
+{
+    const int inc = 1;
+    if (n > 0)
+        dtbsv_("L", trans ? "T" : "N", "N", &n, &kd, ab, &ldab, x, &inc, 1, 1,
+               1);
 }
 
 enum cf_status

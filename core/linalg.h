@@ -40,6 +40,12 @@ enum cf_status cf__linalg_band_cholesky_solve_from(int n, int kd,
                                                    struct cf_error *err)
     CF_WARN_UNUSED;
 
+/* One triangular half of that solve, in place: L x = b (trans 0) or
+ * L' x = b (trans 1), L the factor from cf__linalg_band_cholesky (dtbsv,
+ * as dpbtrs uses it). O(n kd). */
+void cf__linalg_band_triangular_solve(int n, int kd, const double *ab,
+                                      int ldab, int trans, double *x);
+
 /* LU factorization with partial pivoting of an n x n band matrix with kl
  * sub- and ku superdiagonals, in LAPACK dgbtrf layout: ldab >= 2kl+ku+1,
  * A(i, j) stored at ab[(kl + ku + i - j) + j * ldab]. ipiv has n entries.

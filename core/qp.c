@@ -75,7 +75,7 @@ cf__qp_size(int n_max, int m_max)
            align8(sizeof(struct event) * 2 * m) + align8(m) * 2 + align8(d * m) +
            align8(d * k * k) + align8(d * 4 * k) + align8(sizeof(int) * k) +
            align8(k) + align8(sizeof(int) * m) + align8(d * m) * 2 + align8(m) +
-           align8(d * n) * 4 + align8(d * LD * n) * 2 +
+           align8(d * n) * 6 + align8(d * LD * n) * 2 +
            align8(d * n * CF__QP_DUAL_UCOLS) + align8(sizeof(int) * CF__QP_DUAL_UCOLS) * 2;
 }
 
@@ -146,6 +146,10 @@ cf__qp_bind(struct cf__qp *qp, void *mem, int n_max, int m_max)
     qp->kraw = take(&p, d * LD * n);
     qp->kfac = take(&p, d * LD * n);
     qp->kprev_n = 0;
+    qp->kept_cols = 0;
+    qp->pen_r = take(&p, d * n);
+    qp->pen_z = take(&p, d * n);
+    qp->pen_n = 0;
     qp->reuse_factor = 0;
     qp->dual_ne = 0;
     qp->use_dual = 0;
@@ -235,6 +239,8 @@ cf__qp_factor(struct cf__qp *qp, struct cf_error *err)
 {
     int n = qp->n;
     double *k = qp->k;
+    qp->kept_cols = 0;
+    qp->pen_n = 0; /* another matrix: the penalised solve's z is stale */
     if (!qp->reuse_factor) {
         qp->kprev_n = 0;
         return cf__linalg_band_cholesky(n, CF__QP_KD, k, LD, err);
@@ -262,6 +268,7 @@ cf__qp_factor(struct cf__qp *qp, struct cf_error *err)
         return st;
     memcpy(qp->kfac + LD * f, k + LD * f, tail);
     qp->kprev_n = n;
+    qp->kept_cols = f;
     return CF_OK;
 }
 

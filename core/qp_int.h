@@ -107,6 +107,15 @@ struct cf__qp {
     /* the last matrix factored by cf__qp_factor and its factor */
     double *kraw, *kfac; /* LDAB x n_max each */
     int kprev_n;         /* its size; 0: none */
+    int kept_cols;       /* leading columns the last cf__qp_factor kept
+                          * (their factor equals the one before) */
+    double *pen_r, *pen_z; /* n_max each: right-hand side and forward
+                            * solution L z = r of the last penalised solve
+                            * (pen_n columns; 0: none, and after any
+                            * other factorization): its leading part is
+                            * reusable as far as factor and r are
+                            * unchanged */
+    int pen_n;
     int reuse_factor;    /* keep them (a caller's hint: the next problem
                           * differs only in its last columns) */
     /* dual active-set stage (dual_active_set.c) */

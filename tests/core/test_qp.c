@@ -370,6 +370,70 @@ factor_reuse(void)
     problem_clear(&p);
 }
 
+/* The penalised solve keeps the forward substitution's leading part
+ * from the last one when factor and right-hand side agree there (the n0
+ * search's neighbouring problems): the answer must equal that of a solve
+ * from scratch bit for bit, and an intervening factorization must not
+ * leave the kept part in use. */
+static void
+penalized_reuse(void)
+{
+    int n = 300;
+    struct problem p, ref;
+    problem_init(&p, n, 3);
+    problem_init(&ref, n, 3);
+    unsigned long long st = 21;
+    fill_objective(&p, &st, 1.0);
+    double e0[WIDTH] = {1.0, 0.0, 0.0, 0.0, 0.0};
+    double e1[WIDTH] = {0.3, -0.7, 0.2, 0.1, 0.4};
+    set_row(&p, 0, 0, e0, 0.25, 0.25);      /* an LE fixed point */
+    set_row(&p, 1, n - 5, e1, -0.1, -0.1);  /* one near the TE */
+    set_row(&p, 2, 100, e1, -1.0, 1.0);     /* not an equality */
+    struct cf_error err;
+    cf_error_init(&err);
+    struct cf__qp *qp = &p.qp, *rq = &ref.qp;
+    int differ = 0, failed = 0;
+    qp->reuse_factor = 1;
+    double *scratch = malloc(sizeof(double) * n);
+    for (int round = 0; round < 5; round++) {
+        if (round > 0 && round < 4) { /* change the tail: H (and q but in
+                                       * round 3) from column 260 */
+            for (int j = 260; j < n; j++) {
+                qp->h[LD * j] += 0.125 * round;
+                qp->q[j] += round < 3 ? 0.0625 : 0.0;
+            }
+        }
+        if (round == 2) { /* another factorization in between */
+            memcpy(qp->k, qp->h, sizeof(double) * LD * n);
+            failed += cf__qp_factor(qp, &err) != CF_OK;
+        }
+        if (round == 4) {
+            /* H changes near the start, q not; the new penalised matrix is
+             * factored just before, so its whole factor counts as kept:
+             * the z of round 3 must not be */
+            qp->h[LD * 10] += 0.1;
+            cf__qp_penalize_equalities(qp, scratch);
+            failed += cf__qp_factor(qp, &err) != CF_OK;
+        }
+        failed += cf__qp_solve_penalized(qp, &err) != CF_OK;
+        memcpy(rq->h, qp->h, sizeof(double) * LD * n);
+        memcpy(rq->q, qp->q, sizeof(double) * n);
+        memcpy(rq->row, qp->row, sizeof(double) * WIDTH * 3);
+        memcpy(rq->row_start, qp->row_start, sizeof(int) * 3);
+        memcpy(rq->lo, qp->lo, sizeof(double) * 3);
+        memcpy(rq->hi, qp->hi, sizeof(double) * 3);
+        rq->reuse_factor = 0;
+        failed += cf__qp_solve_penalized(rq, &err) != CF_OK;
+        differ += memcmp(qp->b, rq->b, sizeof(double) * n) != 0;
+    }
+    CHECK(failed == 0 && differ == 0,
+          "penalized reuse: %d solves failed, %d of 5 differ from a solve "
+          "from scratch", failed, differ);
+    free(scratch);
+    problem_clear(&p);
+    problem_clear(&ref);
+}
+
 /* The solve for a right-hand side with leading zeros equals the full
  * banded solve bit for bit, for every start from 0 to n; bad arguments
  * are refused. */
@@ -431,6 +495,7 @@ main(void)
     conflict();
     too_many_active();
     factor_reuse();
+    penalized_reuse();
     solve_from();
     return check_summary("test_qp");
 }
