@@ -1,13 +1,14 @@
 /*
  * fit.c - one CFACS data set: assembly of the banded QP, the solves at a
- * given rho, and the two searches (epsilon on log rho, and n0).
+ * given rho, and the epsilon search on log rho (the n0 search, which
+ * uses these solves, is knot_search.c).
  *
  * The epsilon search works on s = ln rho, theta = rho / (1 + rho)
- * (method.md 2.4): E(s) decreases in s. From the previous rho it steps by
- * decades until E - epsilon changes sign, then runs the Illinois variant
- * of regula falsi on ln(E / epsilon), which converges superlinearly, with
- * every QP warm-started from the previous one. The n0 search is the
- * bisection of method.md 2.7 on nested feasible sets, warm-started too.
+ * (method.md 2.4): E(s) decreases in s. It first finds the root of the
+ * relaxation without the jump bounds, then steps from there by secant
+ * predictions until E - epsilon changes sign, and runs the Illinois
+ * variant of regula falsi on ln(E / epsilon), which converges
+ * superlinearly, with every QP warm-started from the previous one.
  */
 #include "smoother_int.h"
 
@@ -337,8 +338,8 @@ cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
     return CF_OK;
 }
 
-static double
-max_abs(const double *v, int n)
+double
+cf__fit_max_abs(const double *v, int n)
 {
     double m = 0.0;
     for (int i = 0; i < n; i++)
@@ -347,9 +348,8 @@ max_abs(const double *v, int n)
     return m;
 }
 
-/* v from the solver's b (fixed points copied) and E = 100 |v - y| / sqrt(n). */
-static enum cf_status
-values_and_error(cf_smoother *sm, double *e, struct cf_error *err)
+enum cf_status
+cf__fit_values_and_error(cf_smoother *sm, double *e, struct cf_error *err)
 {
     int n = sm->n;
     cf__spline_values(sm->basis, sm->qp.b, sm->scratch1);
@@ -373,15 +373,15 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
 {
     struct cf__qp *qp = &sm->qp;
     int n = sm->n;
-    double yscale = max_abs(sm->y, n);
-    double cscale = max_abs(sm->c, n - 4);
+    double yscale = cf__fit_max_abs(sm->y, n);
+    double cscale = cf__fit_max_abs(sm->c, n - 4);
     double scale = yscale > cscale ? yscale : cscale;
     if (!(scale > 0.0))
         scale = 1.0;
     struct cf__qp_settings s;
     cf__qp_settings_default(&s);
     s.eps_primal = 1e-13 * scale;
-    double qs = max_abs(qp->q, qp->n);
+    double qs = cf__fit_max_abs(qp->q, qp->n);
     double hs = 0.0;
     for (int j = 0; j < qp->n; j++)
         if (qp->h[LD * j] > hs)
@@ -417,7 +417,7 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
                             info.outer, info.primal_res);
         }
     }
-    return values_and_error(sm, e, err);
+    return cf__fit_values_and_error(sm, e, err);
 }
 
 enum cf_status
@@ -618,17 +618,8 @@ search(cf_smoother *sm, double epsilon, double s, double step0,
     return CF_OK;
 }
 
-/* What drop_jump_bounds keeps aside besides the arrays in sm->y_save
- * (bounds, multipliers) and sm->act_save (working set). */
-struct kept_state {
-    int act_valid, act_m;
-};
-
-/* The relaxation of the loaded problem: the jump rows' bounds dropped,
- * the working set cleared; bounds, multipliers and working set kept
- * aside for restore_jump_bounds. */
-static struct kept_state
-drop_jump_bounds(cf_smoother *sm)
+struct cf__fit_kept
+cf__fit_drop_jump_bounds(cf_smoother *sm)
 {
     struct cf__qp *qp = &sm->qp;
     int m = qp->m, nj = sm->nj;
@@ -637,7 +628,7 @@ drop_jump_bounds(cf_smoother *sm)
     memcpy(hi, qp->hi, sizeof(double) * (size_t)nj);
     memcpy(sm->y_save, qp->y, sizeof(double) * (size_t)m);
     memcpy(sm->act_save, qp->act, (size_t)m);
-    struct kept_state kept = {qp->act_valid, qp->act_m};
+    struct cf__fit_kept kept = {qp->act_valid, qp->act_m};
     for (int r = 0; r < nj; r++) {
         qp->lo[r] = -HUGE_VAL;
         qp->hi[r] = HUGE_VAL;
@@ -646,9 +637,8 @@ drop_jump_bounds(cf_smoother *sm)
     return kept;
 }
 
-/* Undoes drop_jump_bounds (the primal iterate b stays the relaxation's). */
-static void
-restore_jump_bounds(cf_smoother *sm, struct kept_state kept)
+void
+cf__fit_restore_jump_bounds(cf_smoother *sm, struct cf__fit_kept kept)
 {
     struct cf__qp *qp = &sm->qp;
     int m = qp->m, nj = sm->nj;
@@ -673,7 +663,7 @@ static enum cf_status
 relaxed_start(cf_smoother *sm, double epsilon, double *s,
               struct cf_step_info *info, struct cf_error *err)
 {
-    struct kept_state kept = drop_jump_bounds(sm);
+    struct cf__fit_kept kept = cf__fit_drop_jump_bounds(sm);
     struct cf_step_info pre = *info;
     sm->search_tol = 1e-3;
     /* a start is worth a few solves, not many: near rho = 1e-9 the
@@ -685,7 +675,7 @@ relaxed_start(cf_smoother *sm, double epsilon, double *s,
     sm->max_qp = max_qp;
     sm->search_tol = EPS_REL_TOL;
     sm->jumped = false; /* a jump of the relaxation says nothing here */
-    restore_jump_bounds(sm, kept);
+    cf__fit_restore_jump_bounds(sm, kept);
     if (st == CF_OK && pre.outcome == CF_REACHED)
         *s = log(pre.rho);
     return st;
@@ -760,292 +750,6 @@ feasible_start_now(void *ctx)
     qp->has_feas = 1;
 }
 
-/* The relaxation of the least-distance problem without the jump bounds
- * (only knot reduction and the fixed rows): one equality-constrained
- * solve. Its E is a lower bound on E_min(n0), and when its solution
- * happens to satisfy the bounds it is the least-distance solution. The
- * solver's working set and multipliers are kept aside and restored. */
-static enum cf_status
-relaxed_bound(cf_smoother *sm, double *e, bool *exact, struct cf_error *err)
-{
-    struct cf__qp *qp = &sm->qp;
-    int nj = sm->nj;
-    struct kept_state kept = drop_jump_bounds(sm);
-    bool feasible = true;
-    enum cf_status st = cf__fit_least_distance(sm, e, &feasible, err);
-    restore_jump_bounds(sm, kept);
-    *exact = false;
-    if (st == CF_OK && feasible) {
-        /* does the relaxed solution keep every jump bound? */
-        double scale = max_abs(sm->c, sm->n - 4), tol = 3e-13 * scale;
-        bool inside = true;
-        for (int r = 0; r < nj && inside; r++) {
-            double v = cf__qp_row_value(qp, r, qp->b);
-            inside = v <= qp->hi[r] + tol && v >= qp->lo[r] - tol;
-        }
-        *exact = inside;
-    }
-    if (st == CF_OK && !feasible)
-        *e = 0.0; /* no information */
-    return st;
-}
-
-/* A cheaper lower bound than relaxed_bound: the least-distance problem
- * with the jump bounds dropped and the equality rows only penalised, one
- * factorization (mostly kept from the last n0) and one solve. Its minimum
- * is at most the relaxation's (the penalty vanishes on the relaxation's
- * feasible set), so its E bounds E_min(n0) from below as well. */
-static enum cf_status
-penalized_bound(cf_smoother *sm, double *e, struct cf_error *err)
-{
-    struct cf__qp *qp = &sm->qp;
-    int nv = qp->n;
-    memcpy(qp->h, sm->p1u, sizeof(double) * LD * (size_t)nv);
-    memcpy(qp->q, sm->qfu, sizeof(double) * (size_t)nv);
-    qp->reuse_factor = 1;
-    enum cf_status st = cf__qp_solve_penalized(qp, err);
-    qp->reuse_factor = 0;
-    sm->qp_solves++;
-    sm->factorizations++;
-    if (st != CF_OK)
-        return st;
-    return values_and_error(sm, e, err);
-}
-
-static void
-record_try(struct cf_step_info *info, int n0, double e, bool bound)
-{
-    if (info->n0_tries < CF_N0_HISTORY) {
-        info->n0_history[info->n0_tries] = n0;
-        info->n0_error[info->n0_tries] = e;
-        info->n0_bound[info->n0_tries] = bound;
-        info->n0_tries++;
-    }
-}
-
-/* The relaxed problem at n0: *e is its minimum E (a lower bound on
- * E_min(n0)); when *exact its solution keeps the bounds and is the
- * least-distance solution (then it is also recorded as a feasible point).
- * Without need_exact only the penalised bound is solved (unless it falls
- * within rounding of the target), and the result is never exact. */
-static enum cf_status
-try_relaxed(cf_smoother *sm, int n0, double target, bool need_exact,
-            double *e, bool *exact, struct cf_step_info *info,
-            struct cf_error *err)
-{
-    sm->n0 = n0;
-    *exact = false;
-    enum cf_status st = cf__fit_load_rows(sm, err);
-    if (st == CF_OK && !need_exact) {
-        st = penalized_bound(sm, e, err);
-        /* a margin far above its rounding: a bound this close to the
-         * target is left to the exact relaxation */
-        if (st == CF_OK && fabs(*e / target - 1.0) > 1e-6) {
-            record_try(info, n0, *e, true);
-            return CF_OK;
-        }
-    }
-    if (st == CF_OK)
-        st = relaxed_bound(sm, e, exact, err);
-    if (st != CF_OK)
-        return st;
-    if (*exact) {
-        double *dst = *e <= target ? sm->v_hi : sm->v_lo;
-        memcpy(dst, sm->v, sizeof(double) * (size_t)sm->n);
-        if (*e <= target)
-            sm->hi_ok = true;
-        else
-            sm->lo_ok = true;
-    }
-    record_try(info, n0, *e, !*exact);
-    return CF_OK;
-}
-
-/* The relaxation's entry for n0 in the history (-1: none). */
-static int
-relaxed_entry(const struct cf_step_info *info, int n0)
-{
-    for (int k = info->n0_tries - 1; k >= 0; k--)
-        if (info->n0_history[k] == n0)
-            return k;
-    return -1;
-}
-
-/* The least-distance problem at n0, exactly (the relaxation first when it
- * already decides; a relaxation solved before is not solved again). */
-static enum cf_status
-try_n0(cf_smoother *sm, int n0, double target, bool *good,
-       struct cf_step_info *info, struct cf_error *err)
-{
-    double e;
-    bool exact;
-    int k = relaxed_entry(info, n0);
-    enum cf_status st;
-    if (k >= 0) {
-        e = info->n0_error[k];
-        exact = !info->n0_bound[k];
-        sm->n0 = n0;
-        st = exact || e > target ? CF_OK : cf__fit_load_rows(sm, err);
-    } else {
-        st = try_relaxed(sm, n0, target, true, &e, &exact, info, err);
-        k = info->n0_tries - 1;
-    }
-    if (st != CF_OK)
-        return st;
-    if (exact || e > target) {
-        *good = e <= target;
-        return CF_OK;
-    }
-    cf__fit_request_feasible_start(sm, sm->lo_ok ? sm->v_lo : NULL);
-    bool feasible = true;
-    st = cf__fit_least_distance(sm, &e, &feasible, err);
-    sm->feas_pending = false; /* v_lo changes below */
-    if (st != CF_OK)
-        return st;
-    if (!feasible)
-        e = HUGE_VAL;
-    else if (e <= target) {
-        memcpy(sm->v_hi, sm->v, sizeof(double) * (size_t)sm->n);
-        sm->hi_ok = true;
-    } else {
-        memcpy(sm->v_lo, sm->v, sizeof(double) * (size_t)sm->n);
-        sm->lo_ok = true;
-    }
-    if (k >= 0 && k < CF_N0_HISTORY) { /* the exact value replaces the bound */
-        info->n0_error[k] = e;
-        info->n0_bound[k] = false;
-    }
-    *good = e <= target;
-    return CF_OK;
-}
-
-/* The relaxation's part of the n0 search: from the top down, the
- * largest n0 whose relaxation bound already exceeds the target (*bad,
- * everything below it is bad too) next to the smallest one it admits.
- * Near the top E_relax(n0)^2 grows about linearly as knots go (each
- * removed knot of noisy data costs about the same error energy), and a
- * little faster further down, so the secant of E^2 over the last two
- * admitted n0 overestimates the knots that may go: the step down is the
- * whole number of knots it predicts (at least 1, at most four times the
- * last step), which usually lands just past the last admitted n0; once
- * a bad n0 is found, bisection. The bounds are the penalised ones, so an
- * admitted n0 is never proven good here. Most searches end within a few
- * knots of n - 4 (top), in a handful of solves. */
-static enum cf_status
-relaxed_descent(cf_smoother *sm, double target, int *bad, int top,
-                struct cf_step_info *info, struct cf_error *err)
-{
-    int adm = top, prev = -1, step = 1;
-    double t2 = target * target, g_adm = 0.0, g_prev = 0.0;
-    if (info->n0_tries > 0)
-        g_adm = info->n0_error[info->n0_tries - 1] *
-                info->n0_error[info->n0_tries - 1]; /* the n0 = n - 4 try */
-    bool descending = true;
-    while (adm - *bad > 1) {
-        int c = descending ? adm - step : *bad + (adm - *bad) / 2;
-        if (c <= *bad)
-            c = *bad + (adm - *bad) / 2;
-        double e;
-        bool exact;
-        enum cf_status st =
-            try_relaxed(sm, c, target, false, &e, &exact, info, err);
-        if (st != CF_OK)
-            return st;
-        if (e > target) {
-            *bad = c;
-            descending = false;
-            continue;
-        }
-        prev = adm;
-        g_prev = g_adm;
-        adm = c;
-        g_adm = e * e;
-        double kappa = (g_adm - g_prev) / (double)(prev - adm);
-        double knots = kappa > 0.0 ? (t2 - g_adm) / kappa : 2.0 * step;
-        int next = knots < 1.0 ? 1 : (knots > 4.0 * step ? 4 * step : (int)knots);
-        step = next;
-    }
-    return CF_OK;
-}
-
-enum cf_status
-cf__fit_search_n0(cf_smoother *sm, int lo, double target,
-                  struct cf_step_info *info, struct cf_error *err)
-{
-    int hi = sm->n - 4;
-    bool good = false;
-    if (lo < 1)
-        lo = 1;
-    if (lo > hi)
-        lo = hi;
-    /* E_min(n0) falls as n0 grows (nested feasible sets), and the
-     * relaxation without jump bounds bounds it from below. So: the
-     * relaxation of n0 = n - 4, then relaxations down from the top to the
-     * largest n0 whose bound exceeds 0.05 epsilon (every n0 below is bad
-     * as well); exact solves then step up from there to the first good
-     * one (usually at once). The smallest n0 is solved only when the
-     * search gets down to it. */
-    if (lo == hi) {
-        enum cf_status st = try_n0(sm, lo, target, &good, info, err);
-        sm->n0 = good ? lo : 0;
-        return st;
-    }
-    /* n - 4 by its relaxation only: bad already there means no n0 is
-     * good; its exact solve waits until nothing smaller proves good */
-    double e;
-    bool exact;
-    enum cf_status st = try_relaxed(sm, hi, target, true, &e, &exact, info, err);
-    if (st != CF_OK)
-        return st;
-    if (e > target) {
-        sm->n0 = 0;
-        return CF_OK;
-    }
-    /* bad: proven bad (lo - 1: below the range); top: good when top_ok */
-    int bad = lo - 1, top = hi;
-    st = relaxed_descent(sm, target, &bad, top, info, err);
-    if (st != CF_OK)
-        return st;
-    bool top_ok = exact; /* n - 4's relaxation kept the bounds */
-    /* every n0 <= bad is bad; exact solves between bad and top */
-    int k = bad + 1;
-    for (int stride = 1; k < top; stride *= 2) {
-        st = try_n0(sm, k, target, &good, info, err);
-        if (st != CF_OK)
-            return st;
-        if (good) {
-            top = k;
-            top_ok = true;
-            break;
-        }
-        bad = k; /* up by 1, 1, 2, 4, ...: the answer is usually near */
-        k = bad + stride < top ? bad + stride : top;
-    }
-    while (top - bad > 1) {
-        int mid = bad + (top - bad) / 2;
-        st = try_n0(sm, mid, target, &good, info, err);
-        if (st != CF_OK)
-            return st;
-        if (good) {
-            top = mid;
-            top_ok = true;
-        } else {
-            bad = mid;
-        }
-    }
-    if (!top_ok) {
-        st = try_n0(sm, top, target, &good, info, err);
-        if (st != CF_OK)
-            return st;
-        if (!good) {
-            sm->n0 = 0;
-            return CF_OK;
-        }
-    }
-    sm->n0 = top;
-    return CF_OK;
-}
-
 /* Weighted jumps A v into out (n - 4 values). */
 static enum cf_status
 weighted_jumps(cf_smoother *sm, const double *v, double *out,
@@ -1079,7 +783,7 @@ cf__fit_active_bounds(cf_smoother *sm, const double *v)
 {
     if (weighted_jumps(sm, v, sm->scratch1, NULL) != CF_OK)
         return 0;
-    double cs = max_abs(sm->c, sm->n - 4);
+    double cs = cf__fit_max_abs(sm->c, sm->n - 4);
     int count = 0;
     for (int r = 0; r < sm->n - 4; r++) {
         if (sm->n0 > 0 && r + 1 >= sm->n0)

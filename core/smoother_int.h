@@ -99,6 +99,27 @@ enum cf_status cf__fit_least_distance(cf_smoother *sm, double *e,
                                       bool *feasible, struct cf_error *err)
     CF_WARN_UNUSED;
 
+/* Largest |v_i| of n values (0 for none). */
+double cf__fit_max_abs(const double *v, int n);
+
+/* v from the solver's b (fixed points copied exactly) and
+ * E = 100 |v - y| / sqrt(n) into *e; CF_ENUMERIC when not finite. */
+enum cf_status cf__fit_values_and_error(cf_smoother *sm, double *e,
+                                        struct cf_error *err) CF_WARN_UNUSED;
+
+/* What cf__fit_drop_jump_bounds keeps aside besides the arrays in
+ * sm->y_save (bounds, multipliers) and sm->act_save (working set). */
+struct cf__fit_kept {
+    int act_valid, act_m;
+};
+
+/* The relaxation of the loaded problem: the jump rows' bounds dropped,
+ * the working set cleared; bounds, multipliers and working set kept
+ * aside for cf__fit_restore_jump_bounds, which undoes it (the primal
+ * iterate b stays the relaxation's). */
+struct cf__fit_kept cf__fit_drop_jump_bounds(cf_smoother *sm);
+void cf__fit_restore_jump_bounds(cf_smoother *sm, struct cf__fit_kept kept);
+
 /* Gives the solver a feasible starting point for the solves that follow,
  * until the basis changes: 0 in the full basis (v = y is feasible there),
  * else the least-squares coefficients of v (a solution for a smaller n0,
@@ -113,7 +134,8 @@ enum cf_status cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
                                       struct cf_error *err) CF_WARN_UNUSED;
 
 /* Smallest n0 in [lo, n-4] whose least-distance E is <= target, recorded
- * in info's n0 history; 0 if none. Leaves sm->n0 set to the result. */
+ * in info's n0 history; 0 if none. Leaves sm->n0 set to the result
+ * (knot_search.c). */
 enum cf_status cf__fit_search_n0(cf_smoother *sm, int lo, double target,
                                  struct cf_step_info *info,
                                  struct cf_error *err) CF_WARN_UNUSED;
