@@ -41,9 +41,12 @@ enum field_id {
 };
 
 static const char *const field_names[F_COUNT] = {
-    [F_COORDINATES] = "coordinates", [F_UPPER] = "upper",
-    [F_LOWER] = "lower",             [F_TEXT] = "text",
-    [F_FORMAT] = "format",           [F_NAME] = "name",
+    [F_COORDINATES] = "coordinates",
+    [F_UPPER] = "upper",
+    [F_LOWER] = "lower",
+    [F_TEXT] = "text",
+    [F_FORMAT] = "format",
+    [F_NAME] = "name",
     [F_NORMALIZE] = "normalize",
 };
 
@@ -79,8 +82,8 @@ utf8_cut(const char *s, size_t n, size_t len)
 static const char *
 quote(char *dst, const char *s)
 {
-    size_t len = strlen(s), n = utf8_cut(s, len < QUOTE_MAX ? len : QUOTE_MAX,
-                                         len);
+    size_t len = strlen(s),
+           n = utf8_cut(s, len < QUOTE_MAX ? len : QUOTE_MAX, len);
 
     memcpy(dst, s, n);
     if (n < len) {
@@ -189,8 +192,7 @@ add_nomem(struct ctx *c, const char *ptr, size_t n)
 /* Reads one point [x, y] at ptr; false (with errors) when it is not an
  * array of exactly two finite numbers. */
 static bool
-read_pair(const cJSON *v, const char *ptr, struct ctx *c, double *x,
-          double *y)
+read_pair(const cJSON *v, const char *ptr, struct ctx *c, double *x, double *y)
 {
     char p[RECIPE_POINTER_SIZE];
     const cJSON *e;
@@ -215,12 +217,16 @@ read_pair(const cJSON *v, const char *ptr, struct ctx *c, double *x,
     for (e = v->child, k = 0; e; e = e->next, k++) {
         ptr_index(p, ptr, k);
         if (!cJSON_IsNumber(e)) {
-            add_error(c, false, p, "The %s coordinate must be a number, not "
-                      "%s.", k ? "y" : "x", type_name(e));
+            add_error(c, false, p,
+                      "The %s coordinate must be a number, not "
+                      "%s.",
+                      k ? "y" : "x", type_name(e));
             ok = false;
         } else if (!isfinite(e->valuedouble)) {
-            add_error(c, false, p, "The %s coordinate must be a finite "
-                      "number.", k ? "y" : "x");
+            add_error(c, false, p,
+                      "The %s coordinate must be a finite "
+                      "number.",
+                      k ? "y" : "x");
             ok = false;
         }
     }
@@ -245,15 +251,19 @@ read_points(const cJSON *v, const char *ptr, const char *name, size_t max,
     double x, y;
 
     if (!cJSON_IsArray(v)) {
-        add_error(c, false, ptr, "\"%s\" must be an array of points [x, y], "
-                  "not %s.", name, type_name(v));
+        add_error(c, false, ptr,
+                  "\"%s\" must be an array of points [x, y], "
+                  "not %s.",
+                  name, type_name(v));
         return false;
     }
     for (e = v->child; e; e = e->next)
         n++;
     if (n > max) {
-        add_error(c, true, ptr, "\"%s\" holds %zu points; at most %zu are "
-                  "allowed.", name, n, max);
+        add_error(c, true, ptr,
+                  "\"%s\" holds %zu points; at most %zu are "
+                  "allowed.",
+                  name, n, max);
         ok = false;
     } else if (n > 0) {
         p->x = malloc(n * sizeof *p->x);
@@ -281,14 +291,17 @@ static bool
 check_count(struct ctx *c, const char *ptr, const char *what, size_t n)
 {
     if (n < AIRFOIL_IO_MIN_POINTS) {
-        add_error(c, false, ptr, "%s has %zu point%s; at least %zu are "
-                  "needed.", what, n, n == 1 ? "" : "s",
-                  AIRFOIL_IO_MIN_POINTS);
+        add_error(c, false, ptr,
+                  "%s has %zu point%s; at least %zu are "
+                  "needed.",
+                  what, n, n == 1 ? "" : "s", AIRFOIL_IO_MIN_POINTS);
         return false;
     }
     if (n > AIRFOIL_IO_MAX_POINTS) {
-        add_error(c, true, ptr, "%s has %zu points; at most %zu are "
-                  "allowed.", what, n, AIRFOIL_IO_MAX_POINTS);
+        add_error(c, true, ptr,
+                  "%s has %zu points; at most %zu are "
+                  "allowed.",
+                  what, n, AIRFOIL_IO_MAX_POINTS);
         return false;
     }
     return true;
@@ -352,17 +365,22 @@ parse_coordinates(const cJSON *v, const char *ptr, struct ctx *c,
     if (!read_points(v, ptr, "coordinates", CONTOUR_MAX, c, &p))
         goto done;
     if (p.n == 0) {
-        add_error(c, false, ptr, "\"coordinates\" holds no points; at least "
+        add_error(c, false, ptr,
+                  "\"coordinates\" holds no points; at least "
                   "%zu are needed (%zu per surface, sharing the LE).",
                   2 * AIRFOIL_IO_MIN_POINTS - 1, AIRFOIL_IO_MIN_POINTS);
         goto done;
     }
     le = selig_le(&p);
-    snprintf(what, sizeof what, "The upper surface (points 0 to %zu, TE to "
-             "LE)", le);
+    snprintf(what, sizeof what,
+             "The upper surface (points 0 to %zu, TE to "
+             "LE)",
+             le);
     ok = check_count(c, ptr, what, le + 1);
-    snprintf(what, sizeof what, "The lower surface (points %zu to %zu, LE "
-             "to TE)", le, p.n - 1);
+    snprintf(what, sizeof what,
+             "The lower surface (points %zu to %zu, LE "
+             "to TE)",
+             le, p.n - 1);
     if (check_count(c, ptr, what, p.n - le) && ok) {
         if (!fill_surface(&af->upper, &p, 0, le + 1, true) ||
             !fill_surface(&af->lower, &p, le, p.n - le, false))
@@ -376,16 +394,15 @@ done:
 
 /* One surface of the "upper"/"lower" form into s. */
 static void
-parse_surface(const cJSON *v, const char *ptr, const char *name,
-              struct ctx *c, struct airfoil_io_surface *s)
+parse_surface(const cJSON *v, const char *ptr, const char *name, struct ctx *c,
+              struct airfoil_io_surface *s)
 {
     char what[32];
     struct pts p = {NULL, NULL, 0};
 
     snprintf(what, sizeof what, "\"%s\"", name);
     if (read_points(v, ptr, name, AIRFOIL_IO_MAX_POINTS, c, &p) &&
-        check_count(c, ptr, what, p.n) &&
-        !fill_surface(s, &p, 0, p.n, false))
+        check_count(c, ptr, what, p.n) && !fill_surface(s, &p, 0, p.n, false))
         add_nomem(c, ptr, p.n);
     free(p.x);
     free(p.y);
@@ -404,27 +421,31 @@ parse_text(const cJSON *text, const cJSON *format, const char *prefix,
 
     ptr_key(p, prefix, "format");
     if (format && !cJSON_IsString(format)) {
-        add_error(c, false, p, "\"format\" must be a string (auto, selig, "
-                  "lednicer or two_surfaces), not %s.", type_name(format));
+        add_error(c, false, p,
+                  "\"format\" must be a string (auto, selig, "
+                  "lednicer or two_surfaces), not %s.",
+                  type_name(format));
         ok = false;
-    } else if (format &&
-               airfoil_io_format_from_str(format->valuestring, &fmt, &e) !=
-                   CF_OK) {
-        add_error(c, false, p, "\"format\" must be auto, selig, lednicer or "
+    } else if (format && airfoil_io_format_from_str(format->valuestring, &fmt,
+                                                    &e) != CF_OK) {
+        add_error(c, false, p,
+                  "\"format\" must be auto, selig, lednicer or "
                   "two_surfaces, not \"%s\".",
                   quote(q, format->valuestring));
         ok = false;
     }
     ptr_key(p, prefix, "text");
     if (!cJSON_IsString(text)) {
-        add_error(c, false, p, "\"text\" must be a string holding a "
-                  "coordinate file, not %s.", type_name(text));
+        add_error(c, false, p,
+                  "\"text\" must be a string holding a "
+                  "coordinate file, not %s.",
+                  type_name(text));
         return;
     }
     if (!ok)
         return;
-    st = airfoil_io_parse(text->valuestring, strlen(text->valuestring), fmt,
-                          af, &e);
+    st = airfoil_io_parse(text->valuestring, strlen(text->valuestring), fmt, af,
+                          &e);
     if (st == CF_ENOMEM) {
         c->nomem = true;
         add_error(c, false, p, "Cannot read \"text\": %s.", e.msg);
@@ -449,8 +470,10 @@ parse_name(const cJSON *v, const char *ptr, struct ctx *c)
     }
     n = strlen(v->valuestring);
     if (n > AIRFOIL_JSON_NAME_MAX) {
-        add_error(c, false, ptr, "\"name\" is %zu bytes long; at most %zu "
-                  "are allowed.", n, AIRFOIL_JSON_NAME_MAX);
+        add_error(c, false, ptr,
+                  "\"name\" is %zu bytes long; at most %zu "
+                  "are allowed.",
+                  n, AIRFOIL_JSON_NAME_MAX);
         return NULL;
     }
     return v->valuestring;
@@ -475,12 +498,16 @@ walk_fields(const cJSON *obj, const char *prefix, struct ctx *c,
         for (k = 0; k < F_COUNT && strcmp(key, field_names[k]) != 0; k++)
             ;
         if (k == F_COUNT)
-            add_error(c, false, p, "Unknown field \"%s\" in an airfoil "
+            add_error(c, false, p,
+                      "Unknown field \"%s\" in an airfoil "
                       "(known: coordinates, upper, lower, text, format, "
-                      "name, normalize).", quote(q, key));
+                      "name, normalize).",
+                      quote(q, key));
         else if (f[k])
-            add_error(c, false, p, "Field \"%s\" appears more than once in "
-                      "an airfoil.", field_names[k]);
+            add_error(c, false, p,
+                      "Field \"%s\" appears more than once in "
+                      "an airfoil.",
+                      field_names[k]);
         else
             f[k] = m;
     }
@@ -492,15 +519,16 @@ static enum airfoil_json_form
 pick_form(const cJSON *const f[F_COUNT], const char *prefix, struct ctx *c)
 {
     char p[RECIPE_POINTER_SIZE], list[96] = "";
-    bool has[4] = {false, f[F_COORDINATES] != NULL,
-                   f[F_UPPER] || f[F_LOWER], f[F_TEXT] != NULL};
+    bool has[4] = {false, f[F_COORDINATES] != NULL, f[F_UPPER] || f[F_LOWER],
+                   f[F_TEXT] != NULL};
     static const char *const names[4] = {"", "\"coordinates\"",
                                          "\"upper\"/\"lower\"", "\"text\""};
     int k, n = has[1] + has[2] + has[3], seen = 0;
 
     if (has[2] && (!f[F_UPPER] || !f[F_LOWER])) {
         ptr_key(p, prefix, f[F_UPPER] ? "lower" : "upper");
-        add_error(c, false, p, "\"%s\" is given without \"%s\": give both "
+        add_error(c, false, p,
+                  "\"%s\" is given without \"%s\": give both "
                   "surfaces, each from the LE to the TE.",
                   f[F_UPPER] ? "upper" : "lower",
                   f[F_UPPER] ? "lower" : "upper");
@@ -510,12 +538,14 @@ pick_form(const cJSON *const f[F_COUNT], const char *prefix, struct ctx *c)
         add_error(c, false, p, "\"format\" applies only with \"text\".");
     }
     if (n == 0)
-        add_error(c, false, prefix, "An airfoil needs \"coordinates\", "
+        add_error(c, false, prefix,
+                  "An airfoil needs \"coordinates\", "
                   "\"upper\" and \"lower\", or \"text\".");
     if (n <= 1)
-        return has[1] ? AIRFOIL_JSON_COORDINATES
+        return has[1]   ? AIRFOIL_JSON_COORDINATES
                : has[2] ? AIRFOIL_JSON_SURFACES
-               : has[3] ? AIRFOIL_JSON_TEXT : AIRFOIL_JSON_NONE;
+               : has[3] ? AIRFOIL_JSON_TEXT
+                        : AIRFOIL_JSON_NONE;
     for (k = 1; k < 4; k++) {
         if (!has[k])
             continue;
@@ -523,9 +553,11 @@ pick_form(const cJSON *const f[F_COUNT], const char *prefix, struct ctx *c)
         strcat(list, names[k]);
         seen++;
     }
-    add_error(c, false, prefix, "An airfoil takes exactly one of "
+    add_error(c, false, prefix,
+              "An airfoil takes exactly one of "
               "\"coordinates\", \"upper\" with \"lower\", or \"text\"; this "
-              "one gives %s.", list);
+              "one gives %s.",
+              list);
     return AIRFOIL_JSON_NONE;
 }
 
@@ -597,8 +629,7 @@ airfoil_json_clear(struct airfoil_json_airfoil *af)
 
 enum cf_status
 airfoil_json_parse(const cJSON *json, const char *prefix,
-                   struct airfoil_json_airfoil *out,
-                   struct recipe_errors *errs)
+                   struct airfoil_json_airfoil *out, struct recipe_errors *errs)
 {
     struct ctx c = {errs, 0, 0, false};
     const cJSON *f[F_COUNT] = {NULL};
@@ -628,8 +659,10 @@ airfoil_json_parse(const cJSON *json, const char *prefix,
     name = parse_name(f[F_NAME], p, &c);
     ptr_key(p, prefix, "normalize");
     if (f[F_NORMALIZE] && !cJSON_IsBool(f[F_NORMALIZE]))
-        add_error(&c, false, p, "\"normalize\" must be true or false, not "
-                  "%s.", type_name(f[F_NORMALIZE]));
+        add_error(&c, false, p,
+                  "\"normalize\" must be true or false, not "
+                  "%s.",
+                  type_name(f[F_NORMALIZE]));
     if (c.n_errors == 0 && form != AIRFOIL_JSON_NONE) {
         out->data = forms[form - 1];
         airfoil_io_init(&forms[form - 1]);
@@ -642,8 +675,9 @@ airfoil_json_parse(const cJSON *json, const char *prefix,
     if (c.n_errors == 0)
         return CF_OK;
     airfoil_json_clear(out);
-    return c.nomem ? CF_ENOMEM : c.n_errors == c.n_limit ? CF_ELIMIT
-                                                         : CF_EINVAL;
+    return c.nomem                   ? CF_ENOMEM
+           : c.n_errors == c.n_limit ? CF_ELIMIT
+                                     : CF_EINVAL;
 }
 
 /* ------------------------------------------------------------ documents */
@@ -701,8 +735,10 @@ airfoil_json_doc_parse(const char *buf, size_t len, cJSON **out,
         return CF_ERROR(err, CF_EINVAL, "airfoil_json_doc_parse: %s is NULL",
                         out ? "buf" : "out");
     if (len > AIRFOIL_JSON_DOC_MAX_BYTES)
-        return CF_ERROR(err, CF_ELIMIT, "JSON document is %zu bytes, limit "
-                        "%zu", len, AIRFOIL_JSON_DOC_MAX_BYTES);
+        return CF_ERROR(err, CF_ELIMIT,
+                        "JSON document is %zu bytes, limit "
+                        "%zu",
+                        len, AIRFOIL_JSON_DOC_MAX_BYTES);
     st = airfoil_json_check_depth(buf, len, AIRFOIL_JSON_MAX_DEPTH, err);
     if (st != CF_OK)
         return st;

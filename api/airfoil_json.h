@@ -114,8 +114,8 @@ enum cf_status airfoil_json_parse(const cJSON *json, const char *prefix,
  * Complexity O(len) time, O(1) memory.
  */
 enum cf_status airfoil_json_check_depth(const char *buf, size_t len,
-                                        int max_depth, struct cf_error *err)
-    CF_WARN_UNUSED;
+                                        int max_depth,
+                                        struct cf_error *err) CF_WARN_UNUSED;
 
 /* Parses a whole JSON document: at most AIRFOIL_JSON_DOC_MAX_BYTES bytes,
  * nesting at most AIRFOIL_JSON_MAX_DEPTH deep (checked first, by
@@ -130,8 +130,7 @@ enum cf_status airfoil_json_check_depth(const char *buf, size_t len,
  *         out-of-memory parse shows as CF_EPARSE.
  * Complexity O(len).
  */
-enum cf_status airfoil_json_doc_parse(const char *buf, size_t len,
-                                      cJSON **out, struct cf_error *err)
-    CF_WARN_UNUSED;
+enum cf_status airfoil_json_doc_parse(const char *buf, size_t len, cJSON **out,
+                                      struct cf_error *err) CF_WARN_UNUSED;
 
 #endif /* CFACS_API_AIRFOIL_JSON_H */

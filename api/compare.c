@@ -152,8 +152,8 @@ treated_of(const struct run_result *r, enum recipe_surface s)
     bool up = s == RECIPE_UPPER;
     const struct run_curvature *c = up ? &r->curv_upper : &r->curv_lower;
     struct treated t = {up ? &r->in_upper : &r->in_lower,
-                        up ? &r->out_upper : &r->out_lower,
-                        c->analytic_before, c->analytic_after};
+                        up ? &r->out_upper : &r->out_lower, c->analytic_before,
+                        c->analytic_after};
     return t;
 }
 
@@ -251,8 +251,7 @@ run_method(const struct airfoil_io_data *af, bool normalize,
         if (err) {
             char msg[CF_ERROR_MSG_SIZE];
             memcpy(msg, err->msg, sizeof msg);
-            CF_ERROR(err, st, "%s: %.200s", recipe_method_name(m->method),
-                     msg);
+            CF_ERROR(err, st, "%s: %.200s", recipe_method_name(m->method), msg);
         }
         return st;
     }

@@ -41,20 +41,20 @@
 
 /* One step description, shared by every method. */
 struct compare_spec {
-    enum recipe_surface surface;      /* RECIPE_UPPER or RECIPE_LOWER */
-    double epsilon;                   /* shared target E, % of chord */
-    double x_start, x_end;            /* segment; 0, 1 = full chord */
-    int n_stations;                   /* thickness stations */
-    double stations[CF_MAX_STATIONS]; /* their x, each in (0, 1) */
-    bool thickness_max;               /* also the max-thickness station */
+    enum recipe_surface surface;           /* RECIPE_UPPER or RECIPE_LOWER */
+    double epsilon;                        /* shared target E, % of chord */
+    double x_start, x_end;                 /* segment; 0, 1 = full chord */
+    int n_stations;                        /* thickness stations */
+    double stations[CF_MAX_STATIONS];      /* their x, each in (0, 1) */
+    bool thickness_max;                    /* also the max-thickness station */
     enum cf_knot_reduction knot_reduction; /* CFACS's knot reduction */
-    int n0;                           /* its fixed n0 (CF_KNOTS_FIXED) */
-    double lambda;                    /* CDISC's lambda, (0, 1] */
-    int sweeps;                       /* CDISC's sweep limit */
-    enum cf_cdisc_param param;        /* CDISC's interpolation variable */
-    int n_methods;                    /* methods to run, 1..3 */
+    int n0;                                /* its fixed n0 (CF_KNOTS_FIXED) */
+    double lambda;                         /* CDISC's lambda, (0, 1] */
+    int sweeps;                            /* CDISC's sweep limit */
+    enum cf_cdisc_param param;             /* CDISC's interpolation variable */
+    int n_methods;                         /* methods to run, 1..3 */
     enum recipe_method methods[RECIPE_N_METHODS]; /* in order, distinct */
-    double time_limit_ms;             /* per step (not CDISC); 0 = none */
+    double time_limit_ms; /* per step (not CDISC); 0 = none */
 };
 
 /* Curvature bias over one chord region: kappa_after - kappa_before at
@@ -83,20 +83,20 @@ struct compare_blend {
 
 /* One method's run and what the comparison measured on it. */
 struct compare_method {
-    enum recipe_method method;      /* which */
-    struct recipe_step step;        /* the step it ran */
-    struct run_result run;          /* its result (owned arrays) */
+    enum recipe_method method;                   /* which */
+    struct recipe_step step;                     /* the step it ran */
+    struct run_result run;                       /* its result (owned arrays) */
     struct compare_bias bias[COMPARE_N_REGIONS]; /* LE, midchord, TE */
-    struct compare_blend blend[2];  /* segment start (n1), end (n2) */
+    struct compare_blend blend[2];     /* segment start (n1), end (n2) */
     int extrema_before, extrema_after; /* curvature extrema, surface */
     int segment_extrema_before, segment_extrema_after; /* in n1..n2 */
 };
 
 /* A comparison. */
 struct compare_result {
-    struct compare_spec spec;  /* what was compared */
-    int n_methods;             /* entries in m */
-    struct compare_method *m;  /* per method, spec order (owned) */
+    struct compare_spec spec; /* what was compared */
+    int n_methods;            /* entries in m */
+    struct compare_method *m; /* per method, spec order (owned) */
 };
 
 /* Fills s with the defaults: upper surface, full chord, no stations,
@@ -128,8 +128,8 @@ void compare_result_clear(struct compare_result *r);
  * not reached is an outcome in its step. Cost: the methods' runs. */
 enum cf_status compare_run(const struct airfoil_io_data *af, bool normalize,
                            const struct compare_spec *spec,
-                           struct compare_result *r, struct cf_error *err)
-    CF_WARN_UNUSED;
+                           struct compare_result *r,
+                           struct cf_error *err) CF_WARN_UNUSED;
 
 /* Whether every method's step reached its epsilon. */
 bool compare_is_all_reached(const struct compare_result *r);
@@ -138,8 +138,7 @@ bool compare_is_all_reached(const struct compare_result *r);
  * malloc'd NUL-terminated string *out of *len bytes; free with free().
  * Errors: CF_ENOMEM, CF_ELIMIT (larger than COMPARE_MAX_BYTES). */
 enum cf_status compare_document_write(const struct compare_result *r,
-                                      const char *name, char **out,
-                                      size_t *len, struct cf_error *err)
-    CF_WARN_UNUSED;
+                                      const char *name, char **out, size_t *len,
+                                      struct cf_error *err) CF_WARN_UNUSED;
 
 #endif /* CFACS_API_COMPARE_H */

@@ -129,9 +129,8 @@ write_input(struct jsonw *w, const struct compare_result *r, const char *name)
     doubles(w, "x", in->x, in->n);
     doubles(w, "y", in->y, in->n);
     doubles(w, "curvature", c->analytic_before, in->n);
-    doubles(w, "curvature_three_point", three_point(run, r->spec.surface,
-                                                    false),
-            in->n);
+    doubles(w, "curvature_three_point",
+            three_point(run, r->spec.surface, false), in->n);
     jsonw_end_object(w);
 }
 
@@ -218,10 +217,9 @@ write_method(struct jsonw *w, const struct compare_result *r, int k)
     const struct compare_method *m = &r->m[k];
     const struct cf_step_info *in = &m->run.step[0];
     bool up = r->spec.surface == RECIPE_UPPER;
-    const struct run_surface *out = up ? &m->run.out_upper
-                                       : &m->run.out_lower;
-    const struct run_curvature *c = up ? &m->run.curv_upper
-                                       : &m->run.curv_lower;
+    const struct run_surface *out = up ? &m->run.out_upper : &m->run.out_lower;
+    const struct run_curvature *c =
+        up ? &m->run.curv_upper : &m->run.curv_lower;
     jsonw_begin_object(w);
     jsonw_key(w, "method");
     jsonw_string(w, recipe_method_name(m->method));
@@ -240,9 +238,8 @@ write_method(struct jsonw *w, const struct compare_result *r, int k)
     num(w, "elapsed_ms", in->elapsed_ms);
     doubles(w, "y", out->y, out->n);
     doubles(w, "curvature", c->analytic_after, out->n);
-    doubles(w, "curvature_three_point", three_point(&m->run, r->spec.surface,
-                                                    true),
-            out->n);
+    doubles(w, "curvature_three_point",
+            three_point(&m->run, r->spec.surface, true), out->n);
     jsonw_end_object(w);
 }
 

@@ -39,28 +39,28 @@ compare_request_clear(struct compare_request *r)
 /* ---------------------------------------------------------- step fields */
 
 static void
-parse_surface(const cJSON *v, const char *ptr, const char *name,
-              void *target, struct recipe_errors *errs)
+parse_surface(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
 {
     static const char *const words[] = {"upper", "lower", NULL};
     struct compare_spec *s = target;
-    int w = recipe__get_word(v, ptr, name, words, "\"upper\" or \"lower\"",
-                             errs);
+    int w =
+        recipe__get_word(v, ptr, name, words, "\"upper\" or \"lower\"", errs);
     if (w >= 0)
         s->surface = w == 0 ? RECIPE_UPPER : RECIPE_LOWER;
 }
 
 static void
-parse_epsilon(const cJSON *v, const char *ptr, const char *name,
-              void *target, struct recipe_errors *errs)
+parse_epsilon(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
 {
     struct compare_spec *s = target;
     recipe__get_epsilon(v, ptr, name, errs, &s->epsilon);
 }
 
 static void
-parse_segment(const cJSON *v, const char *ptr, const char *name,
-              void *target, struct recipe_errors *errs)
+parse_segment(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
 {
     struct compare_spec *s = target;
     recipe__get_segment(v, ptr, name, errs, &s->x_start, &s->x_end);
@@ -88,13 +88,15 @@ static const struct field_spec thickness_fields[] = {
 };
 
 static void
-parse_thickness(const cJSON *v, const char *ptr, const char *name,
-                void *target, struct recipe_errors *errs)
+parse_thickness(const cJSON *v, const char *ptr, const char *name, void *target,
+                struct recipe_errors *errs)
 {
     struct compare_spec *s = target;
     if (!cJSON_IsObject(v)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be an object with \"at\" "
-                          "and \"max\", not %s.", name, recipe__type_name(v));
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be an object with \"at\" "
+                          "and \"max\", not %s.",
+                          name, recipe__type_name(v));
         return;
     }
     int before = recipe_errors_total(errs);
@@ -102,8 +104,10 @@ parse_thickness(const cJSON *v, const char *ptr, const char *name,
                         "\"thickness\" of a comparison step", s, errs);
     if (recipe_errors_total(errs) == before && s->n_stations == 0 &&
         !s->thickness_max)
-        recipe_errors_add(errs, ptr, "\"%s\" holds no station: give \"at\" "
-                          "stations or \"max\": true.", name);
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" holds no station: give \"at\" "
+                          "stations or \"max\": true.",
+                          name);
 }
 
 static void
@@ -123,9 +127,11 @@ parse_lambda(const cJSON *v, const char *ptr, const char *name, void *target,
     if (!recipe__get_number(v, ptr, name, errs, &x))
         return;
     if (!(x > 0.0 && x <= 1.0))
-        recipe_errors_add(errs, ptr, "\"%s\" must be greater than 0 and at "
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be greater than 0 and at "
                           "most 1 (got %g); it is the weight of the old "
-                          "value.", name, x);
+                          "value.",
+                          name, x);
     else
         s->lambda = x;
 }
@@ -160,7 +166,8 @@ parse_cdisc(const cJSON *v, const char *ptr, const char *name, void *target,
             struct recipe_errors *errs)
 {
     if (!cJSON_IsObject(v)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be an object with "
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be an object with "
                           "\"lambda\", \"sweeps\" and \"param\", not %s.",
                           name, recipe__type_name(v));
         return;
@@ -193,17 +200,18 @@ parse_step(const cJSON *v, const char *ptr, struct compare_spec *spec,
         return;
     }
     unsigned seen = recipe__walk_object(
-        v, ptr, step_fields,
-        (int)(sizeof step_fields / sizeof step_fields[0]), 1u,
-        "a comparison step", spec, errs);
+        v, ptr, step_fields, (int)(sizeof step_fields / sizeof step_fields[0]),
+        1u, "a comparison step", spec, errs);
     if (!(seen & (1u << F_SURFACE))) {
         recipe__ptr_key(p, ptr, "surface");
-        recipe_errors_add(errs, p, "Field \"surface\" is required: \"upper\" "
+        recipe_errors_add(errs, p,
+                          "Field \"surface\" is required: \"upper\" "
                           "or \"lower\".");
     }
     if (!(seen & (1u << F_EPSILON))) {
         recipe__ptr_key(p, ptr, "epsilon");
-        recipe_errors_add(errs, p, "Field \"epsilon\" is required: the target "
+        recipe_errors_add(errs, p,
+                          "Field \"epsilon\" is required: the target "
                           "change in percent of chord, shared by every "
                           "method.");
     }
@@ -218,7 +226,8 @@ parse_methods(const cJSON *v, const char *ptr, struct compare_spec *spec,
                                         NULL};
     char p[RECIPE_POINTER_SIZE];
     if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) < 1) {
-        recipe_errors_add(errs, ptr, "\"methods\" must be a non-empty array "
+        recipe_errors_add(errs, ptr,
+                          "\"methods\" must be a non-empty array "
                           "of method names, not %s.",
                           cJSON_IsArray(v) ? "an empty array"
                                            : recipe__type_name(v));
@@ -237,8 +246,10 @@ parse_methods(const cJSON *v, const char *ptr, struct compare_spec *spec,
         for (int k = 0; k < n; k++)
             twice |= spec->methods[k] == (enum recipe_method)w;
         if (twice)
-            recipe_errors_add(errs, p, "Method \"%s\" is listed more than "
-                              "once.", words[w]);
+            recipe_errors_add(errs, p,
+                              "Method \"%s\" is listed more than "
+                              "once.",
+                              words[w]);
         else
             spec->methods[n++] = (enum recipe_method)w;
     }
@@ -250,8 +261,7 @@ parse_methods(const cJSON *v, const char *ptr, struct compare_spec *spec,
 
 /* What a body may hold. */
 enum { M_AIRFOIL, M_STEP, M_METHODS, M_COUNT };
-static const char *const member_names[M_COUNT] = {"airfoil", "step",
-                                                  "methods"};
+static const char *const member_names[M_COUNT] = {"airfoil", "step", "methods"};
 
 enum cf_status
 compare_request_parse(const cJSON *doc, bool airfoil_elsewhere,
@@ -267,12 +277,14 @@ compare_request_parse(const cJSON *doc, bool airfoil_elsewhere,
     request_tally_init(&t, errs);
     compare_request_init(out);
     if (!out) {
-        request_tally_add(&t, false, "", "compare_request_parse: out is "
+        request_tally_add(&t, false, "",
+                          "compare_request_parse: out is "
                           "NULL.");
         return CF_EINVAL;
     }
     if (!cJSON_IsObject(doc)) {
-        request_tally_add(&t, false, "", "The request body must be a JSON "
+        request_tally_add(&t, false, "",
+                          "The request body must be a JSON "
                           "object with \"airfoil\" and \"step\", not %s.",
                           request_type_name(doc));
         return CF_EINVAL;
@@ -281,13 +293,13 @@ compare_request_parse(const cJSON *doc, bool airfoil_elsewhere,
                          "a comparison request", &t);
     int mark = request_tally_mark(&t);
     if (m[M_AIRFOIL] && airfoil_elsewhere) {
-        request_tally_add(&t, false, "/airfoil", "\"airfoil\" is given "
+        request_tally_add(&t, false, "/airfoil",
+                          "\"airfoil\" is given "
                           "elsewhere (the INPUT file); leave it out here.");
     } else if (m[M_AIRFOIL]) {
-        request_tally_took(&t, mark, airfoil_json_parse(m[M_AIRFOIL],
-                                                        "/airfoil",
-                                                        &out->airfoil,
-                                                        errs));
+        request_tally_took(
+            &t, mark,
+            airfoil_json_parse(m[M_AIRFOIL], "/airfoil", &out->airfoil, errs));
         out->has_airfoil = true;
     } else if (!airfoil_elsewhere) {
         request_tally_add(&t, false, "/airfoil", "\"airfoil\" is required.");
@@ -302,11 +314,12 @@ compare_request_parse(const cJSON *doc, bool airfoil_elsewhere,
         parse_methods(m[M_METHODS], "/methods", &out->spec, errs);
     int added = request_tally_mark(&t) - mark;
     request_tally_took(&t, mark,
-                       added == 0                          ? CF_OK
+                       added == 0                        ? CF_OK
                        : errs->n_limit - limits == added ? CF_ELIMIT
                                                          : CF_EINVAL);
     if (!m[M_STEP])
-        request_tally_add(&t, false, "/step", "\"step\" is required: the "
+        request_tally_add(&t, false, "/step",
+                          "\"step\" is required: the "
                           "step description every method runs.");
     if (request_tally_status(&t) != CF_OK)
         compare_request_clear(out);

@@ -56,7 +56,6 @@ void compare_request_clear(struct compare_request *r);
  *         CF_EINVAL for any other error. O(size of doc). */
 enum cf_status compare_request_parse(const cJSON *doc, bool airfoil_elsewhere,
                                      struct compare_request *out,
-                                     struct recipe_errors *errs)
-    CF_WARN_UNUSED;
+                                     struct recipe_errors *errs) CF_WARN_UNUSED;
 
 #endif /* CFACS_API_COMPARE_REQUEST_H */

@@ -35,8 +35,8 @@ document_outcome_name(enum cf_outcome outcome)
 }
 
 static void
-write_pairs(struct jsonw *w, const double *x, const double *y, int n,
-            int from, int step)
+write_pairs(struct jsonw *w, const double *x, const double *y, int n, int from,
+            int step)
 {
     jsonw_begin_array(w);
     for (int k = 0, i = from; k < n; k++, i += step) {
@@ -230,8 +230,8 @@ write_step_params(struct jsonw *w, const struct cf_step_info *in, bool cdisc)
         jsonw_int(w, in->n0);
     else
         jsonw_null(w);
-    num(w, "epsilon_target", in->epsilon_target > 0.0 ? in->epsilon_target
-                                                        : NAN);
+    num(w, "epsilon_target",
+        in->epsilon_target > 0.0 ? in->epsilon_target : NAN);
 }
 
 void
@@ -352,8 +352,7 @@ write_run_warnings(struct jsonw *w, const struct run_result *r)
 
 enum cf_status
 document_write(const struct run_result *r, const struct recipe *recipe,
-               const char *name, char **out, size_t *len,
-               struct cf_error *err)
+               const char *name, char **out, size_t *len, struct cf_error *err)
 {
     *out = NULL;
     *len = 0;
@@ -366,8 +365,7 @@ document_write(const struct run_result *r, const struct recipe *recipe,
         jsonw_begin_array(&w);
         for (int k = 0; k < r->n_steps; k++)
             document_write_step(&w, r, k,
-                                k < recipe->n_steps ? &recipe->steps[k]
-                                                    : NULL);
+                                k < recipe->n_steps ? &recipe->steps[k] : NULL);
         jsonw_end_array(&w);
     }
     write_curvature(&w, r);

@@ -31,8 +31,8 @@
  * Errors: CF_ENOMEM, CF_ELIMIT (document too large). */
 enum cf_status document_write(const struct run_result *r,
                               const struct recipe *recipe, const char *name,
-                              char **out, size_t *len, struct cf_error *err)
-    CF_WARN_UNUSED;
+                              char **out, size_t *len,
+                              struct cf_error *err) CF_WARN_UNUSED;
 
 /* Writes step k of the run r (0 <= k < r->n_steps) as one Step object of
  * the result document into w: every diagnostic of method.md 4, the

@@ -33,10 +33,10 @@
 
 /* One key of a sweep. */
 struct sweep_key {
-    const char *key;      /* the pointer as given (borrowed from doc) */
-    const cJSON *values;  /* its non-empty array (borrowed) */
-    int n_values;         /* entries in values */
-    char *token;          /* scratch for decoded tokens (owned) */
+    const char *key;     /* the pointer as given (borrowed from doc) */
+    const cJSON *values; /* its non-empty array (borrowed) */
+    int n_values;        /* entries in values */
+    char *token;         /* scratch for decoded tokens (owned) */
 };
 
 /* A checked sweep. */
@@ -58,13 +58,13 @@ struct distinct {
 
 /* Working memory of one jobspec_parse call (too big for the stack). */
 struct scratch {
-    struct recipe rec;                      /* recipe_parse output */
-    struct recipe_errors local;             /* one variant's errors */
-    struct distinct d[SWEEP_MAX_DISTINCT];  /* variant errors so far */
-    int n_distinct;                         /* entries in d */
-    int stopped_at;                         /* variant where checking
+    struct recipe rec;                     /* recipe_parse output */
+    struct recipe_errors local;            /* one variant's errors */
+    struct distinct d[SWEEP_MAX_DISTINCT]; /* variant errors so far */
+    int n_distinct;                        /* entries in d */
+    int stopped_at;                        /* variant where checking
                                                stopped, -1 if none */
-    size_t text_bytes;                      /* recipe + parameter text */
+    size_t text_bytes;                     /* recipe + parameter text */
 };
 
 /* The members of a job body. */
@@ -82,8 +82,7 @@ emit(struct jsonw *w, const cJSON *v)
 {
     if (cJSON_IsObject(v) || cJSON_IsArray(v)) {
         bool obj = cJSON_IsObject(v);
-        enum cf_status st = obj ? jsonw_begin_object(w)
-                                : jsonw_begin_array(w);
+        enum cf_status st = obj ? jsonw_begin_object(w) : jsonw_begin_array(w);
         for (const cJSON *c = v->child; c && st == CF_OK; c = c->next) {
             if (obj)
                 st = jsonw_key(w, c->string ? c->string : "");
@@ -142,8 +141,10 @@ store_text(const cJSON *v, char **dst, const char *where,
     if (st == CF_ENOMEM)
         request_tally_nomem(t, where);
     else if (st != CF_OK)
-        request_tally_add(t, st == CF_ELIMIT, where, "Cannot store this "
-                          "value: %s.", e.msg);
+        request_tally_add(t, st == CF_ELIMIT, where,
+                          "Cannot store this "
+                          "value: %s.",
+                          e.msg);
     return st == CF_OK ? n : 0;
 }
 
@@ -156,9 +157,11 @@ is_utf8(const unsigned char *s, size_t n)
     size_t i = 0;
     while (i < n) {
         unsigned c = s[i];
-        size_t k = c < 0x80u ? 0 : c >= 0xC2u && c <= 0xDFu ? 1
-                 : c >= 0xE0u && c <= 0xEFu ? 2 : c >= 0xF0u && c <= 0xF4u
-                 ? 3 : 4;
+        size_t k = c < 0x80u                  ? 0
+                   : c >= 0xC2u && c <= 0xDFu ? 1
+                   : c >= 0xE0u && c <= 0xEFu ? 2
+                   : c >= 0xF0u && c <= 0xF4u ? 3
+                                              : 4;
         if (k == 4 || n - i <= k)
             return k == 0;
         unsigned lo = c == 0xE0u ? 0xA0u : c == 0xF0u ? 0x90u : 0x80u;
@@ -179,14 +182,18 @@ check_name(const cJSON *v, struct request_tally *t)
     size_t n;
 
     if (!cJSON_IsString(v) || !v->valuestring) {
-        request_tally_add(t, false, "/name", "\"name\" must be a string, not "
-                          "%s.", request_type_name(v));
+        request_tally_add(t, false, "/name",
+                          "\"name\" must be a string, not "
+                          "%s.",
+                          request_type_name(v));
         return;
     }
     n = strlen(v->valuestring);
     if (n > JOBSPEC_NAME_MAX)
-        request_tally_add(t, false, "/name", "\"name\" is %zu bytes long; at "
-                          "most %zu are allowed.", n, JOBSPEC_NAME_MAX);
+        request_tally_add(t, false, "/name",
+                          "\"name\" is %zu bytes long; at "
+                          "most %zu are allowed.",
+                          n, JOBSPEC_NAME_MAX);
     else if (!is_utf8((const unsigned char *)v->valuestring, n))
         request_tally_add(t, false, "/name", "\"name\" is not valid UTF-8.");
 }
@@ -289,21 +296,22 @@ resolve(const cJSON *root, const char *ptr, char *tok, struct place *pl,
                 return false;
             }
             if (!it) {
-                snprintf(msg, size, "\"%s\" has no member \"%s\"",
-                         quote_prefix(qp, sizeof qp, ptr,
-                                      (size_t)(start - ptr)),
-                         request_quote(q, sizeof q, tok));
+                snprintf(
+                    msg, size, "\"%s\" has no member \"%s\"",
+                    quote_prefix(qp, sizeof qp, ptr, (size_t)(start - ptr)),
+                    request_quote(q, sizeof q, tok));
                 return false;
             }
         } else if (cJSON_IsArray(cur)) {
             idx = token_index(tok);
             if (idx < 0 || idx >= cJSON_GetArraySize(cur)) {
-                snprintf(msg, size, "\"%s\" is not an index of the array "
-                         "\"%s\" (%d elements)",
-                         request_quote(q, sizeof q, tok),
-                         quote_prefix(qp, sizeof qp, ptr,
-                                      (size_t)(start - ptr)),
-                         cJSON_GetArraySize(cur));
+                snprintf(
+                    msg, size,
+                    "\"%s\" is not an index of the array "
+                    "\"%s\" (%d elements)",
+                    request_quote(q, sizeof q, tok),
+                    quote_prefix(qp, sizeof qp, ptr, (size_t)(start - ptr)),
+                    cJSON_GetArraySize(cur));
                 return false;
             }
             it = cJSON_GetArrayItem(cur, idx);
@@ -351,26 +359,31 @@ sweep_check_key(const cJSON *m, const cJSON *base, struct sweep *sw,
     request_pointer_append(p, sizeof p, "/sweep", key);
     for (int j = 0; j < sw->n_keys; j++)
         if (strcmp(sw->k[j].key, key) == 0) {
-            request_tally_add(t, false, p, "Sweep pointer \"%s\" appears "
-                              "more than once.", request_quote(q, sizeof q,
-                                                               key));
+            request_tally_add(t, false, p,
+                              "Sweep pointer \"%s\" appears "
+                              "more than once.",
+                              request_quote(q, sizeof q, key));
             return;
         }
     if (!cJSON_IsArray(m) || !m->child) {
-        request_tally_add(t, false, p, "A sweep value must be a non-empty "
-                          "list of values, not %s.", cJSON_IsArray(m)
-                          ? "an empty list" : request_type_name(m));
+        request_tally_add(t, false, p,
+                          "A sweep value must be a non-empty "
+                          "list of values, not %s.",
+                          cJSON_IsArray(m) ? "an empty list"
+                                           : request_type_name(m));
         ok = false;
     }
     if (key[0] != '/') {
-        request_tally_add(t, false, p, "\"%s\" is not a JSON pointer into "
+        request_tally_add(t, false, p,
+                          "\"%s\" is not a JSON pointer into "
                           "the recipe (RFC 6901: it must start with '/').",
                           request_quote(q, sizeof q, key));
         return;
     }
     for (int j = 0; j < sw->n_keys; j++)
         if (overlaps(sw->k[j].key, key)) {
-            request_tally_add(t, false, p, "Sweep pointers \"%s\" and \"%s\" "
+            request_tally_add(t, false, p,
+                              "Sweep pointers \"%s\" and \"%s\" "
                               "overlap: one points inside the other.",
                               request_quote(q2, sizeof q2, sw->k[j].key),
                               request_quote(q, sizeof q, key));
@@ -382,8 +395,10 @@ sweep_check_key(const cJSON *m, const cJSON *base, struct sweep *sw,
         return;
     }
     if (base && !resolve(base, key, k->token, &pl, why, sizeof why)) {
-        request_tally_add(t, false, p, "\"%s\" names no place in the "
-                          "recipe: %s.", request_quote(q, sizeof q, key), why);
+        request_tally_add(t, false, p,
+                          "\"%s\" names no place in the "
+                          "recipe: %s.",
+                          request_quote(q, sizeof q, key), why);
         ok = false;
     }
     if (!ok) {
@@ -410,7 +425,8 @@ sweep_check(const cJSON *v, const cJSON *base, struct sweep *sw,
     sw->n_keys = 0;
     sw->n_variants = 0;
     if (!cJSON_IsObject(v)) {
-        request_tally_add(t, false, "/sweep", "\"sweep\" must be an object "
+        request_tally_add(t, false, "/sweep",
+                          "\"sweep\" must be an object "
                           "mapping JSON pointers to lists of values, not %s.",
                           request_type_name(v));
         return false;
@@ -418,8 +434,10 @@ sweep_check(const cJSON *v, const cJSON *base, struct sweep *sw,
     for (const cJSON *m = v->child; m; m = m->next)
         n++;
     if (n > JOBSPEC_MAX_SWEEP_KEYS) {
-        request_tally_add(t, true, "/sweep", "\"sweep\" has %d pointers; at "
-                          "most %d are allowed.", n, JOBSPEC_MAX_SWEEP_KEYS);
+        request_tally_add(t, true, "/sweep",
+                          "\"sweep\" has %d pointers; at "
+                          "most %d are allowed.",
+                          n, JOBSPEC_MAX_SWEEP_KEYS);
         return false;
     }
     for (const cJSON *m = v->child; m; m = m->next)
@@ -429,9 +447,10 @@ sweep_check(const cJSON *v, const cJSON *base, struct sweep *sw,
     for (int j = 0; j < sw->n_keys; j++)
         product *= sw->k[j].n_values;
     if (product > JOBSPEC_MAX_VARIANTS) {
-        request_tally_add(t, true, "/sweep", "The sweep makes %.15g "
-                          "variants; at most %d are allowed.", product,
-                          JOBSPEC_MAX_VARIANTS);
+        request_tally_add(t, true, "/sweep",
+                          "The sweep makes %.15g "
+                          "variants; at most %d are allowed.",
+                          product, JOBSPEC_MAX_VARIANTS);
         return false;
     }
     sw->n_variants = (int)product;
@@ -494,8 +513,7 @@ substitute(cJSON *root, struct sweep_key *k, const cJSON *value)
 /* Builds variant v of the sweep as a new tree (*out; free with
  * cJSON_Delete). */
 static enum cf_status
-build_variant(const cJSON *base, struct sweep *sw, const int *idx,
-              cJSON **out)
+build_variant(const cJSON *base, struct sweep *sw, const int *idx, cJSON **out)
 {
     cJSON *root = cJSON_Duplicate(base, 1);
     enum cf_status st = root ? CF_OK : CF_ENOMEM;
@@ -530,8 +548,7 @@ copy_pointer(char *dst, const char *src)
  * inside a swept value, at that value of the sweep (plus the rest of the
  * path inside it); else at rptr. Returns whether it is a sweep value. */
 static bool
-error_place(const struct sweep *sw, const int *idx, const char *rptr,
-            char *out)
+error_place(const struct sweep *sw, const int *idx, const char *rptr, char *out)
 {
     char buf[2 * RECIPE_POINTER_SIZE + 32];
     if (strncmp(rptr, "/recipe", RECIPE_PREFIX_LEN) == 0) {
@@ -544,8 +561,7 @@ error_place(const struct sweep *sw, const int *idx, const char *rptr,
             request_pointer_append(buf, RECIPE_POINTER_SIZE, "/sweep",
                                    sw->k[j].key);
             size_t used = strlen(buf);
-            snprintf(buf + used, sizeof buf - used, "/%d%s", idx[j],
-                     rest + n);
+            snprintf(buf + used, sizeof buf - used, "/%d%s", idx[j], rest + n);
             copy_pointer(out, buf);
             return true;
         }
@@ -557,8 +573,7 @@ error_place(const struct sweep *sw, const int *idx, const char *rptr,
 /* Folds the errors of variant v (in sc->local) into the distinct table.
  * Returns false when the table is full and checking must stop. */
 static bool
-fold_errors(struct scratch *sc, const struct sweep *sw, const int *idx,
-            int v)
+fold_errors(struct scratch *sc, const struct sweep *sw, const int *idx, int v)
 {
     for (int i = 0; i < sc->local.count; i++) {
         const struct recipe_error *e = &sc->local.e[i];
@@ -604,29 +619,32 @@ report_distinct(const struct scratch *sc, int n_variants,
             request_tally_add(t, false, d->pointer, "In sweep variant %d: %s",
                               d->first, d->message);
         else
-            request_tally_add(t, false, d->pointer, "In %d sweep variants "
-                              "(the first is variant %d): %s", d->count,
-                              d->first, d->message);
+            request_tally_add(t, false, d->pointer,
+                              "In %d sweep variants "
+                              "(the first is variant %d): %s",
+                              d->count, d->first, d->message);
     }
     if (sc->stopped_at >= 0)
-        request_tally_add(t, false, "/sweep", "Checking stopped at sweep "
+        request_tally_add(t, false, "/sweep",
+                          "Checking stopped at sweep "
                           "variant %d of %d after %d different errors; fix "
-                          "these first.", sc->stopped_at, n_variants,
-                          sc->n_distinct);
+                          "these first.",
+                          sc->stopped_at, n_variants, sc->n_distinct);
 }
 
 /* Adds n bytes of variant text to the budget; false (and a limit error
  * at where) when it is exceeded. */
 static bool
-spend(struct scratch *sc, size_t n, const char *where,
-      struct request_tally *t)
+spend(struct scratch *sc, size_t n, const char *where, struct request_tally *t)
 {
     sc->text_bytes += n;
     if (sc->text_bytes <= JOBSPEC_MAX_TEXT_BYTES)
         return true;
-    request_tally_add(t, true, where, "The job's recipes come to more than "
+    request_tally_add(t, true, where,
+                      "The job's recipes come to more than "
                       "%zu bytes of JSON; make them smaller or use fewer "
-                      "variants.", JOBSPEC_MAX_TEXT_BYTES);
+                      "variants.",
+                      JOBSPEC_MAX_TEXT_BYTES);
     return false;
 }
 
@@ -668,8 +686,10 @@ store_variant(const cJSON *recipe, const struct sweep *sw, const int *idx,
     if (st == CF_ENOMEM)
         request_tally_nomem(t, "/sweep");
     else if (st != CF_OK)
-        request_tally_add(t, st == CF_ELIMIT, "/sweep", "Cannot store the "
-                          "values of sweep variant %d.", v);
+        request_tally_add(t, st == CF_ELIMIT, "/sweep",
+                          "Cannot store the "
+                          "values of sweep variant %d.",
+                          v);
     return st == CF_OK && spend(sc, n + np, "/sweep", t);
 }
 
@@ -692,8 +712,10 @@ sweep_expand(const cJSON *base, struct sweep *sw, struct jobspec *out,
             if (st == CF_ENOMEM)
                 request_tally_nomem(t, "/sweep");
             else
-                request_tally_add(t, false, "/sweep", "Internal error: "
-                                  "sweep variant %d cannot be built.", v);
+                request_tally_add(t, false, "/sweep",
+                                  "Internal error: "
+                                  "sweep variant %d cannot be built.",
+                                  v);
             break;
         }
         recipe_errors_init(&sc->local);
@@ -748,21 +770,24 @@ check_variants(const cJSON *v, struct scratch *sc, struct request_tally *t)
     int n = 0, k = 0;
 
     if (!cJSON_IsArray(v)) {
-        request_tally_add(t, false, "/variants", "\"variants\" must be a "
+        request_tally_add(t, false, "/variants",
+                          "\"variants\" must be a "
                           "non-empty list of recipes, not %s.",
                           request_type_name(v));
         return;
     }
     n = cJSON_GetArraySize(v);
     if (n == 0) {
-        request_tally_add(t, false, "/variants", "\"variants\" must hold at "
+        request_tally_add(t, false, "/variants",
+                          "\"variants\" must hold at "
                           "least one recipe.");
         return;
     }
     if (n > JOBSPEC_MAX_VARIANTS) {
-        request_tally_add(t, true, "/variants", "\"variants\" holds %d "
-                          "recipes; at most %d are allowed.", n,
-                          JOBSPEC_MAX_VARIANTS);
+        request_tally_add(t, true, "/variants",
+                          "\"variants\" holds %d "
+                          "recipes; at most %d are allowed.",
+                          n, JOBSPEC_MAX_VARIANTS);
         return;
     }
     for (const cJSON *it = v->child; it; it = it->next, k++) {
@@ -777,15 +802,18 @@ static void
 check_form(const cJSON *const *m, struct request_tally *t)
 {
     if (m[M_RECIPE] && m[M_VARIANTS])
-        request_tally_add(t, false, "", "A job gives either \"recipe\" "
+        request_tally_add(t, false, "",
+                          "A job gives either \"recipe\" "
                           "(with an optional \"sweep\") or \"variants\", not "
                           "both.");
     else if (!m[M_RECIPE] && !m[M_VARIANTS])
-        request_tally_add(t, false, "", "A job needs \"recipe\" (one recipe, "
+        request_tally_add(t, false, "",
+                          "A job needs \"recipe\" (one recipe, "
                           "optionally with \"sweep\") or \"variants\" (a list "
                           "of recipes).");
     if (m[M_SWEEP] && !m[M_RECIPE])
-        request_tally_add(t, false, "/sweep", "\"sweep\" needs a base "
+        request_tally_add(t, false, "/sweep",
+                          "\"sweep\" needs a base "
                           "\"recipe\".");
 }
 
@@ -840,9 +868,8 @@ store_plain(const cJSON *const *m, struct jobspec *out, struct scratch *sc,
 
 /* The checks of jobspec_parse, on an object doc; the members end in m. */
 static void
-check_body(const cJSON *doc, const cJSON **m, struct sweep *sw,
-           bool *base_ok, bool *sweep_ok, struct scratch *sc,
-           struct request_tally *t)
+check_body(const cJSON *doc, const cJSON **m, struct sweep *sw, bool *base_ok,
+           bool *sweep_ok, struct scratch *sc, struct request_tally *t)
 {
     int mark;
 
@@ -854,16 +881,16 @@ check_body(const cJSON *doc, const cJSON **m, struct sweep *sw,
         request_tally_add(t, false, "/airfoil", "\"airfoil\" is required.");
     } else {
         struct airfoil_json_airfoil af; /* checked, then dropped */
-        request_tally_took(t, mark, airfoil_json_parse(m[M_AIRFOIL],
-                                                       "/airfoil", &af,
-                                                       t->errs));
+        request_tally_took(
+            t, mark,
+            airfoil_json_parse(m[M_AIRFOIL], "/airfoil", &af, t->errs));
         airfoil_json_clear(&af);
     }
     check_form(m, t);
     if (m[M_RECIPE]) {
         mark = request_tally_mark(t);
-        *base_ok = recipe_parse(m[M_RECIPE], "/recipe", &sc->rec,
-                                t->errs) == CF_OK;
+        *base_ok =
+            recipe_parse(m[M_RECIPE], "/recipe", &sc->rec, t->errs) == CF_OK;
         request_tally_took(t, mark, *base_ok ? CF_OK : CF_EINVAL);
     }
     if (m[M_VARIANTS])
@@ -873,8 +900,7 @@ check_body(const cJSON *doc, const cJSON **m, struct sweep *sw,
 }
 
 enum cf_status
-jobspec_parse(const cJSON *doc, struct jobspec *out,
-              struct recipe_errors *errs)
+jobspec_parse(const cJSON *doc, struct jobspec *out, struct recipe_errors *errs)
 {
     struct request_tally t;
     const cJSON *m[M_COUNT] = {NULL};
@@ -890,9 +916,11 @@ jobspec_parse(const cJSON *doc, struct jobspec *out,
         return CF_EINVAL;
     }
     if (!cJSON_IsObject(doc)) {
-        request_tally_add(&t, false, "", "The request body must be a JSON "
+        request_tally_add(&t, false, "",
+                          "The request body must be a JSON "
                           "object with \"airfoil\" and \"recipe\" or "
-                          "\"variants\", not %s.", request_type_name(doc));
+                          "\"variants\", not %s.",
+                          request_type_name(doc));
         return CF_EINVAL;
     }
     sc = calloc(1, sizeof *sc);
@@ -902,9 +930,11 @@ jobspec_parse(const cJSON *doc, struct jobspec *out,
     }
     check_body(doc, m, &sw, &base_ok, &sweep_ok, sc, &t);
     store = !t.n_errors && !t.nomem &&
-            store_common(doc, m, m[M_VARIANTS] ? cJSON_GetArraySize(
-                                     m[M_VARIANTS]) : m[M_SWEEP]
-                                     ? sw.n_variants : 1, out, &t);
+            store_common(doc, m,
+                         m[M_VARIANTS] ? cJSON_GetArraySize(m[M_VARIANTS])
+                         : m[M_SWEEP]  ? sw.n_variants
+                                       : 1,
+                         out, &t);
     if (m[M_SWEEP] && base_ok && sweep_ok && !t.nomem)
         sweep_expand(m[M_RECIPE], &sw, out, store, sc, &t);
     else if (store)
@@ -944,9 +974,9 @@ write_row_step(struct jsonw *w, const struct cf_step_info *in,
     num(w, "roughness_after", in->roughness_after);
     jsonw_key(w, "thickness");
     jsonw_begin_array(w);
-    int n = in->n_stations < 0 ? 0
-          : in->n_stations > CF_MAX_STATIONS + 1 ? CF_MAX_STATIONS + 1
-                                                 : in->n_stations;
+    int n = in->n_stations < 0                     ? 0
+            : in->n_stations > CF_MAX_STATIONS + 1 ? CF_MAX_STATIONS + 1
+                                                   : in->n_stations;
     for (int k = 0; k < n; k++) {
         jsonw_begin_object(w);
         num(w, "x", in->station[k]);
@@ -973,9 +1003,10 @@ jobspec_summary_row(const struct run_result *r, const struct recipe *recipe,
                         r ? "out" : "r");
     if (r->n_steps < 0 || r->n_steps > RECIPE_MAX_STEPS ||
         (recipe && recipe->n_steps != r->n_steps))
-        return CF_ERROR(err, CF_EINVAL, "jobspec_summary_row: the result "
-                        "has %d steps, the recipe %d", r->n_steps,
-                        recipe ? recipe->n_steps : -1);
+        return CF_ERROR(err, CF_EINVAL,
+                        "jobspec_summary_row: the result "
+                        "has %d steps, the recipe %d",
+                        r->n_steps, recipe ? recipe->n_steps : -1);
     jsonw_init(&w, 0);
     jsonw_begin_object(&w);
     jsonw_key(&w, "all_reached");
@@ -984,8 +1015,7 @@ jobspec_summary_row(const struct run_result *r, const struct recipe *recipe,
     jsonw_key(&w, "steps");
     jsonw_begin_array(&w);
     for (int i = 0; i < r->n_steps; i++)
-        write_row_step(&w, &r->step[i], r->step_surface[i],
-                       r->step_method[i]);
+        write_row_step(&w, &r->step[i], r->step_surface[i], r->step_method[i]);
     jsonw_end_array(&w);
     jsonw_end_object(&w);
     return jsonw_take(&w, out, len, err);
@@ -1004,8 +1034,8 @@ write_surface_members(struct jsonw *w, const struct cf_surface_settings *s)
     jsonw_number_or_null(w, s->x_end);
     jsonw_end_array(w);
     if (s->n_stations > 0 || s->thickness_max) {
-        int n = s->n_stations < CF_MAX_STATIONS ? s->n_stations
-                                                : CF_MAX_STATIONS;
+        int n =
+            s->n_stations < CF_MAX_STATIONS ? s->n_stations : CF_MAX_STATIONS;
         jsonw_key(w, "thickness");
         jsonw_begin_object(w);
         jsonw_key(w, "at");

@@ -115,8 +115,8 @@ enum cf_status jobspec_compact(const cJSON *v, char **out, size_t *len,
  *         CF_ENOMEM. */
 enum cf_status jobspec_summary_row(const struct run_result *r,
                                    const struct recipe *recipe, char **out,
-                                   size_t *len, struct cf_error *err)
-    CF_WARN_UNUSED;
+                                   size_t *len,
+                                   struct cf_error *err) CF_WARN_UNUSED;
 
 /* Writes the GET /v1/presets document: {"presets": [{"name",
  * "description", "steps": [step, ...]}]}, every preset recipe_preset

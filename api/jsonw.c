@@ -40,8 +40,7 @@ default_release(void *ctx, void *p)
 }
 
 void
-jsonw_init_with(struct jsonw *w, size_t max_bytes,
-                const struct cf_allocator *a)
+jsonw_init_with(struct jsonw *w, size_t max_bytes, const struct cf_allocator *a)
 {
     if (!w)
         return;
@@ -133,8 +132,7 @@ grow(struct jsonw *w, size_t need)
 static enum cf_status
 limit_error(struct jsonw *w)
 {
-    return CF_ERROR(&w->err, CF_ELIMIT, "JSON text exceeds %zu bytes",
-                    w->max);
+    return CF_ERROR(&w->err, CF_ELIMIT, "JSON text exceeds %zu bytes", w->max);
 }
 
 /* Appends n bytes exactly, keeping room for the final NUL. */
@@ -458,8 +456,8 @@ jsonw_int(struct jsonw *w, long long v)
     char d[24];
     size_t i = sizeof d;
     /* negate in unsigned arithmetic, so LLONG_MIN works */
-    unsigned long long u = v < 0 ? 0ull - (unsigned long long)v
-                                 : (unsigned long long)v;
+    unsigned long long u =
+        v < 0 ? 0ull - (unsigned long long)v : (unsigned long long)v;
     enum cf_status st = begin_value(w);
 
     if (st != CF_OK)
@@ -548,8 +546,7 @@ jsonw_doubles_or_null(struct jsonw *w, const double *v, size_t n)
 }
 
 enum cf_status
-jsonw_take(struct jsonw *w, char **out, size_t *out_len,
-           struct cf_error *err)
+jsonw_take(struct jsonw *w, char **out, size_t *out_len, struct cf_error *err)
 {
     enum cf_status st;
 
@@ -560,9 +557,8 @@ jsonw_take(struct jsonw *w, char **out, size_t *out_len,
     if (!w || !out)
         return CF_ERROR(err, CF_EINVAL, "jsonw_take: NULL argument");
     if (w->err.code == CF_OK && (!w->top_done || w->depth || w->after_key))
-        CF_ERROR(&w->err, CF_EINVAL,
-                 "incomplete JSON document (%s)",
-                 !w->top_done ? "no value written"
+        CF_ERROR(&w->err, CF_EINVAL, "incomplete JSON document (%s)",
+                 !w->top_done   ? "no value written"
                  : w->after_key ? "key without a value"
                                 : "open array or object");
     st = w->err.code;

@@ -41,7 +41,7 @@ struct jsonw {
     bool top_done;             /* the top-level value has been started */
     /* per open container (index depth - 1): bit 0 object, bit 1 has items */
     unsigned char level[JSONW_MAX_DEPTH];
-    struct cf_error err;       /* sticky error; err.code CF_OK until then */
+    struct cf_error err; /* sticky error; err.code CF_OK until then */
 };
 
 /* Prepares w for writing with buf from malloc. max_bytes is the hard limit

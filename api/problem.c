@@ -24,7 +24,10 @@ struct problem_row {
     const char *title; /* short fixed title */
 };
 
-#define ROW(status, slug, title) {status, slug, URN slug, title}
+#define ROW(status, slug, title)                                               \
+    {                                                                          \
+        status, slug, URN slug, title                                          \
+    }
 
 static const struct problem_row rows[] = {
     [PROBLEM_INVALID_JSON] = ROW(400, "invalid-json", "Invalid JSON"),
@@ -131,8 +134,8 @@ problem_detail_for_errors(const struct recipe_errors *errs, char *buf,
     int n = recipe_errors_total(errs);
     if (!buf || size == 0)
         return;
-    snprintf(buf, size, n == 1 ? "%d field is invalid."
-                               : "%d fields are invalid.", n);
+    snprintf(buf, size,
+             n == 1 ? "%d field is invalid." : "%d fields are invalid.", n);
 }
 
 /* Writes key and s, cut to PROBLEM_TEXT_MAX bytes at a character
@@ -151,10 +154,9 @@ text_member(struct jsonw *w, const char *key, const char *s)
 }
 
 enum cf_status
-problem_write(enum problem_kind kind, const char *detail,
-              const char *instance, const char *request_id,
-              const struct recipe_errors *errors, char **out, size_t *len,
-              struct cf_error *err)
+problem_write(enum problem_kind kind, const char *detail, const char *instance,
+              const char *request_id, const struct recipe_errors *errors,
+              char **out, size_t *len, struct cf_error *err)
 {
     struct jsonw w;
     const struct problem_row *r = row(kind);
@@ -187,11 +189,11 @@ problem_write(enum problem_kind kind, const char *detail,
             jsonw_begin_object(&w);
             const struct recipe_error *e = &errors->e[i];
             jsonw_key(&w, "pointer");
-            jsonw_string_n(&w, e->pointer, strnlen(e->pointer,
-                                                   sizeof e->pointer));
+            jsonw_string_n(&w, e->pointer,
+                           strnlen(e->pointer, sizeof e->pointer));
             jsonw_key(&w, "message");
-            jsonw_string_n(&w, e->message, strnlen(e->message,
-                                                   sizeof e->message));
+            jsonw_string_n(&w, e->message,
+                           strnlen(e->message, sizeof e->message));
             jsonw_end_object(&w);
         }
         jsonw_end_array(&w);

@@ -91,7 +91,6 @@ void problem_detail_for_errors(const struct recipe_errors *errs, char *buf,
 enum cf_status problem_write(enum problem_kind kind, const char *detail,
                              const char *instance, const char *request_id,
                              const struct recipe_errors *errors, char **out,
-                             size_t *len, struct cf_error *err)
-    CF_WARN_UNUSED;
+                             size_t *len, struct cf_error *err) CF_WARN_UNUSED;
 
 #endif /* CFACS_API_PROBLEM_H */

@@ -39,13 +39,13 @@ struct step_draft {
     enum recipe_surface surface;     /* valid when has_surface */
     bool has_surface;                /* "surface" parsed successfully */
     enum recipe_method method;       /* "method", default cfacs */
-    bool hold_stations;    /* smoothing spline: thickness "hold" */
-    double lambda;         /* CDISC: "lambda" */
-    int sweeps;            /* CDISC: "sweeps" */
-    enum cf_cdisc_param param; /* CDISC: "param" */
-    bool rescale;          /* CDISC: "rescale_thickness" */
-    unsigned allow;        /* the step's FOR_* bits */
-    char kind[KIND_SIZE];  /* the step's kind phrase, for messages */
+    bool hold_stations;              /* smoothing spline: thickness "hold" */
+    double lambda;                   /* CDISC: "lambda" */
+    int sweeps;                      /* CDISC: "sweeps" */
+    enum cf_cdisc_param param;       /* CDISC: "param" */
+    bool rescale;                    /* CDISC: "rescale_thickness" */
+    unsigned allow;                  /* the step's FOR_* bits */
+    char kind[KIND_SIZE];            /* the step's kind phrase, for messages */
 };
 
 /* ------------------------------------------------------- thickness */
@@ -72,11 +72,11 @@ parse_mode(const cJSON *v, const char *ptr, const char *name, void *target,
 {
     static const char *const words[] = {"nearest", "exact", NULL};
     struct step_draft *d = target;
-    int w = recipe__get_word(v, ptr, name, words, "\"nearest\" or \"exact\"",
-                             errs);
+    int w =
+        recipe__get_word(v, ptr, name, words, "\"nearest\" or \"exact\"", errs);
     if (w >= 0)
-        d->surf.thickness_mode = w == 0 ? CF_THICKNESS_NEAREST
-                                        : CF_THICKNESS_EXACT;
+        d->surf.thickness_mode =
+            w == 0 ? CF_THICKNESS_NEAREST : CF_THICKNESS_EXACT;
 }
 
 static void
@@ -97,8 +97,8 @@ static const struct field_spec thickness_fields[] = {
 /* -------------------------------------------------------- step fields */
 
 static void
-parse_surface(const cJSON *v, const char *ptr, const char *name,
-              void *target, struct recipe_errors *errs)
+parse_surface(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
 {
     static const char *const words[] = {"upper", "lower", "le", NULL};
     struct step_draft *d = target;
@@ -111,8 +111,8 @@ parse_surface(const cJSON *v, const char *ptr, const char *name,
 }
 
 static void
-parse_epsilon(const cJSON *v, const char *ptr, const char *name,
-              void *target, struct recipe_errors *errs)
+parse_epsilon(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
 {
     struct step_draft *d = target;
     double x;
@@ -123,36 +123,38 @@ parse_epsilon(const cJSON *v, const char *ptr, const char *name,
 }
 
 static void
-parse_segment(const cJSON *v, const char *ptr, const char *name,
-              void *target, struct recipe_errors *errs)
+parse_segment(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
 {
     struct step_draft *d = target;
-    recipe__get_segment(v, ptr, name, errs, &d->surf.x_start,
-                        &d->surf.x_end);
+    recipe__get_segment(v, ptr, name, errs, &d->surf.x_start, &d->surf.x_end);
 }
 
 static void
-parse_thickness(const cJSON *v, const char *ptr, const char *name,
-                void *target, struct recipe_errors *errs)
+parse_thickness(const cJSON *v, const char *ptr, const char *name, void *target,
+                struct recipe_errors *errs)
 {
     struct step_draft *d = target;
     char kind[KIND_SIZE + 20];
     if (!cJSON_IsObject(v)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be an object with \"at\" "
-                          "and \"max\", not %s.", name,
-                          recipe__type_name(v));
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be an object with \"at\" "
+                          "and \"max\", not %s.",
+                          name, recipe__type_name(v));
         return;
     }
     snprintf(kind, sizeof kind, "\"thickness\" of %s", d->kind);
     int before = recipe_errors_total(errs);
-    recipe__walk_object(v, ptr, thickness_fields,
-                        (int)(sizeof thickness_fields /
-                              sizeof thickness_fields[0]),
-                        d->allow, kind, d, errs);
+    recipe__walk_object(
+        v, ptr, thickness_fields,
+        (int)(sizeof thickness_fields / sizeof thickness_fields[0]), d->allow,
+        kind, d, errs);
     if (recipe_errors_total(errs) == before && d->surf.n_stations == 0 &&
         !d->surf.thickness_max)
-        recipe_errors_add(errs, ptr, "\"%s\" holds no station: give \"at\" "
-                          "stations or \"max\": true.", name);
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" holds no station: give \"at\" "
+                          "stations or \"max\": true.",
+                          name);
 }
 
 static void
@@ -160,8 +162,7 @@ parse_knots(const cJSON *v, const char *ptr, const char *name, void *target,
             struct recipe_errors *errs)
 {
     struct step_draft *d = target;
-    recipe__get_knots(v, ptr, name, errs, &d->surf.knot_reduction,
-                      &d->surf.n0);
+    recipe__get_knots(v, ptr, name, errs, &d->surf.knot_reduction, &d->surf.n0);
 }
 
 static void
@@ -178,15 +179,15 @@ parse_tau(const cJSON *v, const char *ptr, const char *name, void *target,
 {
     static const char *const words[] = {"paper", "uniform", NULL};
     struct step_draft *d = target;
-    int w = recipe__get_word(v, ptr, name, words, "\"paper\" or \"uniform\"",
-                             errs);
+    int w =
+        recipe__get_word(v, ptr, name, words, "\"paper\" or \"uniform\"", errs);
     if (w >= 0)
         d->surf.tau = w == 0 ? CF_TAU_PAPER : CF_TAU_UNIFORM;
 }
 
 static void
-parse_alpha_bar(const cJSON *v, const char *ptr, const char *name,
-                void *target, struct recipe_errors *errs)
+parse_alpha_bar(const cJSON *v, const char *ptr, const char *name, void *target,
+                struct recipe_errors *errs)
 {
     struct step_draft *d = target;
     recipe__get_positive(v, ptr, name, errs, &d->surf.alpha_bar);
@@ -217,17 +218,17 @@ parse_fix_le(const cJSON *v, const char *ptr, const char *name, void *target,
 }
 
 /* The names of enum recipe_method, in order. */
-static const char *const method_words[] = {"cfacs", "smoothing_spline",
-                                           "cdisc", NULL};
+static const char *const method_words[] = {"cfacs", "smoothing_spline", "cdisc",
+                                           NULL};
 
 static void
 parse_method(const cJSON *v, const char *ptr, const char *name, void *target,
              struct recipe_errors *errs)
 {
     struct step_draft *d = target;
-    int w = recipe__get_word(v, ptr, name, method_words,
-                             "\"cfacs\", \"smoothing_spline\" or \"cdisc\"",
-                             errs);
+    int w =
+        recipe__get_word(v, ptr, name, method_words,
+                         "\"cfacs\", \"smoothing_spline\" or \"cdisc\"", errs);
     if (w >= 0)
         d->method = (enum recipe_method)w;
 }
@@ -241,9 +242,11 @@ parse_lambda(const cJSON *v, const char *ptr, const char *name, void *target,
     if (!recipe__get_number(v, ptr, name, errs, &x))
         return;
     if (!(x > 0.0 && x <= 1.0)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be greater than 0 and at "
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be greater than 0 and at "
                           "most 1 (got %g); it is the weight of the old "
-                          "value.", name, x);
+                          "value.",
+                          name, x);
         return;
     }
     d->lambda = x;
@@ -359,25 +362,29 @@ check_step(const struct step_draft *d, unsigned seen, const char *ptr,
     bool cdisc = d->allow == FOR_CDISC;
     if (!(seen & (1u << F_SURFACE))) {
         recipe__ptr_key(p, ptr, "surface");
-        recipe_errors_add(errs, p, "Field \"surface\" is required: \"upper\", "
+        recipe_errors_add(errs, p,
+                          "Field \"surface\" is required: \"upper\", "
                           "\"lower\" or \"le\".");
     }
     if (!(seen & (1u << F_EPSILON)) && !cdisc) {
         recipe__ptr_key(p, ptr, "epsilon");
-        recipe_errors_add(errs, p, "Field \"epsilon\" is required: the target "
+        recipe_errors_add(errs, p,
+                          "Field \"epsilon\" is required: the target "
                           "change in percent of chord.");
     }
     if (d->allow == FOR_LE && (seen & (1u << F_METHOD)) &&
         d->method != RECIPE_CFACS) {
         recipe__ptr_key(p, ptr, "method");
-        recipe_errors_add(errs, p, "Method \"%s\" smooths upper and lower "
+        recipe_errors_add(errs, p,
+                          "Method \"%s\" smooths upper and lower "
                           "surfaces only; an \"le\" step uses \"cfacs\".",
                           method_words[d->method]);
     }
     if (cdisc && d->rescale && d->surf.n_stations == 0 &&
         !d->surf.thickness_max) {
         recipe__ptr_key(p, ptr, "rescale_thickness");
-        recipe_errors_add(errs, p, "\"rescale_thickness\" needs thickness "
+        recipe_errors_add(errs, p,
+                          "\"rescale_thickness\" needs thickness "
                           "stations: give \"thickness\" with \"at\" or "
                           "\"max\": true.");
     }
@@ -465,8 +472,10 @@ parse_steps(const cJSON *v, const char *ptr, const char *name, void *target,
     char p[RECIPE_POINTER_SIZE];
     struct recipe_step scratch; /* validates steps past the limit */
     if (!cJSON_IsArray(v)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be an array of step "
-                          "objects, not %s.", name, recipe__type_name(v));
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be an array of step "
+                          "objects, not %s.",
+                          name, recipe__type_name(v));
         return;
     }
     int n = cJSON_GetArraySize(v), i = 0;
@@ -474,12 +483,13 @@ parse_steps(const cJSON *v, const char *ptr, const char *name, void *target,
         recipe_errors_add(errs, ptr, "\"%s\" must hold at least one step.",
                           name);
     if (n > RECIPE_MAX_STEPS)
-        recipe__add_limit(errs, ptr, "\"%s\" holds %d steps; at most %d are "
-                          "allowed.", name, n, RECIPE_MAX_STEPS);
+        recipe__add_limit(errs, ptr,
+                          "\"%s\" holds %d steps; at most %d are "
+                          "allowed.",
+                          name, n, RECIPE_MAX_STEPS);
     for (const cJSON *it = v->child; it; it = it->next, i++) {
         recipe__ptr_index(p, ptr, i);
-        parse_step(it, p, i < RECIPE_MAX_STEPS ? &r->steps[i] : &scratch,
-                   errs);
+        parse_step(it, p, i < RECIPE_MAX_STEPS ? &r->steps[i] : &scratch, errs);
     }
     r->n_steps = n < RECIPE_MAX_STEPS ? n : RECIPE_MAX_STEPS;
 }
@@ -515,18 +525,21 @@ recipe_parse(const cJSON *json, const char *prefix, struct recipe *out,
     int before = recipe_errors_total(errs), limits = errs->n_limit;
     memset(out, 0, sizeof *out);
     if (!cJSON_IsObject(json)) {
-        recipe_errors_add(errs, prefix, "A recipe must be an object with "
+        recipe_errors_add(errs, prefix,
+                          "A recipe must be an object with "
                           "\"steps\" or \"preset\", not %s.",
                           json ? recipe__type_name(json) : "nothing");
         return CF_EINVAL;
     }
-    unsigned seen = recipe__walk_object(json, prefix, recipe_fields, 2,
-                                        FOR_ANY, "a recipe", out, errs);
+    unsigned seen = recipe__walk_object(json, prefix, recipe_fields, 2, FOR_ANY,
+                                        "a recipe", out, errs);
     if (seen == 3u)
-        recipe_errors_add(errs, prefix, "A recipe gives either \"steps\" or "
+        recipe_errors_add(errs, prefix,
+                          "A recipe gives either \"steps\" or "
                           "\"preset\", not both.");
     else if (seen == 0u)
-        recipe_errors_add(errs, prefix, "A recipe needs \"steps\" (a list of "
+        recipe_errors_add(errs, prefix,
+                          "A recipe needs \"steps\" (a list of "
                           "steps) or \"preset\" (\"cleanup\").");
     if (recipe_errors_total(errs) == before && out->preset[0]) {
         char name[RECIPE_PRESET_SIZE]; /* out is reset by the expansion */

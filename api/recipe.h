@@ -54,18 +54,18 @@ struct recipe_step {
     enum recipe_surface surface; /* what the step treats */
     enum recipe_method method;   /* smoothing method */
     union {
-        struct cf_surface_settings surf;             /* upper/lower CFACS */
-        struct cf_le_settings le;                    /* RECIPE_LE */
-        struct cf_smoothing_spline_settings spline;  /* smoothing spline */
-        struct cf_cdisc_settings cdisc;              /* CDISC */
+        struct cf_surface_settings surf;            /* upper/lower CFACS */
+        struct cf_le_settings le;                   /* RECIPE_LE */
+        struct cf_smoothing_spline_settings spline; /* smoothing spline */
+        struct cf_cdisc_settings cdisc;             /* CDISC */
     };
 };
 
 /* A validated recipe. */
 struct recipe {
-    int n_steps;                              /* steps in use, 1..MAX */
+    int n_steps;                                /* steps in use, 1..MAX */
     struct recipe_step steps[RECIPE_MAX_STEPS]; /* in execution order */
-    char preset[RECIPE_PRESET_SIZE];          /* preset used, "" if none */
+    char preset[RECIPE_PRESET_SIZE];            /* preset used, "" if none */
 };
 
 /* One validation error. */
@@ -76,11 +76,11 @@ struct recipe_error {
 
 /* A capped list of validation errors, in document order. */
 struct recipe_errors {
-    int count;                                 /* entries in e, 0..MAX */
-    int more;                                  /* errors dropped past MAX */
-    int n_limit;   /* of all the errors, those recipe_parse recorded as a
+    int count;   /* entries in e, 0..MAX */
+    int more;    /* errors dropped past MAX */
+    int n_limit; /* of all the errors, those recipe_parse recorded as a
                     * count limit (steps, stations) */
-    struct recipe_error e[RECIPE_MAX_ERRORS];  /* the kept errors */
+    struct recipe_error e[RECIPE_MAX_ERRORS]; /* the kept errors */
 };
 
 /* Empties an error list. NULL is a no-op. */
@@ -125,8 +125,8 @@ int recipe_errors_total(const struct recipe_errors *errs);
  * stations), CF_EINVAL when it recorded any other; then out holds no
  * steps (n_steps 0, preset ""). Cost O(size of json). */
 enum cf_status recipe_parse(const cJSON *json, const char *prefix,
-                            struct recipe *out, struct recipe_errors *errs)
-    CF_WARN_UNUSED;
+                            struct recipe *out,
+                            struct recipe_errors *errs) CF_WARN_UNUSED;
 
 /* Expands the named preset into out ("cleanup": upper full chord epsilon
  * 0.001, lower full chord 0.01, LE section 0.001; all else default).

@@ -67,8 +67,8 @@ int recipe__get_word(const cJSON *v, const char *ptr, const char *name,
                      struct recipe_errors *errs);
 
 /* An integer lo..hi into *out, or an error (out untouched). */
-void recipe__get_int(const cJSON *v, const char *ptr, const char *name,
-                     int lo, int hi, struct recipe_errors *errs, int *out);
+void recipe__get_int(const cJSON *v, const char *ptr, const char *name, int lo,
+                     int hi, struct recipe_errors *errs, int *out);
 
 /* "epsilon": a number in (0, 100] (percent of chord) into *out; false
  * (and an error) otherwise. */
@@ -85,14 +85,13 @@ void recipe__get_segment(const cJSON *v, const char *ptr, const char *name,
  * (0, 1), appended to stations[*n] (the valid ones, in order; the rest
  * are recorded errors). */
 void recipe__get_stations(const cJSON *v, const char *ptr, const char *name,
-                          struct recipe_errors *errs, double *stations,
-                          int *n);
+                          struct recipe_errors *errs, double *stations, int *n);
 
 /* "knot_reduction": "auto", "off" or an integer n0 in 1..RECIPE_N0_MAX
  * into *mode (and *n0 for a fixed one). */
 void recipe__get_knots(const cJSON *v, const char *ptr, const char *name,
-                       struct recipe_errors *errs,
-                       enum cf_knot_reduction *mode, int *n0);
+                       struct recipe_errors *errs, enum cf_knot_reduction *mode,
+                       int *n0);
 
 /* Copies src into dst (capacity cap >= 8), shortened to QUOTE_MAX bytes at
  * a UTF-8 character boundary with "..." appended, for quoting user text

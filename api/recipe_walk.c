@@ -28,8 +28,11 @@ utf8_trim(char *s, size_t len)
     if (i == 0)
         return;
     unsigned char lead = (unsigned char)s[i - 1];
-    size_t need = lead < 0x80u ? 1 : lead >= 0xF0u ? 4 : lead >= 0xE0u ? 3
-                                                   : lead >= 0xC0u ? 2 : 1;
+    size_t need = lead < 0x80u    ? 1
+                  : lead >= 0xF0u ? 4
+                  : lead >= 0xE0u ? 3
+                  : lead >= 0xC0u ? 2
+                                  : 1;
     if (len - (i - 1) < need)
         s[i - 1] = '\0';
 }
@@ -126,8 +129,8 @@ recipe_errors_add(struct recipe_errors *errs, const char *pointer,
         return;
     }
     struct recipe_error *e = &errs->e[errs->count++];
-    int n = snprintf(e->pointer, sizeof e->pointer, "%s",
-                     pointer ? pointer : "");
+    int n =
+        snprintf(e->pointer, sizeof e->pointer, "%s", pointer ? pointer : "");
     if (n >= (int)sizeof e->pointer)
         utf8_trim(e->pointer, sizeof e->pointer - 1);
     va_list ap;
@@ -223,8 +226,10 @@ recipe__get_int(const cJSON *v, const char *ptr, const char *name, int lo,
     if (!recipe__get_number(v, ptr, name, errs, &x))
         return;
     if (trunc(x) != x || x < lo || x > hi) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be an integer from %d to "
-                          "%d (got %g).", name, lo, hi, x);
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be an integer from %d to "
+                          "%d (got %g).",
+                          name, lo, hi, x);
         return;
     }
     *out = (int)x;
@@ -261,8 +266,10 @@ recipe__get_epsilon(const cJSON *v, const char *ptr, const char *name,
     if (!recipe__get_number(v, ptr, name, errs, &x))
         return false;
     if (!(x > 0.0 && x <= 100.0)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be greater than 0 and at "
-                          "most 100 percent of chord (got %g).", name, x);
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be greater than 0 and at "
+                          "most 100 percent of chord (got %g).",
+                          name, x);
         return false;
     }
     *out = x;
@@ -271,14 +278,15 @@ recipe__get_epsilon(const cJSON *v, const char *ptr, const char *name,
 
 void
 recipe__get_segment(const cJSON *v, const char *ptr, const char *name,
-                    struct recipe_errors *errs, double *x_start,
-                    double *x_end)
+                    struct recipe_errors *errs, double *x_start, double *x_end)
 {
     char p[RECIPE_POINTER_SIZE];
     double x[2];
     if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) != 2) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be an array of two numbers "
-                          "[x_start, x_end].", name);
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be an array of two numbers "
+                          "[x_start, x_end].",
+                          name);
         return;
     }
     bool ok = true;
@@ -288,14 +296,18 @@ recipe__get_segment(const cJSON *v, const char *ptr, const char *name,
                                 i ? "x_end" : "x_start", errs, &x[i])) {
             ok = false;
         } else if (x[i] < 0.0 || x[i] > 1.0) {
-            recipe_errors_add(errs, p, "Segment end %g lies outside the chord "
-                              "[0, 1].", x[i]);
+            recipe_errors_add(errs, p,
+                              "Segment end %g lies outside the chord "
+                              "[0, 1].",
+                              x[i]);
             ok = false;
         }
     }
     if (ok && !(x[0] < x[1])) {
-        recipe_errors_add(errs, ptr, "Segment start %g must be less than its "
-                          "end %g.", x[0], x[1]);
+        recipe_errors_add(errs, ptr,
+                          "Segment start %g must be less than its "
+                          "end %g.",
+                          x[0], x[1]);
     } else if (ok) {
         *x_start = x[0];
         *x_end = x[1];
@@ -308,30 +320,38 @@ recipe__get_stations(const cJSON *v, const char *ptr, const char *name,
 {
     char p[RECIPE_POINTER_SIZE];
     if (!cJSON_IsArray(v)) {
-        recipe_errors_add(errs, ptr, "\"%s\" must be an array of stations, "
-                          "not %s.", name, recipe__type_name(v));
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be an array of stations, "
+                          "not %s.",
+                          name, recipe__type_name(v));
         return;
     }
     int n = cJSON_GetArraySize(v), i = 0;
     if (n > CF_MAX_STATIONS)
-        recipe__add_limit(errs, ptr, "\"%s\" lists %d stations; at most %d "
-                          "are allowed.", name, n, CF_MAX_STATIONS);
+        recipe__add_limit(errs, ptr,
+                          "\"%s\" lists %d stations; at most %d "
+                          "are allowed.",
+                          name, n, CF_MAX_STATIONS);
     for (const cJSON *it = v->child; it; it = it->next, i++) {
         double x;
         recipe__ptr_index(p, ptr, i);
         if (!recipe__get_number(it, p, "station", errs, &x))
             continue;
         if (!(x > 0.0 && x < 1.0)) {
-            recipe_errors_add(errs, p, "A thickness station must lie strictly "
-                              "between 0 and 1 (got %g).", x);
+            recipe_errors_add(errs, p,
+                              "A thickness station must lie strictly "
+                              "between 0 and 1 (got %g).",
+                              x);
             continue;
         }
         bool repeated = false;
         for (int j = 0; j < *n_out && !repeated; j++)
             repeated = stations[j] == x;
         if (repeated)
-            recipe_errors_add(errs, p, "Thickness station %g is listed more "
-                              "than once.", x);
+            recipe_errors_add(errs, p,
+                              "Thickness station %g is listed more "
+                              "than once.",
+                              x);
         else if (*n_out < CF_MAX_STATIONS)
             stations[(*n_out)++] = x;
     }
@@ -354,8 +374,10 @@ recipe__get_knots(const cJSON *v, const char *ptr, const char *name,
         *mode = CF_KNOTS_FIXED;
         *n0 = (int)v->valuedouble;
     } else {
-        recipe_errors_add(errs, ptr, "\"%s\" must be \"auto\", \"off\" or an "
-                          "integer n0 from 1 to %d.", name, RECIPE_N0_MAX);
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be \"auto\", \"off\" or an "
+                          "integer n0 from 1 to %d.",
+                          name, RECIPE_N0_MAX);
     }
 }
 

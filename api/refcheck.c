@@ -73,7 +73,8 @@ n0_tie(const cJSON *c, int ours, double target)
     const cJSON *it;
     cJSON_ArrayForEach(it, h)
     {
-        const cJSON *k = cJSON_GetArrayItem(it, 0), *e = cJSON_GetArrayItem(it, 1);
+        const cJSON *k = cJSON_GetArrayItem(it, 0),
+                    *e = cJSON_GetArrayItem(it, 1);
         if (!cJSON_IsNumber(k) || !cJSON_IsNumber(e))
             continue;
         if ((k->valueint == ours || k->valueint == ours - 1 ||
@@ -133,11 +134,11 @@ deviation(const double *v, const double *y, const double *ref, int n)
 
 /* A surface case's data (x, y, ybar, options) and an output array. */
 struct surface_case {
-    int n;               /* points */
-    double *x, *y, *ref; /* the case's arrays (malloc'd) */
-    double *v;           /* our result */
-    bool lower;          /* surface is "lower" */
-    const cJSON *opt;    /* options object (borrowed) */
+    int n;                /* points */
+    double *x, *y, *ref;  /* the case's arrays (malloc'd) */
+    double *v;            /* our result */
+    bool lower;           /* surface is "lower" */
+    const cJSON *opt;     /* options object (borrowed) */
     struct cf_airfoil af; /* view with the treated surface only */
 };
 
@@ -164,13 +165,12 @@ surface_case_load(const cJSON *c, struct surface_case *sc,
     sc->v = malloc(sizeof(double) * (size_t)(sc->n > 0 ? sc->n : 1));
     const cJSON *surf = cJSON_GetObjectItemCaseSensitive(c, "surface");
     sc->opt = cJSON_GetObjectItemCaseSensitive(c, "options");
-    if (!sc->x || !sc->y || !sc->ref || !sc->v || sc->n != ny ||
-        sc->n != nr || !cJSON_IsObject(sc->opt)) {
+    if (!sc->x || !sc->y || !sc->ref || !sc->v || sc->n != ny || sc->n != nr ||
+        !cJSON_IsObject(sc->opt)) {
         snprintf(r->note, sizeof r->note, "case lacks x, y, ybar or options");
         return false;
     }
-    sc->lower =
-        cJSON_IsString(surf) && strcmp(surf->valuestring, "lower") == 0;
+    sc->lower = cJSON_IsString(surf) && strcmp(surf->valuestring, "lower") == 0;
     if (sc->lower) {
         sc->af.n_lower = sc->n, sc->af.xl = sc->x, sc->af.yl = sc->y;
     } else {
@@ -198,9 +198,8 @@ run_surface_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
     r->max_dev_rel = deviation(sc.v, sc.y, sc.ref, sc.n);
     r->n0 = info.n0;
     r->n0_ref = ref_n0(c);
-    bool n0_ok = r->n0 == r->n0_ref ||
-                 (abs(r->n0 - r->n0_ref) == 1 &&
-                  n0_tie(c, r->n0, 0.05 * s.epsilon));
+    bool n0_ok = r->n0 == r->n0_ref || (abs(r->n0 - r->n0_ref) == 1 &&
+                                        n0_tie(c, r->n0, 0.05 * s.epsilon));
     r->ok = r->max_dev_rel <= 1e-4 && n0_ok;
     if (!r->ok)
         snprintf(r->note, sizeof r->note, "%s%s",
@@ -304,7 +303,8 @@ run_le_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
     int nu = 0, nl = 0, k1 = 0, k2 = 0, k3 = 0, k4 = 0;
     double *xu = read_array(c, "xu", &nu), *yu = read_array(c, "yu", &k1);
     double *xl = read_array(c, "xl", &nl), *yl = read_array(c, "yl", &k2);
-    double *xub = read_array(c, "xu_bar", &k3), *xlb = read_array(c, "xl_bar", &k4);
+    double *xub = read_array(c, "xu_bar", &k3),
+           *xlb = read_array(c, "xl_bar", &k4);
     double *ou = malloc(sizeof(double) * (size_t)(nu > 0 ? nu : 1));
     double *ol = malloc(sizeof(double) * (size_t)(nl > 0 ? nl : 1));
     const cJSON *opt = cJSON_GetObjectItemCaseSensitive(c, "options");
@@ -421,12 +421,16 @@ refcheck_run(const char *json, size_t len, struct refcheck_result **results,
         free(res);
         cf_smoother_destroy(sm);
         cJSON_Delete(root);
-        return err && err->code != CF_OK ? err->code
-                                         : CF_ERROR(err, CF_ENOMEM, "no memory");
+        return err && err->code != CF_OK
+                   ? err->code
+                   : CF_ERROR(err, CF_ENOMEM, "no memory");
     }
     int i = 0;
     const cJSON *c;
-    cJSON_ArrayForEach(c, root) { run_case(c, sm, &res[i++]); }
+    cJSON_ArrayForEach(c, root)
+    {
+        run_case(c, sm, &res[i++]);
+    }
     cf_smoother_destroy(sm);
     cJSON_Delete(root);
     *results = res;

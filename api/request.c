@@ -179,9 +179,8 @@ request_quote(char *dst, size_t size, const char *s)
 
 void
 request_walk_members(const cJSON *obj, const char *prefix,
-                     const char *const *names, int n_names,
-                     const cJSON **found, const char *kind,
-                     struct request_tally *t)
+                     const char *const *names, int n_names, const cJSON **found,
+                     const char *kind, struct request_tally *t)
 {
     char p[RECIPE_POINTER_SIZE], q[QUOTE_MAX + 4];
     int k;
@@ -256,8 +255,8 @@ request_smooth_parse(const cJSON *doc, bool curvature_only,
 {
     struct request_tally t;
     const cJSON *m[M_COUNT];
-    const char *kind = curvature_only ? "a curvature request"
-                                      : "a smooth request";
+    const char *kind =
+        curvature_only ? "a curvature request" : "a smooth request";
     int mark;
 
     request_tally_init(&t, errs);
@@ -267,28 +266,28 @@ request_smooth_parse(const cJSON *doc, bool curvature_only,
         return CF_EINVAL;
     }
     if (!cJSON_IsObject(doc)) {
-        request_tally_add(&t, false, "", "The request body must be a JSON "
+        request_tally_add(&t, false, "",
+                          "The request body must be a JSON "
                           "object with \"airfoil\", not %s.",
                           request_type_name(doc));
         return CF_EINVAL;
     }
     /* A curvature request knows only "airfoil": "recipe" is unknown. */
-    request_walk_members(doc, "", member_names, curvature_only ? 1 : M_COUNT,
-                         m, kind, &t);
+    request_walk_members(doc, "", member_names, curvature_only ? 1 : M_COUNT, m,
+                         kind, &t);
     if (curvature_only)
         m[M_RECIPE] = NULL;
     mark = request_tally_mark(&t);
     if (!m[M_AIRFOIL])
         request_tally_add(&t, false, "/airfoil", "\"airfoil\" is required.");
     else
-        request_tally_took(&t, mark, airfoil_json_parse(m[M_AIRFOIL],
-                                                        "/airfoil",
-                                                        &out->airfoil,
-                                                        errs));
+        request_tally_took(
+            &t, mark,
+            airfoil_json_parse(m[M_AIRFOIL], "/airfoil", &out->airfoil, errs));
     if (m[M_RECIPE]) {
         mark = request_tally_mark(&t);
-        request_tally_took(&t, mark, recipe_parse(m[M_RECIPE], "/recipe",
-                                                  &out->recipe, errs));
+        request_tally_took(
+            &t, mark, recipe_parse(m[M_RECIPE], "/recipe", &out->recipe, errs));
         out->has_recipe = true;
     } else if (!curvature_only) {
         struct cf_error e; /* cannot fail: a known preset */

@@ -57,8 +57,7 @@ void request_smooth_clear(struct request_smooth *r);
  * Complexity O(size of doc). */
 enum cf_status request_smooth_parse(const cJSON *doc, bool curvature_only,
                                     struct request_smooth *out,
-                                    struct recipe_errors *errs)
-    CF_WARN_UNUSED;
+                                    struct recipe_errors *errs) CF_WARN_UNUSED;
 
 /* Writes base + "/" + token into out (size bytes, NUL-terminated) with
  * token escaped per RFC 6901 ('~' as "~0", '/' as "~1"). When it does not
@@ -81,9 +80,8 @@ void request_tally_init(struct request_tally *t, struct recipe_errors *errs);
 
 /* Records one error (appended to the list); limit marks a size or count
  * limit. */
-void request_tally_add(struct request_tally *t, bool limit,
-                       const char *pointer, const char *fmt, ...)
-    CF_PRINTF(4, 5);
+void request_tally_add(struct request_tally *t, bool limit, const char *pointer,
+                       const char *fmt, ...) CF_PRINTF(4, 5);
 
 /* Records an allocation failure (one error at pointer, the first time). */
 void request_tally_nomem(struct request_tally *t, const char *pointer);
@@ -92,8 +90,7 @@ void request_tally_nomem(struct request_tally *t, const char *pointer);
  * before is recipe_errors_total() of the list before the call. Its errors
  * count as limits when st is CF_ELIMIT; st CF_ENOMEM marks nomem; a
  * failure that recorded nothing counts as one error. */
-void request_tally_took(struct request_tally *t, int before,
-                        enum cf_status st);
+void request_tally_took(struct request_tally *t, int before, enum cf_status st);
 
 /* recipe_errors_total of the list (0 without one). */
 int request_tally_mark(const struct request_tally *t);

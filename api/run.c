@@ -128,8 +128,8 @@ take_input_as_is(const struct airfoil_io_data *af, struct run_result *r,
         return CF_ERROR(err, CF_EINVAL,
                         "without normalization both surfaces must start at "
                         "the LE point (0, 0)");
-    enum cf_status st = cf_airfoil_check_surface(u->x, u->y, (int)u->n,
-                                                 "upper", err);
+    enum cf_status st =
+        cf_airfoil_check_surface(u->x, u->y, (int)u->n, "upper", err);
     if (st == CF_OK)
         st = cf_airfoil_check_surface(l->x, l->y, (int)l->n, "lower", err);
     if (st == CF_OK)
@@ -161,8 +161,8 @@ static enum cf_status
 check_not_crossed(const struct run_result *r, struct cf_error *err)
 {
     const struct run_surface *u = &r->in_upper, *l = &r->in_lower;
-    double x_end = u->x[u->n - 1] < l->x[l->n - 1] ? u->x[u->n - 1]
-                                                   : l->x[l->n - 1];
+    double x_end =
+        u->x[u->n - 1] < l->x[l->n - 1] ? u->x[u->n - 1] : l->x[l->n - 1];
     double tol = 1e-12 * (x_end > 0.0 ? x_end : 1.0);
     for (int k = 0; k < 2; k++) {
         const struct run_surface *s = k ? l : u, *o = k ? u : l;
@@ -202,11 +202,10 @@ surface_step(cf_smoother *sm, const struct cf_airfoil *af,
     case RECIPE_CFACS:
         return cf_smoother_surface(sm, af, &step->surf, y_out, info, err);
     case RECIPE_SMOOTHING_SPLINE:
-        return cf_smoother_smoothing_spline(sm, af, &step->spline, y_out,
-                                            info, err);
+        return cf_smoother_smoothing_spline(sm, af, &step->spline, y_out, info,
+                                            err);
     case RECIPE_CDISC:
-        return cf_smoother_cdisc(sm, af, &step->cdisc, y_out, info, cinfo,
-                                 err);
+        return cf_smoother_cdisc(sm, af, &step->cdisc, y_out, info, cinfo, err);
     }
     return CF_ERROR(err, CF_EINVAL, "unknown method %d", (int)step->method);
 }
@@ -348,13 +347,12 @@ analyze(struct run_result *r, struct cf_error *err)
     cl->analytic_after = cl->three_before + 3 * nl;
     struct cf_airfoil before = {nu, r->in_upper.x, r->in_upper.y,
                                 nl, r->in_lower.x, r->in_lower.y};
-    struct cf_airfoil after = {r->out_upper.n, r->out_upper.x,
-                               r->out_upper.y, r->out_lower.n,
-                               r->out_lower.x, r->out_lower.y};
+    struct cf_airfoil after = {r->out_upper.n, r->out_upper.x, r->out_upper.y,
+                               r->out_lower.n, r->out_lower.x, r->out_lower.y};
     double le0 = cf_curvature_le(&before), le1 = cf_curvature_le(&after);
-    enum cf_status st = surface_curvature(sm, &r->in_upper, CF_UPPER, le0,
-                                          cu->three_before,
-                                          cu->analytic_before, err);
+    enum cf_status st =
+        surface_curvature(sm, &r->in_upper, CF_UPPER, le0, cu->three_before,
+                          cu->analytic_before, err);
     if (st == CF_OK)
         st = surface_curvature(sm, &r->out_upper, CF_UPPER, le1,
                                cu->three_after, cu->analytic_after, err);
@@ -380,13 +378,13 @@ analyze(struct run_result *r, struct cf_error *err)
     }
     r->max_change = 0.0;
     for (int i = 0; i < nu; i++)
-        r->max_change = fmax(r->max_change,
-                             hypot(r->out_upper.x[i] - r->in_upper.x[i],
-                                   r->out_upper.y[i] - r->in_upper.y[i]));
+        r->max_change =
+            fmax(r->max_change, hypot(r->out_upper.x[i] - r->in_upper.x[i],
+                                      r->out_upper.y[i] - r->in_upper.y[i]));
     for (int i = 0; i < nl; i++)
-        r->max_change = fmax(r->max_change,
-                             hypot(r->out_lower.x[i] - r->in_lower.x[i],
-                                   r->out_lower.y[i] - r->in_lower.y[i]));
+        r->max_change =
+            fmax(r->max_change, hypot(r->out_lower.x[i] - r->in_lower.x[i],
+                                      r->out_lower.y[i] - r->in_lower.y[i]));
     return st;
 }
 

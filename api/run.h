@@ -21,7 +21,8 @@
 /* Run-wide warning bits. */
 #define RUN_WARN_DUPLICATES 0x1u /* exact duplicate points were removed */
 #define RUN_WARN_ROTATED 0x2u    /* the frame had to be rotated */
-#define RUN_WARN_NONMONOTONE 0x4u /* a step left x non-increasing near the
+#define RUN_WARN_NONMONOTONE                                                   \
+    0x4u /* a step left x non-increasing near the
                                    * LE: analytic curvature and summary of
                                    * the result are not available */
 
@@ -41,24 +42,24 @@ struct run_curvature {
 
 /* Everything a run produces. */
 struct run_result {
-    struct run_surface in_upper, in_lower;  /* normalized input */
-    struct run_surface out_upper, out_lower; /* normalized result */
+    struct run_surface in_upper, in_lower;         /* normalized input */
+    struct run_surface out_upper, out_lower;       /* normalized result */
     struct run_surface caller_upper, caller_lower; /* result, caller frame */
-    unsigned char *changed_upper, *changed_lower; /* 1 where a step moved */
-    struct cf_normalize_transform transform; /* caller -> normalized */
-    bool normalized;          /* normalization was applied */
-    int removed_duplicates;   /* points dropped by normalization */
-    int n_steps;              /* steps run (all of the recipe on success) */
+    unsigned char *changed_upper, *changed_lower;  /* 1 where a step moved */
+    struct cf_normalize_transform transform;       /* caller -> normalized */
+    bool normalized;        /* normalization was applied */
+    int removed_duplicates; /* points dropped by normalization */
+    int n_steps;            /* steps run (all of the recipe on success) */
     enum recipe_surface step_surface[RECIPE_MAX_STEPS]; /* per step */
     enum recipe_method step_method[RECIPE_MAX_STEPS];   /* per step */
-    struct cf_step_info step[RECIPE_MAX_STEPS]; /* per-step diagnostics */
+    struct cf_step_info step[RECIPE_MAX_STEPS];   /* per-step diagnostics */
     struct cf_cdisc_info cdisc[RECIPE_MAX_STEPS]; /* CDISC steps only:
                                                    * sweeps, scaling */
-    unsigned warnings;        /* RUN_WARN_* bits */
-    bool all_reached;         /* every step reached its epsilon */
-    struct run_curvature curv_upper, curv_lower; /* analysis */
+    unsigned warnings;                            /* RUN_WARN_* bits */
+    bool all_reached; /* every step reached its epsilon */
+    struct run_curvature curv_upper, curv_lower;  /* analysis */
     struct summary summary_before, summary_after; /* geometry summaries */
-    double max_change;        /* largest point displacement (normalized) */
+    double max_change; /* largest point displacement (normalized) */
 };
 
 /* Sets every member empty. NULL is a no-op. */

@@ -140,7 +140,7 @@ find_max(struct profile *p, double xa, double xb, double *value, double *at)
     p->sign = 1.0;
     while (i < u->n || j < l->n) { /* merge the two sorted x sets */
         x = (j >= l->n || (i < u->n && u->x[i] <= l->x[j])) ? u->x[i++]
-                                                             : l->x[j++];
+                                                            : l->x[j++];
         if (x < xa || x > xb || (!first && x <= prev))
             continue;
         if (want_next) {

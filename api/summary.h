@@ -59,8 +59,7 @@ struct summary {
  *         x not strictly increasing, or surfaces sharing no x range.
  * Complexity O((n_upper + n_lower) log(n_upper + n_lower)).
  */
-enum cf_status summary_compute(const struct cf_airfoil *af,
-                               struct summary *out,
+enum cf_status summary_compute(const struct cf_airfoil *af, struct summary *out,
                                struct cf_error *err) CF_WARN_UNUSED;
 
 #endif /* CFACS_API_SUMMARY_H */

@@ -33,15 +33,16 @@
 
 #define W CF__QP_ROW_WIDTH
 #define LD CF__QP_LDAB
-#define PENALTY 1e10     /* mu_i (C_i diag(H)^-1 C_i') */
-#define MAX_ITER 80      /* working-set updates per solve */
-#define FULL_ITER 30     /* updates that may change many rows */
-#define YTOL 1e-11       /* multipliers below this (x max |y|) are 0 */
-#define PTOL 3.0         /* violations below this (x eps_primal) are 0 */
-#define LOOSE 1e6        /* both scaled up in the first phase */
-#define LOOSE_REL 1e-6   /* the first phase's violation threshold at most
+#define PENALTY 1e10 /* mu_i (C_i diag(H)^-1 C_i') */
+#define MAX_ITER 80  /* working-set updates per solve */
+#define FULL_ITER 30 /* updates that may change many rows */
+#define YTOL 1e-11   /* multipliers below this (x max |y|) are 0 */
+#define PTOL 3.0     /* violations below this (x eps_primal) are 0 */
+#define LOOSE 1e6    /* both scaled up in the first phase */
+#define LOOSE_REL                                                              \
+    1e-6              /* the first phase's violation threshold at most
                           * this fraction of the row's own bound */
-#define MAX_REFINE 60    /* multiplier updates per equality subproblem */
+#define MAX_REFINE 60 /* multiplier updates per equality subproblem */
 
 /* max without libm's NaN handling (fmax is a library call at -O2) */
 static inline double

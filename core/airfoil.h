@@ -22,12 +22,12 @@ enum cf_surface {
 
 /* Borrowed view of an airfoil. */
 struct cf_airfoil {
-    int n_upper;       /* points on the upper surface */
-    const double *xu;  /* upper x, LE to TE */
-    const double *yu;  /* upper y */
-    int n_lower;       /* points on the lower surface */
-    const double *xl;  /* lower x, LE to TE */
-    const double *yl;  /* lower y */
+    int n_upper;      /* points on the upper surface */
+    const double *xu; /* upper x, LE to TE */
+    const double *yu; /* upper y */
+    int n_lower;      /* points on the lower surface */
+    const double *xl; /* lower x, LE to TE */
+    const double *yl; /* lower y */
 };
 
 /* Allocation hooks: malloc/free-like functions and their context. */
@@ -39,8 +39,8 @@ struct cf_allocator {
 
 /* Checks one surface: n >= 5, finite, x strictly increasing. name is used
  * in the message ("upper"). */
-enum cf_status cf_airfoil_check_surface(const double *x, const double *y,
-                                        int n, const char *name,
+enum cf_status cf_airfoil_check_surface(const double *x, const double *y, int n,
+                                        const char *name,
                                         struct cf_error *err) CF_WARN_UNUSED;
 
 /* abar = (1 + alpha)/3, alpha from points 2 and 3 relative to the LE point

@@ -88,8 +88,7 @@ max_thickness_station(const cf_smoother *sm, const struct cf__bl_step *st)
 
 /* Spline of the other surface in sm->aux / sm->aux_a. */
 static enum cf_status
-prepare_other(cf_smoother *sm, const struct cf__side *o,
-              struct cf_error *err)
+prepare_other(cf_smoother *sm, const struct cf__side *o, struct cf_error *err)
 {
     double *t = sm->kap_after; /* free until the diagnostics */
     for (int i = 0; i < o->n; i++)
@@ -105,12 +104,10 @@ check_geometry(cf_smoother *sm, const struct cf_airfoil *af, bool need_other,
                struct cf__bl_step *st, struct cf_error *err)
 {
     bool upper = st->surface == CF_UPPER;
-    st->me = (struct cf__side){upper ? af->xu : af->xl,
-                                  upper ? af->yu : af->yl,
-                                  upper ? af->n_upper : af->n_lower, 0.5};
-    st->o = (struct cf__side){upper ? af->xl : af->xu,
-                                 upper ? af->yl : af->yu,
-                                 upper ? af->n_lower : af->n_upper, 0.5};
+    st->me = (struct cf__side){upper ? af->xu : af->xl, upper ? af->yu : af->yl,
+                               upper ? af->n_upper : af->n_lower, 0.5};
+    st->o = (struct cf__side){upper ? af->xl : af->xu, upper ? af->yl : af->yu,
+                              upper ? af->n_lower : af->n_upper, 0.5};
     enum cf_status rc = cf_airfoil_check_surface(
         st->me.x, st->me.y, st->me.n, upper ? "upper" : "lower", err);
     if (rc == CF_OK && (st->o.n > 0 || need_other))
@@ -118,8 +115,7 @@ check_geometry(cf_smoother *sm, const struct cf_airfoil *af, bool need_other,
                                       upper ? "lower" : "upper", err);
     if (rc != CF_OK)
         return rc;
-    if (st->o.n > 0 &&
-        (st->o.x[0] != st->me.x[0] || st->o.y[0] != st->me.y[0]))
+    if (st->o.n > 0 && (st->o.x[0] != st->me.x[0] || st->o.y[0] != st->me.y[0]))
         return CF_ERROR(err, CF_EINVAL, "the surfaces must share the LE point");
     if (st->me.n > sm->n_max || st->o.n > sm->n_max)
         return CF_ERROR(err, CF_ELIMIT,
@@ -159,8 +155,10 @@ cf__bl_begin(cf_smoother *sm, const struct cf_airfoil *af,
     if (rc != CF_OK)
         return rc;
     info->n = n;
-    info->n1 = c->x_start <= 0.0 ? 1 : cf__side_nearest_index(xr, n, c->x_start) + 1;
-    info->n2 = c->x_end >= 1.0 ? n : cf__side_nearest_index(xr, n, c->x_end) + 1;
+    info->n1 =
+        c->x_start <= 0.0 ? 1 : cf__side_nearest_index(xr, n, c->x_start) + 1;
+    info->n2 =
+        c->x_end >= 1.0 ? n : cf__side_nearest_index(xr, n, c->x_end) + 1;
     if (!(info->n1 < info->n2 - 1))
         return CF_ERROR(err, CF_EINVAL,
                         "segment [%g, %g] maps to points %d..%d: no free point",
@@ -182,8 +180,7 @@ cf__bl_begin(cf_smoother *sm, const struct cf_airfoil *af,
     for (int k = 0; k < ns; k++) {
         double xs = info->station[k];
         int idx = cf__side_nearest_index(xr, n, xs);
-        info->thickness_before[k] =
-            thickness_at(sm, st, sm->ay, me->x[0] + xs);
+        info->thickness_before[k] = thickness_at(sm, st, sm->ay, me->x[0] + xs);
         info->station_index[k] = idx + 1;
         if (c->stations_act && sm->fixed[idx])
             info->warnings |= CF_WARN_STATION_FIXED;
@@ -227,8 +224,8 @@ cf__bl_finish(cf_smoother *sm, const struct cf__bl_step *st, const double *v,
         if (rc != CF_OK)
             return rc;
         for (int k = 0; k < info->n_stations; k++)
-            info->thickness_after[k] = thickness_at(
-                sm, st, sm->scratch1, me->x[0] + info->station[k]);
+            info->thickness_after[k] =
+                thickness_at(sm, st, sm->scratch1, me->x[0] + info->station[k]);
     }
     sm->nj = 0; /* no CFACS multipliers to hand out */
     info->elapsed_ms = cf__bl_now_ms() - st->t0_ms;

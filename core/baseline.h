@@ -34,14 +34,14 @@ struct cf_smoothing_spline_settings {
     double x_start, x_end;            /* segment; 0, 1 = full chord */
     int n_stations;                   /* thickness stations in use */
     double stations[CF_MAX_STATIONS]; /* their x, each in (0, 1) */
-    bool thickness_max;     /* also the max-thickness station (needs the
+    bool thickness_max;   /* also the max-thickness station (needs the
                              * other surface) */
-    bool hold_stations;     /* hold the point nearest each station, as
+    bool hold_stations;   /* hold the point nearest each station, as
                              * CFACS's nearest mode (Eq. 11); false: the
                              * stations are only reported */
-    double alpha_bar;       /* > 0 to override; 0 = from data (Eq. 5) */
-    int max_solves;         /* budget of solves (one band Cholesky each) */
-    double time_limit_ms;   /* wall-time budget of the search; 0 = none */
+    double alpha_bar;     /* > 0 to override; 0 = from data (Eq. 5) */
+    int max_solves;       /* budget of solves (one band Cholesky each) */
+    double time_limit_ms; /* wall-time budget of the search; 0 = none */
 };
 
 /* Where CDISC's Akima interpolation runs. */
@@ -90,8 +90,8 @@ struct cf_cdisc_info {
 /* Fills s with the defaults: full chord, no stations (not held), abar
  * from data, 200 solves, no time limit; surface and epsilon must still be
  * set. */
-void cf_smoothing_spline_settings_default(
-    struct cf_smoothing_spline_settings *s);
+void
+cf_smoothing_spline_settings_default(struct cf_smoothing_spline_settings *s);
 
 /* Fills s with the defaults: full chord, lambda 0.5, 100 sweeps, no
  * target epsilon, interpolation in x, abar from data, no stations, no

@@ -36,8 +36,8 @@ struct cf__bl_common {
 /* A baseline step in progress. */
 struct cf__bl_step {
     enum cf_surface surface; /* treated surface */
-    struct cf__side me;   /* treated surface */
-    struct cf__side o;    /* the other one (n = 0: absent) */
+    struct cf__side me;      /* treated surface */
+    struct cf__side o;       /* the other one (n = 0: absent) */
     bool other;              /* o's spline is in sm->aux / sm->aux_a */
     double t0_ms;            /* CLOCK_MONOTONIC ms at the start */
 };

@@ -252,8 +252,8 @@ cf__spline_setup(struct cf__spline *sp, const double *t, int n,
                 continue;
             if (c - i > bw || i - c > bw)
                 return CF_ERROR(err, CF_EINTERNAL,
-                                "collocation entry (%d,%d) outside the band",
-                                i, c);
+                                "collocation entry (%d,%d) outside the band", i,
+                                c);
             sp->lu[(2 * bw + i - c) + (size_t)c * ldab] = v;
         }
     }
@@ -307,8 +307,8 @@ cf__spline_setup_reduced(struct cf__spline *sp, const struct cf__spline *full,
 }
 
 enum cf_status
-cf__spline_interpolate(const struct cf__spline *sp, const double *v,
-                       double *a, struct cf_error *err)
+cf__spline_interpolate(const struct cf__spline *sp, const double *v, double *a,
+                       struct cf_error *err)
 {
     memcpy(a, v, sizeof(double) * (size_t)sp->n);
     return cf__linalg_band_lu_solve(sp->n, CF__SPLINE_BAND, CF__SPLINE_BAND, 0,
@@ -353,7 +353,7 @@ cf__spline_values(const struct cf__spline *sp, const double *a, double *v)
     for (int i = 0; i < sp->ns; i++) {
         const double *row = sp->col + 4 * i;
         const double *ai = a + sp->col_start[i];
-        v[i] = row[0] * ai[0] + row[1] * ai[1] + row[2] * ai[2] +
-               row[3] * ai[3];
+        v[i] =
+            row[0] * ai[0] + row[1] * ai[1] + row[2] * ai[2] + row[3] * ai[3];
     }
 }

@@ -83,7 +83,6 @@ void cf__spline_jumps(const struct cf__spline *sp, const double *a,
                       double *jumps);
 
 /* v = B a, the spline values at the ns sites. */
-void cf__spline_values(const struct cf__spline *sp, const double *a,
-                       double *v);
+void cf__spline_values(const struct cf__spline *sp, const double *a, double *v);
 
 #endif /* CF_BSPLINE_INT_H */

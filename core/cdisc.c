@@ -39,7 +39,8 @@ check_settings(const struct cf_cdisc_settings *s, struct cf_error *err)
     if (!isfinite(s->lambda) || !(s->lambda > 0.0) || !(s->lambda <= 1.0))
         return CF_ERROR(err, CF_EINVAL,
                         "lambda must lie in (0, 1] (got %g); 1 changes "
-                        "nothing", s->lambda);
+                        "nothing",
+                        s->lambda);
     if (s->sweeps < 1)
         return CF_ERROR(err, CF_EINVAL, "sweeps must be >= 1 (got %d)",
                         s->sweeps);
@@ -101,8 +102,8 @@ akima4(const double s[4], const double v[4], double sx)
 
 /* One Jacobi sweep from old into cur over the free points [i0, i1]. */
 static void
-sweep(const double *s, const double *old, double *cur, int n, int i0,
-      int i1, double lambda)
+sweep(const double *s, const double *old, double *cur, int n, int i0, int i1,
+      double lambda)
 {
     for (int i = i0; i <= i1; i++) {
         int lo = i - 2 < 0 ? 0 : (i - 2 > n - 5 ? n - 5 : i - 2);
@@ -201,9 +202,10 @@ cf_smoother_cdisc(cf_smoother *sm, const struct cf_airfoil *af,
     if (rc != CF_OK)
         return rc;
     info->epsilon_target = s->epsilon;
-    struct cf__bl_common c = {s->surface,    s->x_start,  s->x_end,
-                              s->n_stations, s->stations, s->thickness_max,
-                              s->rescale_thickness, s->alpha_bar};
+    struct cf__bl_common c = {
+        s->surface,           s->x_start,  s->x_end,
+        s->n_stations,        s->stations, s->thickness_max,
+        s->rescale_thickness, s->alpha_bar};
     struct cf__bl_step st;
     rc = cf__bl_begin(sm, af, &c, &st, info, err);
     if (rc != CF_OK)
@@ -219,8 +221,8 @@ cf_smoother_cdisc(cf_smoother *sm, const struct cf_airfoil *af,
     int done = 0;
     double e = 0.0;
     info->outcome = CF_REACHED;
-    double deadline = s->time_limit_ms > 0.0 ? mono_ms() + s->time_limit_ms
-                                             : 0.0;
+    double deadline =
+        s->time_limit_ms > 0.0 ? mono_ms() + s->time_limit_ms : 0.0;
     bool timed_out = false;
     for (done = 0; done < s->sweeps;) {
         memcpy(old, cur, sizeof(double) * (size_t)n);

@@ -44,13 +44,16 @@
 
 #define W CF__QP_ROW_WIDTH
 #define LD CF__QP_LDAB
-#define PTOL 3.0         /* violations below this (x eps_primal) are 0,
+#define PTOL                                                                   \
+    3.0                 /* violations below this (x eps_primal) are 0,
                           * as in the exact phase of active_set.c */
-#define DEPENDENT 1e-10  /* z'n_p below this (x n_p'P n_p): dependent */
-#define INFEASIBLE 1e6   /* a violation above this (x eps_primal, i.e.
+#define DEPENDENT 1e-10 /* z'n_p below this (x n_p'P n_p): dependent */
+#define INFEASIBLE                                                             \
+    1e6 /* a violation above this (x eps_primal, i.e.
                           * 1e-7 of the data) that no step can remove is
                           * reported as infeasibility */
-#define EXTRA_STEPS 64   /* rows brought to their bound per solve beyond
+#define EXTRA_STEPS                                                            \
+    64 /* rows brought to their bound per solve beyond
                           * twice the capacity: past that many, the
                           * problem has too many active rows for this
                           * stage (the primal-dual one takes over) */
@@ -83,8 +86,9 @@ most_violated(const struct cf__qp *qp, const double *x, double tol,
         if (qp->dual_mark[i])
             continue;
         double v = cf__qp_row_value(qp, i, x);
-        double over = v < qp->lo[i] ? qp->lo[i] - v
-                      : v > qp->hi[i] ? v - qp->hi[i] : 0.0;
+        double over = v < qp->lo[i]   ? qp->lo[i] - v
+                      : v > qp->hi[i] ? v - qp->hi[i]
+                                      : 0.0;
         if (over > worst) {
             worst = over;
             best = i;
@@ -170,22 +174,22 @@ dense_solve(const double *L, int ld, int k, const double *d, double *r)
  * side +1, -hi for side -1); equality rows have side +1 and a multiplier
  * of either sign, inequality rows a multiplier >= 0. */
 struct dual {
-    int k;              /* working rows */
-    int *row;           /* their indices */
-    signed char *side;  /* +1: C_i b >= lo_i (or = for equalities),
+    int k;                 /* working rows */
+    int *row;              /* their indices */
+    signed char *side;     /* +1: C_i b >= lo_i (or = for equalities),
                          * -1: C_i b <= hi_i */
-    double *lam;        /* their multipliers */
-    double *L;          /* factor of N'PN, row stride ld */
-    int ld;             /* capacity of the working set */
-    double *r, *d, *t;  /* dual direction, N'P n_p, scratch */
+    double *lam;           /* their multipliers */
+    double *L;             /* factor of N'PN, row stride ld */
+    int ld;                /* capacity of the working set */
+    double *r, *d, *t;     /* dual direction, N'P n_p, scratch */
     double *x, *u, *z, *w; /* iterate, P n_p, primal direction, scratch */
     /* P n_j of the first working rows, kept while they fit: then the
      * primal direction needs no second back-solve */
-    int ucap;           /* columns the pool holds (0: none) */
-    bool use_u;         /* every working row has its column */
-    int *uslot;         /* pool column of working row j */
-    int *ufree, nfree;  /* free pool columns */
-    double *upool;      /* ucap columns of n */
+    int ucap;          /* columns the pool holds (0: none) */
+    bool use_u;        /* every working row has its column */
+    int *uslot;        /* pool column of working row j */
+    int *ufree, nfree; /* free pool columns */
+    double *upool;     /* ucap columns of n */
 };
 
 static bool
@@ -304,8 +308,8 @@ directions(struct cf__qp *qp, struct dual *ds, int p, signed char sp,
 /* Moves x by tx z and the multipliers by t (-r, 1) (p's own in *lp); a
  * pure dual step has tx = 0. */
 static void
-take_step(const struct cf__qp *qp, struct dual *ds, const double *z,
-          double tx, double t, double *lp)
+take_step(const struct cf__qp *qp, struct dual *ds, const double *z, double tx,
+          double t, double *lp)
 {
     if (tx != 0.0)
         for (int j = 0; j < qp->n; j++)
@@ -408,7 +412,7 @@ solve_refined(struct cf__qp *qp, const double *c, double *x, double *r,
             rmax = dmax(rmax, fabs(r[j]));
         }
         if (rmax <= 1e-14 * scale)
-            break; /* at rounding level already: no correction */
+            break;      /* at rounding level already: no correction */
         double *dx = r; /* in place: r becomes the correction */
         st = apply_p(qp, r, dx, err);
         double dmx = 0.0, xmx = 0.0;
@@ -607,7 +611,8 @@ cf__qp_solve_dual(struct cf__qp *qp, const struct cf__qp_settings *s,
         ds.ufree[j] = ds.ucap - 1 - j;
     enum cf_status st = apply_p(qp, qp->q, ds.x, err);
     double tol = PTOL * s->eps_primal;
-    if (st != CF_OK || !add_equalities(qp, &ds, tol, s->eps_primal, info, &st, err))
+    if (st != CF_OK ||
+        !add_equalities(qp, &ds, tol, s->eps_primal, info, &st, err))
         return st;
     for (int it = 0; it < 2 * kmax + EXTRA_STEPS; it++) {
         info->outer = it + 1;

@@ -24,7 +24,7 @@
 #define LOG_RHO_MAX (39.0)  /* rho ~ 8.7e16: theta -> 1 */
 #define EPS_REL_TOL 1e-6    /* |E / epsilon - 1| */
 #define LN10 2.302585092994046
-#define PRE_SEARCH_QPS 16   /* QPs the relaxed start may take */
+#define PRE_SEARCH_QPS 16 /* QPs the relaxed start may take */
 
 /* Adds w row'row (row: width entries from column c0) to the band, only
  * the entries whose lower column is >= from. */
@@ -65,10 +65,9 @@ assemble_bands(cf_smoother *sm, struct cf_error *err)
                    ? first_changed_column(sm->n0, sm->basis_n0)
                    : 0;
     if (sm->n0 > 0) {
-        enum cf_status st =
-            cf__spline_setup_reduced(&sm->red, &sm->sp, sm->t, n, sm->n0 - 1,
-                                     sm->basis_n0 > 0 ? sm->basis_n0 - 1 : 0,
-                                     err);
+        enum cf_status st = cf__spline_setup_reduced(
+            &sm->red, &sm->sp, sm->t, n, sm->n0 - 1,
+            sm->basis_n0 > 0 ? sm->basis_n0 - 1 : 0, err);
         if (st != CF_OK)
             return st;
         sm->basis = &sm->red;
@@ -444,7 +443,7 @@ cf__fit_least_distance(cf_smoother *sm, double *e, bool *feasible,
     int nv = qp->n;
     memcpy(qp->h, sm->p1u, sizeof(double) * LD * (size_t)nv);
     memcpy(qp->q, sm->qfu, sizeof(double) * (size_t)nv);
-    qp->use_dual = 1; /* few rows bind: the dual active-set stage first */
+    qp->use_dual = 1;     /* few rows bind: the dual active-set stage first */
     qp->reuse_factor = 1; /* the n0 search's bases differ near the TE */
     qp->may_be_infeasible = 1; /* knot reduction against fixed points */
     enum cf_status st = solve_loaded(sm, e, feasible, err);
@@ -503,7 +502,8 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
     int side = 0;
     double s = sb, e = 0.0;
     while (budget_left(sm)) {
-        double fa_c = isfinite(fa) ? fa : 50.0, fb_c = isfinite(fb) ? fb : -50.0;
+        double fa_c = isfinite(fa) ? fa : 50.0,
+               fb_c = isfinite(fb) ? fb : -50.0;
         s = sb - fb_c * (sb - sa) / (fb_c - fa_c);
         if (!(s > fmin(sa, sb) && s < fmax(sa, sb)))
             s = 0.5 * (sa + sb);
@@ -606,8 +606,8 @@ search(cf_smoother *sm, double epsilon, double s, double step0,
             return refine(sm, epsilon, sn, fn, sp, fp, info, err);
         }
         if (sn == LOG_RHO_MAX || sn == LOG_RHO_MIN) {
-            info->outcome = step > 0.0 ? CF_EPSILON_TOO_SMALL
-                                       : CF_EPSILON_TOO_LARGE;
+            info->outcome =
+                step > 0.0 ? CF_EPSILON_TOO_SMALL : CF_EPSILON_TOO_LARGE;
             return CF_OK;
         }
         step = next_step(sp, fp, sn, fn, step);

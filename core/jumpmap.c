@@ -18,7 +18,7 @@
 #include <math.h>
 #include <string.h>
 
-#define BW 3            /* kl = ku of the collocation matrix */
+#define BW 3 /* kl = ku of the collocation matrix */
 #define WIDTH (2 * BW + 1)
 
 size_t
@@ -120,8 +120,8 @@ row_max(const struct cf__spline *sp, double *lu, int r, double *w, double *z)
 }
 
 enum cf_status
-cf__jumpmap_weights(const struct cf__spline *sp, void *scratch,
-                    double *weight, struct cf_error *err)
+cf__jumpmap_weights(const struct cf__spline *sp, void *scratch, double *weight,
+                    struct cf_error *err)
 {
     int n = sp->n;
     double *lu = scratch;

@@ -29,7 +29,7 @@ size_t cf__jumpmap_scratch_size(int n_max);
  * spline's jump map, using scratch (cf__jumpmap_scratch_size bytes).
  * CF_ENUMERIC if a row is identically zero or the elimination breaks down. */
 enum cf_status cf__jumpmap_weights(const struct cf__spline *sp, void *scratch,
-                                   double *weight, struct cf_error *err)
-    CF_WARN_UNUSED;
+                                   double *weight,
+                                   struct cf_error *err) CF_WARN_UNUSED;
 
 #endif /* CF_JUMPMAP_INT_H */

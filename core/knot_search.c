@@ -90,9 +90,8 @@ record_try(struct cf_step_info *info, int n0, double e, bool bound)
  * Without need_exact only the penalised bound is solved (unless it falls
  * within rounding of the target), and the result is never exact. */
 static enum cf_status
-try_relaxed(cf_smoother *sm, int n0, double target, bool need_exact,
-            double *e, bool *exact, struct cf_step_info *info,
-            struct cf_error *err)
+try_relaxed(cf_smoother *sm, int n0, double target, bool need_exact, double *e,
+            bool *exact, struct cf_step_info *info, struct cf_error *err)
 {
     sm->n0 = n0;
     *exact = false;
@@ -223,7 +222,8 @@ relaxed_descent(cf_smoother *sm, double target, int *bad, int top,
         g_adm = e * e;
         double kappa = (g_adm - g_prev) / (double)(prev - adm);
         double knots = kappa > 0.0 ? (t2 - g_adm) / kappa : 2.0 * step;
-        int next = knots < 1.0 ? 1 : (knots > 4.0 * step ? 4 * step : (int)knots);
+        int next =
+            knots < 1.0 ? 1 : (knots > 4.0 * step ? 4 * step : (int)knots);
         step = next;
     }
     return CF_OK;
@@ -255,7 +255,8 @@ cf__fit_search_n0(cf_smoother *sm, int lo, double target,
      * good; its exact solve waits until nothing smaller proves good */
     double e;
     bool exact;
-    enum cf_status st = try_relaxed(sm, hi, target, true, &e, &exact, info, err);
+    enum cf_status st =
+        try_relaxed(sm, hi, target, true, &e, &exact, info, err);
     if (st != CF_OK)
         return st;
     if (e > target) {

@@ -29,8 +29,8 @@ now_ms(void)
 
 /* k1 and k2 (1-based) of one surface with s = sign * y. */
 static void
-section_ends(const double *x, const double *y, int n, double sign,
-             double beta, double delta, int *k1, int *k2)
+section_ends(const double *x, const double *y, int n, double sign, double beta,
+             double delta, int *k1, int *k2)
 {
     int k = 1;
     while (k < n) {
@@ -55,8 +55,7 @@ check_le_settings(const struct cf_le_settings *s, struct cf_error *err)
     if (!isfinite(s->beta) || !(s->beta > 0.0))
         return CF_ERROR(err, CF_EINVAL, "beta must be > 0 (got %g)", s->beta);
     if (!isfinite(s->delta) || !(s->delta > 0.0))
-        return CF_ERROR(err, CF_EINVAL, "delta must be > 0 (got %g)",
-                        s->delta);
+        return CF_ERROR(err, CF_EINVAL, "delta must be > 0 (got %g)", s->delta);
     if (s->max_qp_solves < 1)
         return CF_ERROR(err, CF_EINVAL, "max_qp_solves must be >= 1");
     if (!isfinite(s->time_limit_ms) || s->time_limit_ms < 0.0)
@@ -103,12 +102,12 @@ le_diagnostics(cf_smoother *sm, struct cf_step_info *info)
     info->active_bounds = cf__fit_active_bounds(sm, sm->v);
     /* curvature along the section, lower to upper: x = g(t) */
     for (int i = 1; i + 1 < n; i++) {
-        sm->kap_before[i] = -cf_curvature_menger(
-            sm->y[i - 1], sm->t[i - 1], sm->y[i], sm->t[i], sm->y[i + 1],
-            sm->t[i + 1]);
-        sm->kap_after[i] = -cf_curvature_menger(
-            sm->v[i - 1], sm->t[i - 1], sm->v[i], sm->t[i], sm->v[i + 1],
-            sm->t[i + 1]);
+        sm->kap_before[i] =
+            -cf_curvature_menger(sm->y[i - 1], sm->t[i - 1], sm->y[i], sm->t[i],
+                                 sm->y[i + 1], sm->t[i + 1]);
+        sm->kap_after[i] =
+            -cf_curvature_menger(sm->v[i - 1], sm->t[i - 1], sm->v[i], sm->t[i],
+                                 sm->v[i + 1], sm->t[i + 1]);
     }
     int from = info->n1 - 1 > 1 ? info->n1 - 1 : 1;
     int to = info->n2 - 1 < n - 2 ? info->n2 - 1 : n - 2;
@@ -196,19 +195,20 @@ cf_smoother_le(cf_smoother *sm, const struct cf_airfoil *af,
         return CF_ERROR(err, CF_EINVAL, "NULL argument");
     enum cf_status st = check_le_settings(s, err);
     if (st == CF_OK)
-        st = cf_airfoil_check_surface(af->xu, af->yu, af->n_upper, "upper",
-                                      err);
+        st =
+            cf_airfoil_check_surface(af->xu, af->yu, af->n_upper, "upper", err);
     if (st == CF_OK)
-        st = cf_airfoil_check_surface(af->xl, af->yl, af->n_lower, "lower",
-                                      err);
+        st =
+            cf_airfoil_check_surface(af->xl, af->yl, af->n_lower, "lower", err);
     if (st != CF_OK)
         return st;
     if (af->xu[0] != af->xl[0] || af->yu[0] != af->yl[0])
-        return CF_ERROR(err, CF_EINVAL,
-                        "the surfaces must share the LE point");
+        return CF_ERROR(err, CF_EINVAL, "the surfaces must share the LE point");
     if (af->n_upper + af->n_lower - 1 > sm->n_max)
-        return CF_ERROR(err, CF_ELIMIT, "LE section may exceed the workspace "
-                        "size %d", sm->n_max);
+        return CF_ERROR(err, CF_ELIMIT,
+                        "LE section may exceed the workspace "
+                        "size %d",
+                        sm->n_max);
     info->epsilon_target = s->epsilon;
     sm->qp_solves = sm->factorizations = 0;
     sm->max_qp = s->max_qp_solves;

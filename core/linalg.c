@@ -15,9 +15,9 @@ void dpbtrf_(const char *uplo, const int *n, const int *kd, double *ab,
 void dpbtrs_(const char *uplo, const int *n, const int *kd, const int *nrhs,
              const double *ab, const int *ldab, double *b, const int *ldb,
              int *info, size_t uplo_len);
-void dtbsv_(const char *uplo, const char *trans, const char *diag,
-            const int *n, const int *k, const double *a, const int *lda,
-            double *x, const int *incx, size_t uplo_len, size_t trans_len,
+void dtbsv_(const char *uplo, const char *trans, const char *diag, const int *n,
+            const int *k, const double *a, const int *lda, double *x,
+            const int *incx, size_t uplo_len, size_t trans_len,
             size_t diag_len);
 void dgbtrf_(const int *m, const int *n, const int *kl, const int *ku,
              double *ab, const int *ldab, int *ipiv, int *info);
@@ -57,8 +57,7 @@ cf__linalg_band_cholesky_solve(int n, int kd, const double *ab, int ldab,
 
 enum cf_status
 cf__linalg_band_cholesky_solve_from(int n, int kd, const double *ab, int ldab,
-                                    double *b, int first,
-                                    struct cf_error *err)
+                                    double *b, int first, struct cf_error *err)
 {
     if (n < 0 || kd < 0 || ldab < kd + 1 || first < 0 || first > n)
         return CF_ERROR(err, CF_EINTERNAL,

@@ -24,35 +24,33 @@ enum cf_status cf__linalg_band_cholesky(int n, int kd, double *ab, int ldab,
 
 /* Solves A x = b in place (b holds x on return) with the factor from
  * cf__linalg_band_cholesky. O(n kd). */
-enum cf_status cf__linalg_band_cholesky_solve(int n, int kd, const double *ab,
-                                              int ldab, double *b,
-                                              struct cf_error *err)
-    CF_WARN_UNUSED;
+enum cf_status
+cf__linalg_band_cholesky_solve(int n, int kd, const double *ab, int ldab,
+                               double *b, struct cf_error *err) CF_WARN_UNUSED;
 
 /* As cf__linalg_band_cholesky_solve for a right-hand side that is zero
  * before index first (0 <= first <= n): the forward substitution starts
  * there (its leading part would only produce those zeros), the backward
  * one runs over all of x. Bit for bit the same x; O((n - first) kd) +
  * O(n kd). For the solves with one constraint row (5 nonzeros). */
-enum cf_status cf__linalg_band_cholesky_solve_from(int n, int kd,
-                                                   const double *ab, int ldab,
-                                                   double *b, int first,
-                                                   struct cf_error *err)
-    CF_WARN_UNUSED;
+enum cf_status
+cf__linalg_band_cholesky_solve_from(int n, int kd, const double *ab, int ldab,
+                                    double *b, int first,
+                                    struct cf_error *err) CF_WARN_UNUSED;
 
 /* One triangular half of that solve, in place: L x = b (trans 0) or
  * L' x = b (trans 1), L the factor from cf__linalg_band_cholesky (dtbsv,
  * as dpbtrs uses it). O(n kd). */
-void cf__linalg_band_triangular_solve(int n, int kd, const double *ab,
-                                      int ldab, int trans, double *x);
+void cf__linalg_band_triangular_solve(int n, int kd, const double *ab, int ldab,
+                                      int trans, double *x);
 
 /* LU factorization with partial pivoting of an n x n band matrix with kl
  * sub- and ku superdiagonals, in LAPACK dgbtrf layout: ldab >= 2kl+ku+1,
  * A(i, j) stored at ab[(kl + ku + i - j) + j * ldab]. ipiv has n entries.
  * CF_ENUMERIC when the matrix is singular. */
 enum cf_status cf__linalg_band_lu(int n, int kl, int ku, double *ab, int ldab,
-                                  int *ipiv, struct cf_error *err)
-    CF_WARN_UNUSED;
+                                  int *ipiv,
+                                  struct cf_error *err) CF_WARN_UNUSED;
 
 /* Solves A x = b (trans = 0) or A^T x = b (trans = 1) in place with the
  * factors from cf__linalg_band_lu. O(n (kl + ku)). */

@@ -28,8 +28,7 @@ static const char *const surface_names[2] = {"upper", "lower"};
 
 /* Coordinates of the input point with source id `id` (see normalize.h). */
 static void
-source_point(const struct cf_normalize_input *in, int id, double *x,
-             double *y)
+source_point(const struct cf_normalize_input *in, int id, double *x, double *y)
 {
     if (id < in->n_upper) {
         *x = in->xu[id];
@@ -94,8 +93,8 @@ check_surface(const double *x, const double *y, int n, int s,
 }
 
 static enum cf_status
-check_args(const struct cf_normalize_input *in,
-           struct cf_normalize_result *res, struct cf_error *err)
+check_args(const struct cf_normalize_input *in, struct cf_normalize_result *res,
+           struct cf_error *err)
 {
     if (!res)
         return CF_ERROR(err, CF_EINVAL, "result is NULL");
@@ -206,8 +205,8 @@ set_translation(struct cf_normalize_transform *t, double lex, double ley,
 
 /* The caller's frame: usable only with a positive, normal x chord. */
 static bool
-kept_frame(struct cf_normalize_transform *t, double lex, double ley,
-           double mx, double my)
+kept_frame(struct cf_normalize_transform *t, double lex, double ley, double mx,
+           double my)
 {
     set_translation(t, lex, ley, mx, my);
     t->angle = 0.0;
@@ -242,8 +241,8 @@ rotated_frame(struct cf_normalize_transform *t, double lex, double ley,
 }
 
 void
-cf_normalize_forward(const struct cf_normalize_transform *t, double x,
-                     double y, double *xn, double *yn)
+cf_normalize_forward(const struct cf_normalize_transform *t, double x, double y,
+                     double *xn, double *yn)
 {
     double xp = x + t->dx, yp = y + t->dy;
     if (!t->rotated) {
@@ -282,8 +281,8 @@ split_id(const int *ids, int k, int s, int j)
 
 /* Checks one surface of the split at k in frame t; false with *f set. */
 static bool
-surface_is_valid(const struct cf_normalize_input *in, const int *ids,
-                 int len, int k, int s, const struct cf_normalize_transform *t,
+surface_is_valid(const struct cf_normalize_input *in, const int *ids, int len,
+                 int k, int s, const struct cf_normalize_transform *t,
                  struct split_fault *f)
 {
     f->surface = s;
@@ -392,8 +391,7 @@ te_midpoint(const struct cf_normalize_input *in, const int *ids, int n,
  * frame at the point farthest from M. Sets *t and the LE contour index. */
 static enum cf_status
 choose_frame(const struct cf_normalize_input *in, const int *ids, int n,
-             struct cf_normalize_transform *t, int *le,
-             struct cf_error *err)
+             struct cf_normalize_transform *t, int *le, struct cf_error *err)
 {
     double mx, my, lex, ley;
     struct split_fault f;

@@ -65,9 +65,9 @@ struct cf_normalize_surface {
 /* What cf_normalize_run fills. The caller sets capacity and the six array
  * pointers (distinct arrays, none aliasing the input); the rest is output. */
 struct cf_normalize_result {
-    int capacity;                       /* entries per array, >= nu + nl */
-    struct cf_normalize_surface upper;  /* upper surface from the LE */
-    struct cf_normalize_surface lower;  /* lower surface from the LE */
+    int capacity;                            /* entries per array, >= nu + nl */
+    struct cf_normalize_surface upper;       /* upper surface from the LE */
+    struct cf_normalize_surface lower;       /* lower surface from the LE */
     struct cf_normalize_transform transform; /* caller -> normalized */
     int le_src;        /* source id of the LE point; -1 on failure */
     int removed_upper; /* exact duplicates dropped from input upper */

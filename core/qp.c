@@ -41,7 +41,7 @@
 #define W CF__QP_ROW_WIDTH
 #define LD CF__QP_LDAB
 #define STAG_REL 1e-10 /* a Newton move below this, relative to |b|, ... */
-#define STAG_COUNT 2    /* ... this many times in a row ends an inner solve */
+#define STAG_COUNT 2   /* ... this many times in a row ends an inner solve */
 
 struct event {
     double t; /* breakpoint along the direction */
@@ -72,11 +72,12 @@ cf__qp_size(int n_max, int m_max)
     size_t k = (size_t)dual_capacity(n_max);
     return align8(d * LD * n) * 2 + align8(d * n) * 9 +
            align8(sizeof(int) * m) + align8(d * W * m) + align8(d * m) * 7 +
-           align8(sizeof(struct event) * 2 * m) + align8(m) * 2 + align8(d * m) +
-           align8(d * k * k) + align8(d * 4 * k) + align8(sizeof(int) * k) +
-           align8(k) + align8(sizeof(int) * m) + align8(d * m) * 2 + align8(m) +
-           align8(d * n) * 6 + align8(d * LD * n) * 2 +
-           align8(d * n * CF__QP_DUAL_UCOLS) + align8(sizeof(int) * CF__QP_DUAL_UCOLS) * 2;
+           align8(sizeof(struct event) * 2 * m) + align8(m) * 2 +
+           align8(d * m) + align8(d * k * k) + align8(d * 4 * k) +
+           align8(sizeof(int) * k) + align8(k) + align8(sizeof(int) * m) +
+           align8(d * m) * 2 + align8(m) + align8(d * n) * 6 +
+           align8(d * LD * n) * 2 + align8(d * n * CF__QP_DUAL_UCOLS) +
+           align8(sizeof(int) * CF__QP_DUAL_UCOLS) * 2;
 }
 
 static void *
@@ -181,7 +182,6 @@ cf__qp_reset(struct cf__qp *qp, int n, int m)
     qp->act_valid = 0;
     qp->act_m = 0;
 }
-
 
 void
 cf__qp_rows_times(const struct cf__qp *qp, const double *b, double *r)
@@ -393,7 +393,8 @@ line_search(struct cf__qp *qp, int *crossed)
         }
         if (!isfinite(lo) && !isfinite(hi)) /* a row that cannot bind */
             continue;
-        if ((z < lo || (z == lo && a < 0.0)) || (z > hi || (z == hi && a > 0.0)))
+        if ((z < lo || (z == lo && a < 0.0)) ||
+            (z > hi || (z == hi && a > 0.0)))
             slope += w;
         if (a > 0.0) {
             if (z < lo)
@@ -469,7 +470,8 @@ newton_step(struct cf__qp *qp, double hscale, struct cf__qp_info *info,
         struct cf_error local;
         cf_error_init(&local);
         info->factorizations++;
-        if (cf__linalg_band_cholesky(n, CF__QP_KD, qp->k, LD, &local) == CF_OK) {
+        if (cf__linalg_band_cholesky(n, CF__QP_KD, qp->k, LD, &local) ==
+            CF_OK) {
             qp->k_valid = 1;
             break;
         }
@@ -556,7 +558,6 @@ inner_solve(struct cf__qp *qp, const struct cf__qp_settings *s, double hscale,
     return CF_OK;
 }
 
-
 /* The augmented Lagrangian stage: robust, slower, accurate to its
  * tolerances; used when the active-set stage cycles. */
 static enum cf_status
@@ -605,7 +606,8 @@ alm_solve(struct cf__qp *qp, const struct cf__qp_settings *s, double hscale,
             }
         }
         for (int i = 0; i < qp->m; i++) {
-            double v = fabs(qp->cb[i] - project(qp->cb[i], qp->lo[i], qp->hi[i]));
+            double v =
+                fabs(qp->cb[i] - project(qp->cb[i], qp->lo[i], qp->hi[i]));
             if (v > s->eps_primal && outer > 0 && v > 0.25 * prev_viol[i] &&
                 qp->mu[i] < s->mu_max * hscale) {
                 qp->mu[i] *= 10.0;
@@ -644,7 +646,8 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
         if (qp->h[LD * j] > hscale)
             hscale = qp->h[LD * j];
     if (!(hscale > 0.0) || !isfinite(hscale))
-        return CF_ERROR(err, CF_ENUMERIC, "QP Hessian has no positive diagonal");
+        return CF_ERROR(err, CF_ENUMERIC,
+                        "QP Hessian has no positive diagonal");
     memset(info, 0, sizeof *info);
     bool solved = false;
     enum cf_status st = CF_OK;

@@ -28,10 +28,10 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#define CF__QP_KD 4        /* half-bandwidth of H and of C^T C */
-#define CF__QP_LDAB 5      /* CF__QP_KD + 1 */
-#define CF__QP_ROW_WIDTH 5 /* nonzeros per constraint row */
-#define CF__QP_DUAL_MAX 256 /* working rows of the dual stage (at most) */
+#define CF__QP_KD 4          /* half-bandwidth of H and of C^T C */
+#define CF__QP_LDAB 5        /* CF__QP_KD + 1 */
+#define CF__QP_ROW_WIDTH 5   /* nonzeros per constraint row */
+#define CF__QP_DUAL_MAX 256  /* working rows of the dual stage (at most) */
 #define CF__QP_DUAL_UCOLS 16 /* of them with a stored column P n_j */
 
 /* Stopping rules and limits of one solve. */
@@ -76,13 +76,13 @@ struct cf__qp {
     double *y;        /* m: multipliers (warm start in, solution out) */
     double *mu;       /* m: penalties */
     /* scratch */
-    double *k;       /* LDAB x n Newton matrix */
-    double *g, *d;   /* n: gradient, direction */
-    double *hd;      /* n: H d */
-    double *cb, *cd; /* m: C b, C d */
-    void *events;    /* 2m line-search breakpoints (struct in qp.c) */
-    double *bprox;   /* n: proximal centre */
-    double *viol;    /* m: row violations of the previous outer step */
+    double *k;           /* LDAB x n Newton matrix */
+    double *g, *d;       /* n: gradient, direction */
+    double *hd;          /* n: H d */
+    double *cb, *cd;     /* m: C b, C d */
+    void *events;        /* 2m line-search breakpoints (struct in qp.c) */
+    double *bprox;       /* n: proximal centre */
+    double *viol;        /* m: row violations of the previous outer step */
     unsigned char *in_k; /* m: rows inside the factored Newton matrix */
     signed char *act;    /* m: active-set state: 0 free, +1 at hi, -1 at lo,
                           * 2 equality (primal-dual active-set method) */
@@ -98,16 +98,16 @@ struct cf__qp {
      * NULL: none */
     void (*feas_source)(void *ctx);
     void *feas_ctx;
-    double *x;           /* n: primal active-set iterate */
-    int k_valid;         /* k holds the factor for in_k, mu and sigma */
-    double sigma;    /* proximal weight used in the last solve */
-    int use_dual;    /* the dual active-set stage: 0 after the primal-dual
+    double *x;             /* n: primal active-set iterate */
+    int k_valid;           /* k holds the factor for in_k, mu and sigma */
+    double sigma;          /* proximal weight used in the last solve */
+    int use_dual;          /* the dual active-set stage: 0 after the primal-dual
                       * one (when its guesses cycle), 1 first */
     int may_be_infeasible; /* the dual stage may report infeasibility */
     /* the last matrix factored by cf__qp_factor and its factor */
-    double *kraw, *kfac; /* LDAB x n_max each */
-    int kprev_n;         /* its size; 0: none */
-    int kept_cols;       /* leading columns the last cf__qp_factor kept
+    double *kraw, *kfac;   /* LDAB x n_max each */
+    int kprev_n;           /* its size; 0: none */
+    int kept_cols;         /* leading columns the last cf__qp_factor kept
                           * (their factor equals the one before) */
     double *pen_r, *pen_z; /* n_max each: right-hand side and forward
                             * solution L z = r of the last penalised solve
@@ -116,24 +116,24 @@ struct cf__qp {
                             * reusable as far as factor and r are
                             * unchanged */
     int pen_n;
-    int reuse_factor;    /* keep them (a caller's hint: the next problem
+    int reuse_factor; /* keep them (a caller's hint: the next problem
                           * differs only in its last columns) */
     /* dual active-set stage (dual_active_set.c) */
-    int dual_kmax;           /* capacity: min(CF__QP_DUAL_MAX, n_max) */
-    double *dual_l;          /* kmax^2: factor of N'PN of the working rows */
-    double *dual_vec;        /* 4 kmax: multipliers, directions, scratch */
-    int *dual_row;           /* kmax: working rows */
-    signed char *dual_side;  /* kmax: their active side */
-    int *dual_eq;            /* m: the equality rows */
-    int dual_ne;             /* their number */
+    int dual_kmax;             /* capacity: min(CF__QP_DUAL_MAX, n_max) */
+    double *dual_l;            /* kmax^2: factor of N'PN of the working rows */
+    double *dual_vec;          /* 4 kmax: multipliers, directions, scratch */
+    int *dual_row;             /* kmax: working rows */
+    signed char *dual_side;    /* kmax: their active side */
+    int *dual_eq;              /* m: the equality rows */
+    int dual_ne;               /* their number */
     double *dual_ye, *dual_re; /* m: their multipliers and residuals */
     unsigned char *dual_mark;  /* m: row not a candidate (working, equality
                                 * or unbounded) */
     double *dual_x, *dual_u, *dual_z, *dual_w; /* n: iterate and directions */
-    int dual_ucap;           /* columns of dual_upool */
-    int dual_handoff;        /* the last dual solve ended inaccurate and
+    int dual_ucap;                             /* columns of dual_upool */
+    int dual_handoff;             /* the last dual solve ended inaccurate and
                               * left its working set as the warm start */
-    double *dual_upool;      /* ucap x n: P n_j of working rows */
+    double *dual_upool;           /* ucap x n: P n_j of working rows */
     int *dual_uslot, *dual_ufree; /* ucap: their slots, free slots */
 };
 
@@ -155,8 +155,8 @@ void cf__qp_reset(struct cf__qp *qp, int n, int m);
  * regularisation, CF_OK otherwise (outcome in info). O(n) per Newton
  * step. */
 enum cf_status cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
-                            struct cf__qp_info *info, struct cf_error *err)
-    CF_WARN_UNUSED;
+                            struct cf__qp_info *info,
+                            struct cf_error *err) CF_WARN_UNUSED;
 
 /* Solves the loaded problem by the primal-dual active-set method alone
  * (the first stage of cf__qp_solve): *solved is false when it neither
@@ -199,8 +199,8 @@ enum cf_status cf__qp_solve_dual(struct cf__qp *qp,
  * the Schur update its first columns take from the kept ones). The n0
  * search's problems differ only near the TE, so there most of the work
  * is skipped. */
-enum cf_status cf__qp_factor(struct cf__qp *qp, struct cf_error *err)
-    CF_WARN_UNUSED;
+enum cf_status cf__qp_factor(struct cf__qp *qp,
+                             struct cf_error *err) CF_WARN_UNUSED;
 
 /* Solves a problem whose rows are equalities or unbounded (the
  * relaxations of the n0 search) by one equality subproblem of the
@@ -224,8 +224,8 @@ void cf__qp_penalize_equalities(struct cf__qp *qp, double *qt);
  * bound on the equality-constrained minimum. The working set and the
  * multipliers are left as they were. CF_ENUMERIC when the factorization
  * fails. */
-enum cf_status cf__qp_solve_penalized(struct cf__qp *qp, struct cf_error *err)
-    CF_WARN_UNUSED;
+enum cf_status cf__qp_solve_penalized(struct cf__qp *qp,
+                                      struct cf_error *err) CF_WARN_UNUSED;
 
 /* Penalties pmu of the equality subproblems (active_set.c): 1e10 over
  * C_i diag(H)^-1 C_i'. */

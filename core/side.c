@@ -9,8 +9,8 @@
 #include <math.h>
 
 enum cf_status
-cf__side_check_settings(enum cf_surface surface, double x_start,
-                        double x_end, int n_stations, const double *stations,
+cf__side_check_settings(enum cf_surface surface, double x_start, double x_end,
+                        int n_stations, const double *stations,
                         double alpha_bar, struct cf_error *err)
 {
     if (surface != CF_UPPER && surface != CF_LOWER)
@@ -71,8 +71,7 @@ cf__side_thickness_at(const cf_smoother *sm, const struct cf__side *me,
 /* Station of maximum thickness of the incoming geometry: best data x of
  * either surface, refined by golden-section search on its neighbours. */
 double
-cf__side_max_thickness_station(const cf_smoother *sm,
-                               const struct cf__side *me,
+cf__side_max_thickness_station(const cf_smoother *sm, const struct cf__side *me,
                                const struct cf__side *o, enum cf_surface surf)
 {
     double x_end = fmin(me->x[me->n - 1], o->x[o->n - 1]);
@@ -118,4 +117,3 @@ cf__side_max_thickness_station(const cf_smoother *sm,
         best_x = xm;
     return best_x - me->x[0];
 }
-

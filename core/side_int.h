@@ -21,10 +21,9 @@ struct cf__side {
  * segment (finite, start < end), the thickness stations (at most
  * CF_MAX_STATIONS, each in (0, 1)) and alpha_bar (>= 0, 0 = from data).
  * CF_EINVAL / CF_ELIMIT naming the field. */
-enum cf_status cf__side_check_settings(enum cf_surface surface,
-                                       double x_start, double x_end,
-                                       int n_stations, const double *stations,
-                                       double alpha_bar,
+enum cf_status cf__side_check_settings(enum cf_surface surface, double x_start,
+                                       double x_end, int n_stations,
+                                       const double *stations, double alpha_bar,
                                        struct cf_error *err) CF_WARN_UNUSED;
 
 /* t of x on side sd (0 at and before the LE). */

@@ -65,11 +65,12 @@ layout(cf_smoother *sm, char *mem, int n_max)
 {
     size_t n = (size_t)n_max, d = sizeof(double), off = 0;
     int m_max = 2 * n_max + CF_MAX_STATIONS + 1;
-    double **vec[] = {&sm->t,     &sm->y,       &sm->w,        &sm->dw,
-                      &sm->ay,    &sm->c,       &sm->q,        &sm->v,
-                      &sm->aux_a, &sm->scratch1, &sm->scratch2, &sm->kap_before,
-                      &sm->kap_after, &sm->qf,   &sm->qfu,      &sm->e,
-                      &sm->v_lo,  &sm->v_hi};
+    double **vec[] = {&sm->t,         &sm->y,        &sm->w,
+                      &sm->dw,        &sm->ay,       &sm->c,
+                      &sm->q,         &sm->v,        &sm->aux_a,
+                      &sm->scratch1,  &sm->scratch2, &sm->kap_before,
+                      &sm->kap_after, &sm->qf,       &sm->qfu,
+                      &sm->e,         &sm->v_lo,     &sm->v_hi};
     for (size_t k = 0; k < sizeof vec / sizeof vec[0]; k++) {
         if (mem)
             *vec[k] = (double *)(void *)(mem + off);
@@ -186,8 +187,8 @@ cf_airfoil_check_surface(const double *x, const double *y, int n,
         return CF_ERROR(err, CF_EINVAL,
                         "%s surface: %d points, at least 5 needed", name, n);
     if (n > CF_MAX_POINTS)
-        return CF_ERROR(err, CF_ELIMIT, "%s surface: %d points exceed %d",
-                        name, n, CF_MAX_POINTS);
+        return CF_ERROR(err, CF_ELIMIT, "%s surface: %d points exceed %d", name,
+                        n, CF_MAX_POINTS);
     for (int i = 0; i < n; i++) {
         if (!isfinite(x[i]) || !isfinite(y[i]))
             return CF_ERROR(err, CF_EINVAL,

@@ -63,30 +63,30 @@ enum cf_outcome {
 
 /* One surface step (paper Steps 1-3). */
 struct cf_surface_settings {
-    enum cf_surface surface;     /* which surface to smooth */
-    double epsilon;              /* target E, percent of chord (> 0) */
-    double x_start, x_end;       /* chord segment; 0, 1 = full chord */
-    int n_stations;              /* thickness stations in use */
+    enum cf_surface surface;          /* which surface to smooth */
+    double epsilon;                   /* target E, percent of chord (> 0) */
+    double x_start, x_end;            /* chord segment; 0, 1 = full chord */
+    int n_stations;                   /* thickness stations in use */
     double stations[CF_MAX_STATIONS]; /* their x, each in (0, 1) */
-    bool thickness_max;          /* also hold the max-thickness station */
+    bool thickness_max;               /* also hold the max-thickness station */
     enum cf_thickness_mode thickness_mode; /* nearest (paper) or exact */
     enum cf_knot_reduction knot_reduction; /* auto, off or fixed */
-    int n0;                      /* 1-based first reduced row (fixed mode) */
-    double tau0;                 /* tau scaling, > 0 (default 1e-6) */
-    enum cf_tau_mode tau;        /* paper or uniform weights */
-    double alpha_bar;            /* > 0 to override; 0 = from data */
-    int max_qp_solves;           /* budget of QP solves for the step */
-    double time_limit_ms;        /* wall-time budget of the epsilon
+    int n0;               /* 1-based first reduced row (fixed mode) */
+    double tau0;          /* tau scaling, > 0 (default 1e-6) */
+    enum cf_tau_mode tau; /* paper or uniform weights */
+    double alpha_bar;     /* > 0 to override; 0 = from data */
+    int max_qp_solves;    /* budget of QP solves for the step */
+    double time_limit_ms; /* wall-time budget of the epsilon
                                   * search, ms; 0 = none */
 };
 
 /* One LE section step (paper Steps 4-6). */
 struct cf_le_settings {
-    double epsilon;     /* target E on x, percent of chord (> 0) */
-    double beta;        /* flatness bound for k1 (default 1.0) */
-    double delta;       /* minimum y increase for k2 (default 0.001) */
-    bool fix_le_point;  /* keep the LE point itself */
-    int max_qp_solves;  /* budget of QP solves for the step */
+    double epsilon;       /* target E on x, percent of chord (> 0) */
+    double beta;          /* flatness bound for k1 (default 1.0) */
+    double delta;         /* minimum y increase for k2 (default 0.001) */
+    bool fix_le_point;    /* keep the LE point itself */
+    int max_qp_solves;    /* budget of QP solves for the step */
     double time_limit_ms; /* wall-time budget of the epsilon search, ms;
                            * 0 = none */
 };
@@ -110,23 +110,23 @@ struct cf_step_info {
     double roughness_after;  /* S(v) = |A v|^2 */
     int extrema_before, extrema_after; /* curvature extrema in segment */
     int sign_changes_before, sign_changes_after; /* curvature sign changes */
-    int active_bounds;       /* jump bounds (12) holding with equality */
-    int n_stations;          /* thickness stations reported */
+    int active_bounds; /* jump bounds (12) holding with equality */
+    int n_stations;    /* thickness stations reported */
     double station[CF_MAX_STATIONS + 1];          /* their x */
     double thickness_before[CF_MAX_STATIONS + 1]; /* thickness there */
     double thickness_after[CF_MAX_STATIONS + 1];  /* after the step */
     int station_index[CF_MAX_STATIONS + 1];       /* fixed point (nearest) */
-    int n0_tries;                   /* entries in n0_history */
+    int n0_tries;                                 /* entries in n0_history */
     int n0_history[CF_N0_HISTORY];  /* n0 values tried, in order */
     double n0_error[CF_N0_HISTORY]; /* their minimum E (HUGE_VAL: none) */
     bool n0_bound[CF_N0_HISTORY];   /* n0_error is only a lower bound
                                      * (already above 0.05 epsilon) */
     int k1_lower, k2_lower, k1_upper, k2_upper; /* LE section indices */
-    int qp_solves;           /* QPs solved */
-    int factorizations;      /* banded Cholesky factorizations */
-    double kkt_residual;     /* stationarity residual of the last QP */
-    double elapsed_ms;       /* wall time of the step */
-    unsigned warnings;       /* CF_WARN_* bits */
+    int qp_solves;                              /* QPs solved */
+    int factorizations;  /* banded Cholesky factorizations */
+    double kkt_residual; /* stationarity residual of the last QP */
+    double elapsed_ms;   /* wall time of the step */
+    unsigned warnings;   /* CF_WARN_* bits */
 };
 
 /* Fills s with the defaults: full chord, no stations, nearest mode, auto
@@ -177,20 +177,17 @@ enum cf_status cf_smoother_le(cf_smoother *sm, const struct cf_airfoil *af,
  * curvature is finite only for abar <= 1/2 (use cf_curvature_le there).
  * alpha_bar 0 takes abar from the data (Eq. 5); *abar_used reports it.
  * Uses the workspace (invalidates cf_smoother_jump_multipliers). O(n). */
-enum cf_status cf_smoother_analytic_curvature(cf_smoother *sm, const double *x,
-                                              const double *y, int n,
-                                              enum cf_surface surface,
-                                              double alpha_bar, double *kappa,
-                                              double *abar_used,
-                                              struct cf_error *err)
-    CF_WARN_UNUSED;
+enum cf_status cf_smoother_analytic_curvature(
+    cf_smoother *sm, const double *x, const double *y, int n,
+    enum cf_surface surface, double alpha_bar, double *kappa, double *abar_used,
+    struct cf_error *err) CF_WARN_UNUSED;
 
 /* Roughness S(y) = |A y|^2 of a surface (method.md 2.2) with the step's
  * parameterization (alpha_bar 0: from the data). Same workspace rule. */
 enum cf_status cf_smoother_roughness(cf_smoother *sm, const double *x,
                                      const double *y, int n, double alpha_bar,
-                                     double *roughness, struct cf_error *err)
-    CF_WARN_UNUSED;
+                                     double *roughness,
+                                     struct cf_error *err) CF_WARN_UNUSED;
 
 /* After a successful step: the multipliers of the jump rows of the last
  * QP (for the objective rho sum W (v-y)^2 + |A v|^2 halved; with knot

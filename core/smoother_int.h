@@ -30,47 +30,47 @@ struct cf_smoother {
     struct cf__spline aux;     /* spline of the other surface (thickness) */
     struct cf__spline red;     /* reduced basis when n0 > 0 (knot reduction) */
     const struct cf__spline *basis; /* sp or red: the QP's variables */
-    int basis_n0;              /* n0 the bands were built for; -1 none */
-    int rows_n0;               /* n0 the jump rows were loaded for; 0 none
+    int basis_n0;                   /* n0 the bands were built for; -1 none */
+    int rows_n0;                    /* n0 the jump rows were loaded for; 0 none
                                 * (or the full basis) */
-    int nj;                    /* jump rows kept (not reduced) */
-    int frozen_lo, frozen_hi;  /* coefficients frozen at each end */
-    double *v_lo, *v_hi;       /* least-distance solutions of the n0
+    int nj;                         /* jump rows kept (not reduced) */
+    int frozen_lo, frozen_hi;       /* coefficients frozen at each end */
+    double *v_lo, *v_hi;            /* least-distance solutions of the n0
                                 * search: largest bad n0, smallest good */
-    bool lo_ok, hi_ok;         /* v_lo, v_hi hold solutions */
-    double *y_save;            /* 3 m_max: multipliers and bounds kept
+    bool lo_ok, hi_ok;              /* v_lo, v_hi hold solutions */
+    double *y_save;                 /* 3 m_max: multipliers and bounds kept
                                 * aside (y, lo, hi) */
-    int m_save;                /* m_max, the stride of y_save */
-    signed char *act_save;     /* m_max: working set kept aside */
-    struct cf__qp qp;          /* solver */
-    struct cf__qp_settings qs; /* its stopping rules for this fit */
-    void *jm_scratch;          /* row-weight scratch */
-    int n;                     /* points of the current fit */
-    double *t, *y, *w;         /* sites, original values, fit weights */
-    double *dw;                /* n - 4 row weights of A */
-    double *ay, *c;            /* coefficients of y, c = A y */
-    double *p1, *p1u, *p2;     /* bands: B'WB, B'B, G'G */
-    double *q;                 /* G'c0: roughness linear term */
-    double *qf, *qfu;          /* fit linear terms -B'We, -B'e */
-    double *e;                 /* fit target y - B a0 of the variables */
-    unsigned char *fixed;      /* 1 where v_i = y_i */
-    double *v, *aux_a;         /* result values; coefficients of aux */
-    double *scratch1, *scratch2; /* n-sized scratch */
+    int m_save;                     /* m_max, the stride of y_save */
+    signed char *act_save;          /* m_max: working set kept aside */
+    struct cf__qp qp;               /* solver */
+    struct cf__qp_settings qs;      /* its stopping rules for this fit */
+    void *jm_scratch;               /* row-weight scratch */
+    int n;                          /* points of the current fit */
+    double *t, *y, *w;              /* sites, original values, fit weights */
+    double *dw;                     /* n - 4 row weights of A */
+    double *ay, *c;                 /* coefficients of y, c = A y */
+    double *p1, *p1u, *p2;          /* bands: B'WB, B'B, G'G */
+    double *q;                      /* G'c0: roughness linear term */
+    double *qf, *qfu;               /* fit linear terms -B'We, -B'e */
+    double *e;                      /* fit target y - B a0 of the variables */
+    unsigned char *fixed;           /* 1 where v_i = y_i */
+    double *v, *aux_a;              /* result values; coefficients of aux */
+    double *scratch1, *scratch2;    /* n-sized scratch */
     double *kap_before, *kap_after; /* curvature diagnostics */
-    int n_exact;               /* exact-station rows in use */
+    int n_exact;                    /* exact-station rows in use */
     double exact_t[CF_MAX_STATIONS + 1]; /* their sites */
-    int n0;                    /* first reduced row, 1-based; 0 = none */
+    int n0;                        /* first reduced row, 1-based; 0 = none */
     int qp_solves, factorizations; /* counters of the current step */
-    int max_qp;                /* budget of the current step */
-    double deadline_ms;        /* CLOCK_MONOTONIC ms the epsilon search
+    int max_qp;                    /* budget of the current step */
+    double deadline_ms;            /* CLOCK_MONOTONIC ms the epsilon search
                                 * stops at (CF_SEARCH_LIMIT); 0 = none */
-    double kkt;                /* last QP's dual residual */
-    double search_tol;         /* |E/eps - 1| the epsilon search stops at */
-    bool exact_qp;             /* the epsilon search solves with the dual
+    double kkt;                    /* last QP's dual residual */
+    double search_tol;             /* |E/eps - 1| the epsilon search stops at */
+    bool exact_qp;                 /* the epsilon search solves with the dual
                                 * stage first (after E jumped) */
-    bool jumped;               /* the refinement met a jump of E */
-    const double *feas_v;      /* a feasible point (values) ... */
-    bool feas_pending;         /* ... to give the solver when its primal
+    bool jumped;                   /* the refinement met a jump of E */
+    const double *feas_v;          /* a feasible point (values) ... */
+    bool feas_pending;             /* ... to give the solver when its primal
                                 * stage needs one (cf__fit_request_
                                 * feasible_start) */
 };
@@ -84,20 +84,20 @@ enum cf_status cf__fit_prepare(cf_smoother *sm, const double *t,
 /* Loads the constraint rows for the current fixed mask, exact stations
  * and n0 into the solver (building the reduced basis and the bands when
  * n0 changed); keeps the warm start. */
-enum cf_status cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
-    CF_WARN_UNUSED;
+enum cf_status cf__fit_load_rows(cf_smoother *sm,
+                                 struct cf_error *err) CF_WARN_UNUSED;
 
 /* Solves the QP at rho (> 0); on return sm->v holds the values (fixed
  * points copied) and *e the error E = 100 |v - y| / sqrt(n). *feasible is
  * false if the constraints cannot be met (knot reduction conflicts). */
 enum cf_status cf__fit_solve_rho(cf_smoother *sm, double rho, double *e,
-                                 bool *feasible, struct cf_error *err)
-    CF_WARN_UNUSED;
+                                 bool *feasible,
+                                 struct cf_error *err) CF_WARN_UNUSED;
 
 /* Solves the least-distance problem (minimum E under the rows). */
 enum cf_status cf__fit_least_distance(cf_smoother *sm, double *e,
-                                      bool *feasible, struct cf_error *err)
-    CF_WARN_UNUSED;
+                                      bool *feasible,
+                                      struct cf_error *err) CF_WARN_UNUSED;
 
 /* Largest |v_i| of n values (0 for none). */
 double cf__fit_max_abs(const double *v, int n);

@@ -67,21 +67,21 @@
 /* The banded pieces of Reinsch's system for one data set (arrays in the
  * workspace; k = 0..m-1 is the interior point k + 1, m = n - 2). */
 struct reinsch {
-    int n, m;          /* points, unknowns */
-    const double *t;   /* sites */
-    const double *y;   /* data */
+    int n, m;                  /* points, unknowns */
+    const double *t;           /* sites */
+    const double *y;           /* data */
     const unsigned char *held; /* 1 where f(t_i) = y_i */
-    double *ih;        /* n - 1 inverse knot spacings 1/h_i */
-    double *nq;        /* 3m: bands of Q'DQ, column-major lower (LDAB) */
-    double *rd, *ro;   /* m: diagonal and subdiagonal of R */
-    double *ab;        /* 3m: Q'DQ + rho R, then its Cholesky factor */
-    double *qty;       /* m: Q' r0, r0 = y - g0 the limit's residual */
-    double *u, *w;     /* m: solutions */
-    double *r;         /* n: residual y - g */
-    double *z;         /* n: D Q w */
-    double *lim_band;  /* 2n: tridiagonal band of the rho -> 0 limit */
-    double *lim_gamma; /* n: its second derivatives at the held points */
-    double *r_lim;     /* n: residual y - g of the limit */
+    double *ih;                /* n - 1 inverse knot spacings 1/h_i */
+    double *nq;         /* 3m: bands of Q'DQ, column-major lower (LDAB) */
+    double *rd, *ro;    /* m: diagonal and subdiagonal of R */
+    double *ab;         /* 3m: Q'DQ + rho R, then its Cholesky factor */
+    double *qty;        /* m: Q' r0, r0 = y - g0 the limit's residual */
+    double *u, *w;      /* m: solutions */
+    double *r;          /* n: residual y - g */
+    double *z;          /* n: D Q w */
+    double *lim_band;   /* 2n: tridiagonal band of the rho -> 0 limit */
+    double *lim_gamma;  /* n: its second derivatives at the held points */
+    double *r_lim;      /* n: residual y - g of the limit */
     int factorizations; /* band Cholesky factorizations done */
     int solves;         /* values of rho tried */
 };
@@ -120,8 +120,8 @@ assemble(struct reinsch *rs)
         double dl = held[k - 1] ? 0.0 : 1.0, dc = held[k] ? 0.0 : 1.0;
         double dr = held[k + 1] ? 0.0 : 1.0;
         double qc = ih[k - 1] + ih[k];
-        rs->nq[LDAB * j] = dl * ih[k - 1] * ih[k - 1] + dc * qc * qc +
-                           dr * ih[k] * ih[k];
+        rs->nq[LDAB * j] =
+            dl * ih[k - 1] * ih[k - 1] + dc * qc * qc + dr * ih[k] * ih[k];
         rs->nq[LDAB * j + 1] = 0.0;
         rs->nq[LDAB * j + 2] = 0.0;
         if (j + 1 < rs->m) /* Q(k,k) Q(k,k+1) and Q(k+1,k) Q(k+1,k+1) */
@@ -257,9 +257,9 @@ limit_solution(struct reinsch *rs, double *e, struct cf_error *err)
         double hh = t[b] - t[a];
         for (int i = a + 1; i < b; i++) {
             double A = (t[b] - t[i]) / hh, B = (t[i] - t[a]) / hh;
-            double g = A * y[a] + B * y[b] +
-                       ((A * A * A - A) * ga + (B * B * B - B) * gb) * hh *
-                           hh / 6.0;
+            double g =
+                A * y[a] + B * y[b] +
+                ((A * A * A - A) * ga + (B * B * B - B) * gb) * hh * hh / 6.0;
             rs->r_lim[i] = y[i] - g;
             f += rs->r_lim[i] * rs->r_lim[i];
         }
@@ -373,8 +373,8 @@ cf_smoother_smoothing_spline(cf_smoother *sm, const struct cf_airfoil *af,
     if (rc != CF_OK)
         return rc;
     info->epsilon_target = s->epsilon;
-    struct cf__bl_common c = {s->surface,    s->x_start,  s->x_end,
-                              s->n_stations, s->stations, s->thickness_max,
+    struct cf__bl_common c = {s->surface,       s->x_start,  s->x_end,
+                              s->n_stations,    s->stations, s->thickness_max,
                               s->hold_stations, s->alpha_bar};
     struct cf__bl_step st;
     rc = cf__bl_begin(sm, af, &c, &st, info, err);

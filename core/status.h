@@ -54,9 +54,9 @@ void cf_error_init(struct cf_error *err);
 /* Records code and a printf-style message in err (NULL-safe) and returns
  * code, so call sites can write `return cf_error_set(...)`. Use the
  * CF_ERROR macro, which adds the source location. */
-enum cf_status cf_error_set_at(struct cf_error *err, const char *file,
-                               int line, enum cf_status code, const char *fmt,
-                               ...) CF_PRINTF(5, 6);
+enum cf_status cf_error_set_at(struct cf_error *err, const char *file, int line,
+                               enum cf_status code, const char *fmt, ...)
+    CF_PRINTF(5, 6);
 
 #define CF_ERROR(err, code, ...)                                               \
     cf_error_set_at((err), __FILE__, __LINE__, (code), __VA_ARGS__)

@@ -37,9 +37,9 @@ now_ms(void)
 static enum cf_status
 check_settings(const struct cf_surface_settings *s, struct cf_error *err)
 {
-    enum cf_status st = cf__side_check_settings(
-        s->surface, s->x_start, s->x_end, s->n_stations, s->stations,
-        s->alpha_bar, err);
+    enum cf_status st =
+        cf__side_check_settings(s->surface, s->x_start, s->x_end, s->n_stations,
+                                s->stations, s->alpha_bar, err);
     if (st != CF_OK)
         return st;
     if (!isfinite(s->epsilon) || !(s->epsilon > 0.0))
@@ -52,7 +52,8 @@ check_settings(const struct cf_surface_settings *s, struct cf_error *err)
         return CF_ERROR(err, CF_EINVAL, "tau0 must be > 0 (got %g)", s->tau0);
     if (s->tau != CF_TAU_PAPER && s->tau != CF_TAU_UNIFORM)
         return CF_ERROR(err, CF_EINVAL, "unknown tau mode");
-    if (s->knot_reduction != CF_KNOTS_AUTO && s->knot_reduction != CF_KNOTS_OFF &&
+    if (s->knot_reduction != CF_KNOTS_AUTO &&
+        s->knot_reduction != CF_KNOTS_OFF &&
         s->knot_reduction != CF_KNOTS_FIXED)
         return CF_ERROR(err, CF_EINVAL, "unknown knot reduction mode");
     if (s->max_qp_solves < 1)
@@ -88,7 +89,8 @@ setup_constraints(cf_smoother *sm, const struct cf_surface_settings *s,
     for (int k = 0; k < s->n_stations; k++)
         info->station[ns++] = s->stations[k];
     if (s->thickness_max)
-        info->station[ns++] = cf__side_max_thickness_station(sm, me, o, s->surface);
+        info->station[ns++] =
+            cf__side_max_thickness_station(sm, me, o, s->surface);
     info->n_stations = ns;
     sm->n_exact = 0;
     for (int k = 0; k < ns; k++) {
@@ -100,8 +102,8 @@ setup_constraints(cf_smoother *sm, const struct cf_surface_settings *s,
         info->station_index[k] = idx + 1;
         if (sm->fixed[idx] && s->thickness_mode == CF_THICKNESS_NEAREST)
             info->warnings |= CF_WARN_STATION_FIXED;
-        bool inside = xs > sm->scratch2[info->n1 - 1] &&
-                      xs < sm->scratch2[info->n2 - 1];
+        bool inside =
+            xs > sm->scratch2[info->n1 - 1] && xs < sm->scratch2[info->n2 - 1];
         if (s->thickness_mode == CF_THICKNESS_NEAREST)
             sm->fixed[idx] = 1;
         else if (inside)
@@ -134,7 +136,8 @@ choose_n0(cf_smoother *sm, const struct cf_surface_settings *s,
         if (!feasible)
             return CF_ERROR(err, CF_EINVAL,
                             "knot reduction from n0 = %d conflicts with the "
-                            "fixed points", s->n0);
+                            "fixed points",
+                            s->n0);
         info->epsilon_achieved = e;
         *too_small = e > s->epsilon;
         memcpy(sm->v_hi, sm->v, sizeof(double) * (size_t)n);
@@ -167,7 +170,8 @@ diagnostics(cf_smoother *sm, const struct cf_surface_settings *s,
     for (int r = 0; r < n - 4; r++)
         c2 += sm->c[r] * sm->c[r];
     info->roughness_before = c2;
-    enum cf_status st = cf__fit_roughness(sm, sm->v, &info->roughness_after, err);
+    enum cf_status st =
+        cf__fit_roughness(sm, sm->v, &info->roughness_after, err);
     if (st != CF_OK)
         return st;
     info->active_bounds = cf__fit_active_bounds(sm, sm->v);
@@ -196,9 +200,9 @@ run_surface(cf_smoother *sm, const struct cf_airfoil *af,
     struct cf__side o;
     bool upper = s->surface == CF_UPPER;
     *me = (struct cf__side){upper ? af->xu : af->xl, upper ? af->yu : af->yl,
-                        upper ? af->n_upper : af->n_lower, 0.5};
+                            upper ? af->n_upper : af->n_lower, 0.5};
     o = (struct cf__side){upper ? af->xl : af->xu, upper ? af->yl : af->yu,
-                      upper ? af->n_lower : af->n_upper, 0.5};
+                          upper ? af->n_lower : af->n_upper, 0.5};
     bool need_other = s->n_stations > 0 || s->thickness_max;
     enum cf_status st = cf_airfoil_check_surface(
         me->x, me->y, me->n, upper ? "upper" : "lower", err);
@@ -210,9 +214,10 @@ run_surface(cf_smoother *sm, const struct cf_airfoil *af,
     if (o.n > 0 && (o.x[0] != me->x[0] || o.y[0] != me->y[0]))
         return CF_ERROR(err, CF_EINVAL, "the surfaces must share the LE point");
     if (me->n > sm->n_max || o.n > sm->n_max)
-        return CF_ERROR(err, CF_ELIMIT, "surface of %d points exceeds the "
-                        "workspace size %d", me->n > o.n ? me->n : o.n,
-                        sm->n_max);
+        return CF_ERROR(err, CF_ELIMIT,
+                        "surface of %d points exceeds the "
+                        "workspace size %d",
+                        me->n > o.n ? me->n : o.n, sm->n_max);
     if (s->alpha_bar > 0.0)
         me->abar = s->alpha_bar;
     else if (!cf_airfoil_alpha_bar(me->x, me->y, me->n, &me->abar))
@@ -231,8 +236,10 @@ run_surface(cf_smoother *sm, const struct cf_airfoil *af,
     st = cf__fit_prepare(sm, t, me->y, w, n, err);
     if (st != CF_OK)
         return st;
-    info->n1 = s->x_start <= 0.0 ? 1 : cf__side_nearest_index(xr, n, s->x_start) + 1;
-    info->n2 = s->x_end >= 1.0 ? n : cf__side_nearest_index(xr, n, s->x_end) + 1;
+    info->n1 =
+        s->x_start <= 0.0 ? 1 : cf__side_nearest_index(xr, n, s->x_start) + 1;
+    info->n2 =
+        s->x_end >= 1.0 ? n : cf__side_nearest_index(xr, n, s->x_end) + 1;
     if (!(info->n1 < info->n2 - 1))
         return CF_ERROR(err, CF_EINVAL,
                         "segment [%g, %g] maps to points %d..%d: no free point",
@@ -288,9 +295,8 @@ cf_smoother_surface(cf_smoother *sm, const struct cf_airfoil *af,
      * bit-identical (a step that cannot move anything moves nothing) */
     double noise = 8.0 * DBL_EPSILON * max_abs_of(me.y, me.n);
     for (int i = 0; i < me.n; i++)
-        y_out[i] = sm->fixed[i] || fabs(sm->v[i] - me.y[i]) <= noise
-                       ? me.y[i]
-                       : sm->v[i];
+        y_out[i] = sm->fixed[i] || fabs(sm->v[i] - me.y[i]) <= noise ? me.y[i]
+                                                                     : sm->v[i];
     info->reached = info->outcome == CF_REACHED;
     info->qp_solves = sm->qp_solves;
     info->factorizations = sm->factorizations;
@@ -321,10 +327,9 @@ surface_sites(const double *x, const double *y, int n, double alpha_bar,
 
 enum cf_status
 cf_smoother_analytic_curvature(cf_smoother *sm, const double *x,
-                               const double *y, int n,
-                               enum cf_surface surface, double alpha_bar,
-                               double *kappa, double *abar_used,
-                               struct cf_error *err)
+                               const double *y, int n, enum cf_surface surface,
+                               double alpha_bar, double *kappa,
+                               double *abar_used, struct cf_error *err)
 {
     if (!sm || !kappa)
         return CF_ERROR(err, CF_EINVAL, "NULL argument");
@@ -360,8 +365,7 @@ cf_smoother_analytic_curvature(cf_smoother *sm, const double *x,
 
 enum cf_status
 cf_smoother_roughness(cf_smoother *sm, const double *x, const double *y, int n,
-                      double alpha_bar, double *roughness,
-                      struct cf_error *err)
+                      double alpha_bar, double *roughness, struct cf_error *err)
 {
     if (!sm || !roughness)
         return CF_ERROR(err, CF_EINVAL, "NULL argument");

@@ -12,6 +12,7 @@ packages=(
     libmicrohttpd-dev
     libsqlite3-dev
     libcurl4-openssl-dev
+    clang-format
 )
 
 missing=()
