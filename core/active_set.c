@@ -316,9 +316,7 @@ cf__qp_solve_active_set(struct cf__qp *qp, const struct cf__qp_settings *s,
                         struct cf__qp_info *info, bool *solved,
                         struct cf_error *err)
 {
-    double hscale = 0.0;
-    for (int j = 0; j < qp->n; j++)
-        hscale = dmax(hscale, qp->h[LD * j]);
+    double hscale = cf__qp_diag_max(qp);
     *solved = false;
     cf__qp_set_penalties(qp, hscale);
     init_working_set(qp, s->eps_primal);
@@ -361,9 +359,7 @@ cf__qp_solve_equality(struct cf__qp *qp, const struct cf__qp_settings *s,
                       struct cf__qp_info *info, bool *solved,
                       struct cf_error *err)
 {
-    double hscale = 0.0;
-    for (int j = 0; j < qp->n; j++)
-        hscale = dmax(hscale, qp->h[LD * j]);
+    double hscale = cf__qp_diag_max(qp);
     *solved = false;
     for (int i = 0; i < qp->m; i++) {
         if (qp->lo[i] == qp->hi[i]) {
@@ -405,9 +401,7 @@ void
 cf__qp_penalize_equalities(struct cf__qp *qp, double *qt)
 {
     int n = qp->n;
-    double hscale = 0.0;
-    for (int j = 0; j < n; j++)
-        hscale = dmax(hscale, qp->h[LD * j]);
+    double hscale = cf__qp_diag_max(qp);
     memcpy(qp->k, qp->h, sizeof(double) * LD * (size_t)n);
     memcpy(qt, qp->q, sizeof(double) * (size_t)n);
     for (int i = 0; i < qp->m; i++) {
@@ -528,9 +522,7 @@ cf__qp_solve_primal(struct cf__qp *qp, const struct cf__qp_settings *s,
                     struct cf_error *err)
 {
     int n = qp->n;
-    double hscale = 0.0;
-    for (int j = 0; j < n; j++)
-        hscale = dmax(hscale, qp->h[LD * j]);
+    double hscale = cf__qp_diag_max(qp);
     memset(info, 0, sizeof *info);
     *solved = false;
     double *x = qp->x, *p = qp->d;

@@ -381,10 +381,7 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
     cf__qp_settings_default(&s);
     s.eps_primal = 1e-13 * scale;
     double qs = cf__fit_max_abs(qp->q, qp->n);
-    double hs = 0.0;
-    for (int j = 0; j < qp->n; j++)
-        if (qp->h[LD * j] > hs)
-            hs = qp->h[LD * j];
+    double hs = cf__qp_diag_max(qp);
     s.eps_dual = 1e-12 * (qs > hs * scale ? qs : hs * scale);
     struct cf__qp_info info;
     memset(&info, 0, sizeof info);

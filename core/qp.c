@@ -641,10 +641,7 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
              struct cf__qp_info *info, struct cf_error *err)
 {
     int n = qp->n;
-    double hscale = 0.0;
-    for (int j = 0; j < n; j++)
-        if (qp->h[LD * j] > hscale)
-            hscale = qp->h[LD * j];
+    double hscale = cf__qp_diag_max(qp);
     if (!(hscale > 0.0) || !isfinite(hscale))
         return CF_ERROR(err, CF_ENUMERIC,
                         "QP Hessian has no positive diagonal");

@@ -259,6 +259,18 @@ cf__qp_row_axpy(const struct cf__qp *qp, int i, double alpha, double *x)
         xi[a] += alpha * row[a];
 }
 
+/* Largest diagonal entry of H (0 when none is positive; NaN entries are
+ * passed over): the scale of penalties and tolerances. */
+static inline double
+cf__qp_diag_max(const struct cf__qp *qp)
+{
+    double m = 0.0;
+    for (int j = 0; j < qp->n; j++)
+        if (qp->h[CF__QP_LDAB * j] > m)
+            m = qp->h[CF__QP_LDAB * j];
+    return m;
+}
+
 static inline double
 cf__qp_row_value(const struct cf__qp *qp, int i, const double *b)
 {
