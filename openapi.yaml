@@ -1273,11 +1273,14 @@ components:
             epsilon_too_small (knot reduction alone exceeds epsilon; for
             the smoothing spline: the least-squares limit, rho -> infinity,
             still exceeds it), no_free_point (LE step: the section has no
-            free point), search_limit (QP budget or time limit hit first).
+            free point), search_limit (QP budget or time limit hit first),
+            accuracy_limit (E could not be resolved to 1e-6 on this data:
+            its QPs, with nearly every jump bound binding, are solved to
+            about 1e-4 of E; the closest checked solution is returned).
             CDISC: reached when a target epsilon was reached within the
             sweeps (or there was none), epsilon_too_large otherwise.
           type: string
-          enum: [reached, epsilon_too_large, epsilon_too_small, no_free_point, search_limit]
+          enum: [reached, epsilon_too_large, epsilon_too_small, no_free_point, search_limit, accuracy_limit]
         reached:
           description: outcome is "reached".
           type: boolean
@@ -2420,7 +2423,7 @@ components:
           enum: [cfacs, smoothing_spline, cdisc]
         outcome:
           type: string
-          enum: [reached, epsilon_too_large, epsilon_too_small, no_free_point, search_limit]
+          enum: [reached, epsilon_too_large, epsilon_too_small, no_free_point, search_limit, accuracy_limit]
         epsilon_target:
           type: [number, 'null']
         epsilon_achieved:

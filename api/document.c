@@ -30,6 +30,8 @@ document_outcome_name(enum cf_outcome outcome)
         return "no_free_point";
     case CF_SEARCH_LIMIT:
         return "search_limit";
+    case CF_ACCURACY_LIMIT:
+        return "accuracy_limit";
     }
     return "unknown";
 }
@@ -117,6 +119,10 @@ write_step_warnings(struct jsonw *w, unsigned bits)
          "k1 < k2 - 4)."},
         {CF_WARN_STATION_FIXED,
          "a thickness station fell on a point that was already fixed."},
+        {CF_WARN_BEST_FEASIBLE,
+         "the solver's last solution broke a jump bound beyond rounding; "
+         "the best solution that keeps every bound is returned (the input "
+         "itself when none did)."},
     };
     jsonw_key(w, "warnings");
     jsonw_begin_array(w);

@@ -9,7 +9,8 @@
  *       input normalized as the daemon does) and prints one line per case
  *           FILE SURFACE EPSILON SEGMENT OUTCOME QP_SOLVES FACTORIZATIONS E N0
  *       (OUTCOME: reached, epsilon_too_large, epsilon_too_small,
- *       search_limit, or error:<status>), then the counts per outcome and
+ *       search_limit, accuracy_limit, or error:<status>), then the counts
+ *       per outcome and
  *       the totals of QP solves and factorizations. --compare FILE reads
  *       an earlier run's output and adds the cases whose outcome changed
  *       and the totals over the cases both runs reached.
@@ -62,7 +63,8 @@ list_files(const char *dir, char **names)
     struct dirent *e;
     while ((e = readdir(d)) && n < MAX_FILES) {
         size_t len = strlen(e->d_name);
-        if (len > 4 && len < NAME_LEN && strcmp(e->d_name + len - 4, ".dat") == 0)
+        if (len > 4 && len < NAME_LEN &&
+            strcmp(e->d_name + len - 4, ".dat") == 0)
             names[n++] = strdup(e->d_name);
     }
     closedir(d);
@@ -90,8 +92,7 @@ run_case(const struct airfoil_io_data *af, const char *file, int s, int e,
     run_result_init(&r);
     struct cf_error err;
     cf_error_init(&err);
-    enum cf_status st = doc ? recipe_parse(doc, "", &recipe, &errs)
-                            : CF_ENOMEM;
+    enum cf_status st = doc ? recipe_parse(doc, "", &recipe, &errs) : CF_ENOMEM;
     if (st == CF_OK)
         st = run_recipe(af, true, &recipe, &r, &err);
     if (st != CF_OK) {
@@ -122,8 +123,8 @@ read_cases(const char *path, struct sweep_case *cases)
     while (n < MAX_CASES && fgets(line, sizeof line, f)) {
         char a[NAME_LEN], b[16], e[16], g[32], o[32];
         long qp, fact;
-        if (sscanf(line, "%95s %15s %15s %31s %31s %ld %ld", a, b, e, g, o,
-                   &qp, &fact) != 7)
+        if (sscanf(line, "%95s %15s %15s %31s %31s %ld %ld", a, b, e, g, o, &qp,
+                   &fact) != 7)
             continue;
         struct sweep_case *c = &cases[n++];
         snprintf(c->key, sizeof c->key, "%s %s %s %s", a, b, e, g);
@@ -139,12 +140,13 @@ static void
 summarize(const struct sweep_case *cases, int n)
 {
     const char *names[] = {"reached", "epsilon_too_large", "epsilon_too_small",
-                           "search_limit"};
+                           "search_limit", "accuracy_limit"};
+    enum { NAMES = sizeof names / sizeof names[0] };
     long qp = 0, fact = 0;
-    int counts[5] = {0};
+    int counts[NAMES + 1] = {0};
     for (int i = 0; i < n; i++) {
-        int k = 4;
-        for (int j = 0; j < 4; j++)
+        int k = NAMES; /* anything else: an error */
+        for (int j = 0; j < NAMES; j++)
             if (strcmp(cases[i].outcome, names[j]) == 0)
                 k = j;
         counts[k]++;
@@ -152,9 +154,10 @@ summarize(const struct sweep_case *cases, int n)
         fact += cases[i].fact;
     }
     printf("sweep cases=%d reached=%d epsilon_too_large=%d "
-           "epsilon_too_small=%d search_limit=%d errors=%d qp_solves=%ld "
-           "factorizations=%ld\n",
-           n, counts[0], counts[1], counts[2], counts[3], counts[4], qp, fact);
+           "epsilon_too_small=%d search_limit=%d accuracy_limit=%d errors=%d "
+           "qp_solves=%ld factorizations=%ld\n",
+           n, counts[0], counts[1], counts[2], counts[3], counts[4], counts[5],
+           qp, fact);
 }
 
 static void

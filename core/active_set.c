@@ -21,8 +21,8 @@
  *
  * If the guesses cycle, a primal active-set method takes over from a
  * feasible point supplied by the caller: one row added (ratio test) or
- * released per step, objective non-increasing. The augmented Lagrangian
- * stage of qp.c is the last resort.
+ * released per step, objective non-increasing (qp.c runs it last, after
+ * the interior-point stage).
  */
 #include "qp_int.h"
 
@@ -33,16 +33,19 @@
 
 #define W CF__QP_ROW_WIDTH
 #define LD CF__QP_LDAB
-#define PENALTY 1e10 /* mu_i (C_i diag(H)^-1 C_i') */
-#define MAX_ITER 80  /* working-set updates per solve */
-#define FULL_ITER 30 /* updates that may change many rows */
-#define YTOL 1e-11   /* multipliers below this (x max |y|) are 0 */
-#define PTOL 3.0     /* violations below this (x eps_primal) are 0 */
-#define LOOSE 1e6    /* both scaled up in the first phase */
+#define PENALTY 1e10   /* mu_i (C_i diag(H)^-1 C_i') */
+#define MAX_ITER 80    /* working-set updates per solve */
+#define FULL_ITER 30   /* updates that may change many rows */
+#define POLISH_ITER 12 /* updates when polishing an interior-point answer */
+#define YTOL 1e-11     /* multipliers below this (x max |y|) are 0 */
+#define PTOL 3.0       /* violations below this (x eps_primal) are 0 */
+#define LOOSE 1e6      /* both scaled up in the first phase */
 #define LOOSE_REL                                                              \
-    1e-6              /* the first phase's violation threshold at most
+    1e-6                  /* the first phase's violation threshold at most
                           * this fraction of the row's own bound */
-#define MAX_REFINE 60 /* multiplier updates per equality subproblem */
+#define MAX_REFINE 60     /* multiplier updates per equality subproblem */
+#define PENALTY_RETRIES 3 /* factorizations with weaker penalties ... */
+#define PENALTY_CUT 1e-2  /* ... each this factor weaker */
 
 /* max without libm's NaN handling (fmax is a library call at -O2) */
 static inline double
@@ -131,17 +134,26 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
                   struct cf_error *err)
 {
     int n = qp->n;
-    memcpy(qp->k, qp->h, sizeof(double) * LD * (size_t)n);
-    for (int i = 0; i < qp->m; i++)
-        if (qp->act[i] != 0)
-            cf__qp_add_row_outer(qp, qp->k, i, qp->pmu[i]);
-    info->factorizations++;
-    qp->k_valid = 0; /* the augmented Lagrangian stage keeps its own */
-    struct cf_error local;
-    cf_error_init(&local);
-    if (cf__qp_factor(qp, &local) != CF_OK) {
-        *consistent = false;
-        return CF_OK;
+    qp->k_valid = 0; /* k is overwritten here */
+    for (int attempt = 0;; attempt++) {
+        memcpy(qp->k, qp->h, sizeof(double) * LD * (size_t)n);
+        for (int i = 0; i < qp->m; i++)
+            if (qp->act[i] != 0)
+                cf__qp_add_row_outer(qp, qp->k, i, qp->pmu[i]);
+        info->factorizations++;
+        struct cf_error local;
+        cf_error_init(&local);
+        if (cf__qp_factor(qp, &local) == CF_OK)
+            break;
+        /* many nearly dependent working rows under the full penalty are
+         * not positive definite in floating point: weaker penalties (the
+         * refinement below then takes a few more passes) */
+        if (attempt >= PENALTY_RETRIES) {
+            *consistent = false;
+            return CF_OK;
+        }
+        for (int i = 0; i < qp->m; i++)
+            qp->pmu[i] *= PENALTY_CUT;
     }
     /* Iterative refinement of the regularised KKT system
      *   [H  C_W'; C_W  -1/mu] (db, dy) = -(H b + q + C_W'y, C_W b - r):
@@ -325,15 +337,17 @@ cf__qp_solve_active_set(struct cf__qp *qp, const struct cf__qp_settings *s,
      * keeps the original) do not flip at every step; then exactly */
     double loose = LOOSE;
     int since = 0;
-    for (int it = 0; it < MAX_ITER; it++, since++) {
+    int max_iter = qp->polish ? POLISH_ITER : MAX_ITER;
+    for (int it = 0; it < max_iter; it++, since++) {
         bool consistent;
         enum cf_status st = solve_working_set(qp, s, info, &consistent, err);
         if (st != CF_OK)
             return st;
         info->newton++;
         info->outer = it + 1;
-        if (!consistent)
+        if (!consistent) {
             break;
+        }
         int changes = update_working_set(qp, s, since >= FULL_ITER, loose);
         if (changes == 0 && loose > 1.0) {
             loose = 1.0;

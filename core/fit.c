@@ -15,6 +15,7 @@
 #include "jumpmap_int.h"
 #include "linalg.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 #include <time.h>
@@ -25,6 +26,17 @@
 #define EPS_REL_TOL 1e-6    /* |E / epsilon - 1| */
 #define LN10 2.302585092994046
 #define PRE_SEARCH_QPS 16 /* QPs the relaxed start may take */
+#define BRACKET_MIN                                                            \
+    1e-9 /* a bracket of ln rho this narrow (relative) with
+                           * E still off by more than the tolerance: E is
+                           * not resolved that finely (CF_ACCURACY_LIMIT) */
+#define BOUND_ROUNDING                                                         \
+    (2e3 * DBL_EPSILON) /* rounding of a weighted jump
+                                             * (row entries <= 1, decaying),
+                                             * per unit of max |v| */
+#define LE_FARTHEST                                                            \
+    0.55 /* LE step: gaps of x at least this times the
+                           * growth of y^2 (1/2, with margin) */
 
 /* Adds w row'row (row: width entries from column c0) to the band, only
  * the entries whose lower column is >= from. */
@@ -142,12 +154,14 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     memset(sm->fixed, 0, (size_t)n);
     sm->n_exact = 0;
     sm->n0 = 0;
+    sm->best_ok = sm->record_best = false;
     sm->basis_n0 = -1;
     sm->rows_n0 = 0;
     sm->basis = &sm->sp;
     sm->nj = n - 4;
     sm->lo_ok = sm->hi_ok = false;
-    cf__qp_reset(&sm->qp, n, 2 * n + CF_MAX_STATIONS + 1);
+    cf__qp_reset(&sm->qp, n, CF__FIT_ROWS(n));
+    sm->order_le = -1;
     sm->qp.has_feas = 0;
     sm->qp.feas_source = feasible_start_now;
     sm->qp.feas_ctx = sm;
@@ -278,6 +292,47 @@ row_in_frozen(const cf_smoother *sm, int first, int last)
     return last < sm->frozen_lo || first >= nv - sm->frozen_hi;
 }
 
+/* The LE step's ordering rows after row m (returns the new count): for
+ * each pair of neighbours not both fixed, sign (v_{i+1} - v_i) >= 0.1 of
+ * the original gap, sign -1 on the lower surface (before the LE point)
+ * and +1 after it, so x stays strictly increasing from the LE on both
+ * surfaces and the LE point stays the foremost. The rows are differences
+ * of two collocation rows: at most 5 consecutive columns, like the jump
+ * rows, and v = y (the change 0) keeps every one of them strictly. */
+static int
+load_order_rows(cf_smoother *sm, int m)
+{
+    if (sm->order_le < 0 || sm->n0 > 0)
+        return m;
+    struct cf__qp *qp = &sm->qp;
+    const struct cf__spline *sp = sm->basis;
+    for (int i = 0; i + 1 < sm->n; i++) {
+        if (sm->fixed[i] && sm->fixed[i + 1])
+            continue;
+        double sign = i < sm->order_le ? -1.0 : 1.0;
+        double gap = sign * (sm->y[i + 1] - sm->y[i]);
+        int c0 = sp->col_start[i], c1 = sp->col_start[i + 1];
+        if (!(gap > 0.0) || c1 < c0 || c1 + 4 - c0 > CF__QP_ROW_WIDTH)
+            continue;
+        double e[CF__QP_ROW_WIDTH] = {0.0};
+        for (int j = 0; j < 4; j++) {
+            e[c1 - c0 + j] += sign * sp->col[4 * (i + 1) + j];
+            e[j] -= sign * sp->col[4 * i + j];
+        }
+        /* the LE point also stays the farthest from the TE midpoint
+         * (1, 0), the rule that finds it in a rotated frame: x_i - x_LE
+         * >= y_i^2 / (2 (1 - x_LE)) with margin, which the gaps add up
+         * to (y grows away from the LE along the section); a gap that is
+         * already smaller keeps its size */
+        double dy2 = fabs(sm->t[i + 1] * sm->t[i + 1] - sm->t[i] * sm->t[i]);
+        double need = CF__LE_MIN_GAP * gap;
+        if (need < LE_FARTHEST * dy2)
+            need = LE_FARTHEST * dy2 < gap ? LE_FARTHEST * dy2 : gap;
+        set_row(qp, m++, c0, e, c1 + 4 - c0, 1.0, need - gap, HUGE_VAL);
+    }
+    return m;
+}
+
 enum cf_status
 cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
 {
@@ -333,6 +388,7 @@ cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
             cf__spline_eval(&sm->sp, sm->ay, sm->exact_t[k], &f, NULL, NULL);
         set_row(qp, m++, first, d[0], 4, 1.0, f, f);
     }
+    m = load_order_rows(sm, m);
     qp->m = m;
     return CF_OK;
 }
@@ -404,14 +460,11 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
      * level, which the searches tolerate. */
     *feasible = true;
     if (info.outcome != CF__QP_SOLVED && info.primal_res > 1e-7 * scale) {
-        if (info.outcome == CF__QP_INFEASIBLE) {
-            *feasible = false;
-        } else {
-            return CF_ERROR(err, CF_EMAXITER,
-                            "QP did not converge in %d multiplier updates "
-                            "(constraint residual %.3g)",
-                            info.outer, info.primal_res);
-        }
+        /* unfinished (or the rows look inconsistent): the least-distance
+         * QPs of the n0 search take it as "no such n0", the epsilon
+         * search as an inaccurate iterate that the step's bound check
+         * keeps out of the result */
+        *feasible = false;
     }
     return cf__fit_values_and_error(sm, e, err);
 }
@@ -484,10 +537,21 @@ eval_log(cf_smoother *sm, double s, double epsilon, double *f, double *e,
     enum cf_status st = cf__fit_solve_rho(sm, exp(s), e, &feasible, err);
     if (st != CF_OK)
         return st;
-    if (!feasible)
-        return CF_ERROR(err, CF_ENUMERIC,
-                        "constraints became infeasible at rho = %.6g", exp(s));
+    /* v = y is feasible at every rho: a solve that says otherwise was
+     * inaccurate; its E still steers the search, and only iterates that
+     * pass the bound check become the step's fallback */
+    (void)feasible;
     *f = *e > 0.0 ? log(*e / epsilon) : -HUGE_VAL;
+    if (sm->record_best && cf__fit_keeps_bounds(sm, sm->v)) {
+        double cand = fabs(log(*e / epsilon)),
+               cur = fabs(log(sm->best_e / epsilon));
+        if (!sm->best_ok || (*e > 0.0 && cand < cur)) {
+            memcpy(sm->v_best, sm->v, sizeof(double) * (size_t)sm->n);
+            sm->best_ok = true;
+            sm->best_e = *e;
+            sm->best_s = s;
+        }
+    }
     return CF_OK;
 }
 
@@ -514,14 +578,15 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
             info->outcome = CF_REACHED;
             return CF_OK;
         }
-        if (fabs(sb - sa) < 1e-10 * fmax(1.0, fabs(s))) {
+        if (fabs(sb - sa) < BRACKET_MIN * fmax(1.0, fabs(s))) {
             /* E jumps across the bracket: a warm-started QP stopped at a
              * working set that meets the tolerances but is not optimal
              * (a near-zero multiplier of the wrong sign along a direction
              * the objective hardly sees, which moves E). The caller
              * searches again with the dual stage first */
             sm->jumped = true;
-            break;
+            info->outcome = CF_ACCURACY_LIMIT;
+            return CF_OK;
         }
         if (f > 0.0) {
             sa = s;
@@ -678,12 +743,60 @@ relaxed_start(cf_smoother *sm, double epsilon, double *s,
     return st;
 }
 
+/* The step's promise, whatever the outcome: the result keeps every bound
+ * (12) and reduced row (13). When the last solution does not (an
+ * unfinished QP), the best checked iterate replaces it, or the input
+ * (always feasible) when there is none; the outcome then says the search
+ * did not finish, and a warning says why. */
+/* E of values v (method.md 2.6). */
+static double
+error_of(const cf_smoother *sm, const double *v)
+{
+    double ss = 0.0;
+    for (int i = 0; i < sm->n; i++)
+        ss += (v[i] - sm->y[i]) * (v[i] - sm->y[i]);
+    return 100.0 * sqrt(ss / sm->n);
+}
+
+void
+cf__fit_keep_promises(cf_smoother *sm, struct cf_step_info *info)
+{
+    if (cf__fit_keeps_bounds(sm, sm->v))
+        return;
+    info->warnings |= CF_WARN_BEST_FEASIBLE;
+    int n = sm->n;
+    if (sm->best_ok) {
+        memcpy(sm->v, sm->v_best, sizeof(double) * (size_t)n);
+        info->epsilon_achieved = sm->best_e;
+        record_theta(info, sm->best_s);
+    } else if (sm->n0 > 0 && sm->hi_ok && cf__fit_keeps_bounds(sm, sm->v_hi)) {
+        /* the least-distance solution of the n0 search: feasible for
+         * (10)-(13), theta -> 1 */
+        memcpy(sm->v, sm->v_hi, sizeof(double) * (size_t)n);
+        info->epsilon_achieved = error_of(sm, sm->v);
+        record_theta(info, LOG_RHO_MAX);
+    } else {
+        /* the input: feasible for (10)-(12); knot reduction undone */
+        memcpy(sm->v, sm->y, sizeof(double) * (size_t)n);
+        info->epsilon_achieved = 0.0;
+        sm->n0 = 0;
+        info->n0 = 0;
+    }
+    if (info->outcome == CF_REACHED &&
+        !(fabs(info->epsilon_achieved / info->epsilon_target - 1.0) <=
+          EPS_REL_TOL))
+        info->outcome = CF_ACCURACY_LIMIT;
+}
+
 enum cf_status
 cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
                        struct cf_step_info *info, struct cf_error *err)
 {
     cf__fit_request_feasible_start(sm, sm->hi_ok ? sm->v_hi : NULL);
     double s = info->rho > 0.0 ? log(info->rho) : 0.0;
+    sm->best_ok = false;
+    sm->best_e = 0.0;
+    sm->best_s = s;
     sm->search_tol = EPS_REL_TOL;
     sm->exact_qp = sm->jumped = false;
     double s0 = s, step0 = LN10;
@@ -692,8 +805,9 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
         return st;
     if (s != s0)
         step0 = 0.0; /* the constrained root is near: search decides */
+    sm->record_best = true;
     st = search(sm, epsilon, s, step0, info, err);
-    if (st == CF_OK && sm->jumped && info->outcome == CF_SEARCH_LIMIT &&
+    if (st == CF_OK && sm->jumped && info->outcome == CF_ACCURACY_LIMIT &&
         budget_left(sm)) {
         /* once more from where it stopped, every QP solved by the dual
          * stage first: exact and independent of the warm start, so E is
@@ -701,7 +815,10 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
         sm->exact_qp = true;
         st = search(sm, epsilon, log(info->rho), 0.01, info, err);
     }
+    sm->record_best = false;
     sm->feas_pending = false;
+    if (st == CF_OK)
+        cf__fit_keep_promises(sm, info);
     return st;
 }
 
@@ -759,6 +876,30 @@ weighted_jumps(cf_smoother *sm, const double *v, double *out,
     for (int r = 0; r < sm->n - 4; r++)
         out[r] *= sm->dw[r];
     return CF_OK;
+}
+
+bool
+cf__fit_keeps_bounds(cf_smoother *sm, const double *v)
+{
+    int n = sm->n;
+    if (weighted_jumps(sm, v, sm->scratch1, NULL) != CF_OK)
+        return false;
+    double cs = cf__fit_max_abs(sm->c, n - 4);
+    double vs = cf__fit_max_abs(sm->y, n), vv = cf__fit_max_abs(v, n);
+    double floor_abs = 1e-9 * cs + BOUND_ROUNDING * (vs > vv ? vs : vv);
+    for (int r = 0; r < n - 4; r++) {
+        double a = fabs(sm->scratch1[r]);
+        bool reduced = sm->n0 > 0 && r + 1 >= sm->n0;
+        double bound = reduced ? 0.0 : fabs(sm->c[r]);
+        if (!(a <= bound * (1.0 + 1e-9) + floor_abs))
+            return false;
+    }
+    for (int i = 0; sm->order_le >= 0 && i + 1 < n; i++) {
+        double sign = i < sm->order_le ? -1.0 : 1.0;
+        if (!(sign * (v[i + 1] - v[i]) > 0.0))
+            return false;
+    }
+    return true;
 }
 
 enum cf_status

@@ -173,6 +173,7 @@ run_le(cf_smoother *sm, const struct cf_airfoil *af,
         sm->fixed[i] = (i <= info->n1 - 1 || i >= info->n2 - 1);
     if (s->fix_le_point)
         sm->fixed[info->k2_lower - 1] = 1;
+    sm->order_le = info->k2_lower - 1;
     st = cf__fit_load_rows(sm, err);
     if (st != CF_OK)
         return st;

@@ -7,18 +7,18 @@
  * CF__QP_ROW_WIDTH consecutive nonzeros starting at row_start[i];
  * equalities have lo = hi; -HUGE_VAL / HUGE_VAL mark a missing side.
  *
- * Method (in stages, see qp.c and active_set.c): a primal-dual active-set
- * method whose equality subproblems are solved by iterative refinement of
- * the regularised KKT system (one banded Cholesky of H + C_W'M C_W each),
- * which tolerates the linearly dependent and implicit equalities of
- * method.md 2.5; a primal active-set method from a caller-supplied
- * feasible point when the first cycles; and, last, a proximal augmented
- * Lagrangian with semismooth Newton (QPALM-like, Hermans, Themelis and
- * Patrinos 2019) with an active-set polish.
+ * Method (in stages, see qp.c): the dual active-set method of Goldfarb
+ * and Idnani and a primal-dual active-set method whose equality
+ * subproblems are solved by iterative refinement of the regularised KKT
+ * system (one banded Cholesky of H + C_W'M C_W each), which tolerates the
+ * linearly dependent and implicit equalities of method.md 2.5; when their
+ * guesses cycle (hundreds of nearly dependent rows binding at once), a
+ * primal-dual interior-point method (Mehrotra), polished by the
+ * active-set method from the working set it identifies; last a primal
+ * active-set method from a caller-supplied feasible point.
  * All storage is allocated by the owner once (cf__qp_size); solves never
  * allocate. Warm starts: b, the multipliers and the penalties are kept
- * between solves. A Newton step whose matrix equals the last factored one
- * reuses its factor, so factorizations <= Newton steps.
+ * between solves.
  */
 #ifndef CF_QP_INT_H
 #define CF_QP_INT_H
@@ -74,24 +74,21 @@ struct cf__qp {
     double *lo, *hi;  /* m: bounds */
     double *b;        /* n: primal iterate (warm start in, solution out) */
     double *y;        /* m: multipliers (warm start in, solution out) */
-    double *mu;       /* m: penalties */
     /* scratch */
-    double *k;           /* LDAB x n Newton matrix */
-    double *g, *d;       /* n: gradient, direction */
-    double *hd;          /* n: H d */
-    double *cb, *cd;     /* m: C b, C d */
-    void *events;        /* 2m line-search breakpoints (struct in qp.c) */
-    double *bprox;       /* n: proximal centre */
-    double *viol;        /* m: row violations of the previous outer step */
-    unsigned char *in_k; /* m: rows inside the factored Newton matrix */
-    signed char *act;    /* m: active-set state: 0 free, +1 at hi, -1 at lo,
+    double *k;        /* LDAB x n Newton matrix */
+    double *g, *d;    /* n: gradient, direction */
+    double *cb;       /* m: C b (scratch) */
+    double *bprox;    /* n: the interior-point iterate kept aside ... */
+    double *viol;     /* m: ... and its multipliers, while the polish
+                          * runs */
+    signed char *act; /* m: active-set state: 0 free, +1 at hi, -1 at lo,
                           * 2 equality (primal-dual active-set method) */
-    int act_valid;       /* act describes a previous solve (warm start) */
-    int act_m;           /* rows whose act entry was ever set */
-    double *pmu;         /* m: penalties of the equality subproblems */
-    double *rhs;         /* n: right-hand side scratch */
-    double *bfeas;       /* n: a feasible point supplied by the caller */
-    int has_feas;        /* bfeas is set (enables the primal stage) */
+    int act_valid;    /* act describes a previous solve (warm start) */
+    int act_m;        /* rows whose act entry was ever set */
+    double *pmu;      /* m: penalties of the equality subproblems */
+    double *rhs;      /* n: right-hand side scratch */
+    double *bfeas;    /* n: a feasible point supplied by the caller */
+    int has_feas;     /* bfeas is set (enables the primal stage) */
     /* called by cf__qp_solve when the primal stage is reached and
      * has_feas is 0; may set bfeas and has_feas (a feasible point can
      * cost a factorization that the other stages mostly make needless).
@@ -99,8 +96,10 @@ struct cf__qp {
     void (*feas_source)(void *ctx);
     void *feas_ctx;
     double *x;             /* n: primal active-set iterate */
-    int k_valid;           /* k holds the factor for in_k, mu and sigma */
-    double sigma;          /* proximal weight used in the last solve */
+    int k_valid;           /* k holds a factor a stage may reuse (cleared
+                          * whenever another stage overwrites k) */
+    int polish;            /* the primal-dual stage runs as the polish of
+                          * the interior-point one: fewer iterations */
     int use_dual;          /* the dual active-set stage: 0 after the primal-dual
                       * one (when its guesses cycle), 1 first */
     int may_be_infeasible; /* the dual stage may report infeasibility */
@@ -131,9 +130,11 @@ struct cf__qp {
                                 * or unbounded) */
     double *dual_x, *dual_u, *dual_z, *dual_w; /* n: iterate and directions */
     int dual_ucap;                             /* columns of dual_upool */
-    int dual_handoff;             /* the last dual solve ended inaccurate and
+    int dual_handoff;   /* the last dual solve ended inaccurate and
                               * left its working set as the warm start */
-    double *dual_upool;           /* ucap x n: P n_j of working rows */
+    double *dual_upool; /* ucap x n: P n_j of working rows */
+    /* interior-point stage (interior_point.c): its per-row arrays */
+    double *ipm;
     int *dual_uslot, *dual_ufree; /* ucap: their slots, free slots */
 };
 
@@ -191,6 +192,22 @@ enum cf_status cf__qp_solve_dual(struct cf__qp *qp,
                                  const struct cf__qp_settings *s,
                                  struct cf__qp_info *info, bool *solved,
                                  struct cf_error *err) CF_WARN_UNUSED;
+
+/* Solves the loaded problem by a primal-dual interior-point method
+ * (interior_point.c, Mehrotra's predictor-corrector): one banded
+ * factorization per iteration, a few dozen iterations whatever the
+ * number of binding rows. Starts from the current b (need not be
+ * feasible). *solved is true when the residuals and the complementarity
+ * met the tolerances; in any case b is the last iterate (its bounds hold
+ * up to info->primal_res) and y, act the working set its multipliers
+ * identify (a warm start for the active-set stages). */
+enum cf_status cf__qp_solve_interior(struct cf__qp *qp,
+                                     const struct cf__qp_settings *s,
+                                     struct cf__qp_info *info, bool *solved,
+                                     struct cf_error *err) CF_WARN_UNUSED;
+
+/* Bytes of the interior-point stage's per-row arrays for m_max rows. */
+size_t cf__qp_ipm_size(int m_max);
 
 /* Factors the band matrix held in qp->k (qp->n columns, unfactored on
  * entry) in place, like cf__linalg_band_cholesky, with the same result

@@ -53,6 +53,11 @@ enum cf_outcome {
     CF_EPSILON_TOO_SMALL = 2, /* knot reduction alone exceeds epsilon */
     CF_NO_FREE_POINT = 3,     /* LE step: the section has no free point */
     CF_SEARCH_LIMIT = 4,      /* QP budget or time limit hit first */
+    CF_ACCURACY_LIMIT = 5,    /* E could not be resolved to 1e-6: the QPs
+                               * of this data (nearly every jump bound
+                               * binding, bounds down to rounding) are
+                               * solved only to about 1e-4 of E; the
+                               * closest checked iterate is returned */
 };
 
 /* Warning bits reported in cf_step_info.warnings. */
@@ -60,6 +65,10 @@ enum cf_outcome {
 #define CF_WARN_N0_NONE 0x2u       /* auto knot reduction found no n0 */
 #define CF_WARN_LE_FEW_POINTS 0x4u /* LE: k1 >= k2 - 4 on a surface */
 #define CF_WARN_STATION_FIXED 0x8u /* a station fell on a fixed point */
+#define CF_WARN_BEST_FEASIBLE                                                  \
+    0x10u /* the search's last solution broke a bound to more than rounding:
+           * the best iterate that keeps them all is returned (the input
+           * itself when none did) */
 
 /* One surface step (paper Steps 1-3). */
 struct cf_surface_settings {

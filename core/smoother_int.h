@@ -22,6 +22,14 @@
 
 #include <stdbool.h>
 
+/* Constraint rows of a data set of n points, at most: jump rows, fixed
+ * points or frozen coefficients, the LE step's ordering rows, stations. */
+#define CF__FIT_ROWS(n) (3 * (n) + CF_MAX_STATIONS + 1)
+
+/* The LE step keeps every gap of x along each surface at least this part
+ * of the original gap (ordering rows; beyond the paper, core/README.md). */
+#define CF__LE_MIN_GAP 0.1
+
 struct cf_smoother {
     int n_max;                 /* capacity per data set */
     struct cf_allocator alloc; /* hooks the block came from */
@@ -38,6 +46,12 @@ struct cf_smoother {
     double *v_lo, *v_hi;            /* least-distance solutions of the n0
                                 * search: largest bad n0, smallest good */
     bool lo_ok, hi_ok;              /* v_lo, v_hi hold solutions */
+    double *v_best;                 /* the best iterate of the epsilon search
+                                * that keeps every bound (checked) */
+    bool best_ok;                   /* v_best holds one */
+    bool record_best;               /* the search's solves are candidates
+                                * (not while the jump bounds are dropped) */
+    double best_e, best_s;          /* its E and ln rho */
     double *y_save;                 /* 3 m_max: multipliers and bounds kept
                                 * aside (y, lo, hi) */
     int m_save;                     /* m_max, the stride of y_save */
@@ -58,6 +72,10 @@ struct cf_smoother {
     double *scratch1, *scratch2;    /* n-sized scratch */
     double *kap_before, *kap_after; /* curvature diagnostics */
     int n_exact;                    /* exact-station rows in use */
+    int order_le;                   /* LE step: 0-based index of the LE point
+                                * in the section, whose x must stay
+                                * ordered (decreasing before it, increasing
+                                * after); -1: no ordering rows */
     double exact_t[CF_MAX_STATIONS + 1]; /* their sites */
     int n0;                        /* first reduced row, 1-based; 0 = none */
     int qp_solves, factorizations; /* counters of the current step */
@@ -74,6 +92,18 @@ struct cf_smoother {
                                 * stage needs one (cf__fit_request_
                                 * feasible_start) */
 };
+
+/* Whether values v keep the promises of the step (method.md 2.4): every
+ * jump within its bound (12) and the knot-reduced jumps zero (13), to
+ * 1e-9 of the largest bound plus the rounding of a jump evaluated in
+ * double (2e3 eps of the largest |v|). Uses scratch1, scratch2. O(n). */
+bool cf__fit_keeps_bounds(cf_smoother *sm, const double *v);
+
+/* Makes sm->v keep the step's promises (cf__fit_keeps_bounds): when it
+ * does not, the best checked iterate of the epsilon search replaces it,
+ * or the input when there is none; info's E, theta and outcome follow
+ * and CF_WARN_BEST_FEASIBLE is set. */
+void cf__fit_keep_promises(cf_smoother *sm, struct cf_step_info *info);
 
 /* Prepares a fit of values y at sites t with fit weights w (all n):
  * spline, row weights, c, the Hessian bands and q. */

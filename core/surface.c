@@ -260,6 +260,7 @@ run_surface(cf_smoother *sm, const struct cf_airfoil *af,
         info->theta = 1.0;
         info->one_minus_theta = 0.0;
         info->rho = HUGE_VAL;
+        cf__fit_keep_promises(sm, info);
     } else {
         info->rho = 1.0;
         st = cf__fit_search_epsilon(sm, s->epsilon, info, err);

@@ -327,9 +327,11 @@ scenario_job_fields(void)
     return f;
 }
 
-/* R-RUN-001, numerical-failure: a second full-chord upper step on a
- * 2000-point noisy section makes the solver's Newton matrix indefinite
- * (a failure of the numerics on valid input, reported as 422). */
+/* R-RUN-001: a second full-chord upper step on a 2000-point section with
+ * noise at 1e-5 made the solver's last resort give up (a Newton matrix
+ * not positive definite, answered 422 numerical-failure). The core now
+ * finishes such QPs by its interior-point stage: the request answers 200
+ * with both steps. */
 static unsigned
 scenario_numerical(void)
 {
@@ -340,8 +342,12 @@ scenario_numerical(void)
                        "\"upper\",\"epsilon\":0.02}]}}", af);
     struct hresp r;
     hc_post(D, "/v1/smooth", body, &r);
-    STEP(f, 0, prob(&r, 422, "numerical-failure", "/v1/smooth"),
-         "%s (%.2f s)", why, r.seconds);
+    cJSON *doc = r.status == 200 ? cJSON_Parse(r.body) : NULL;
+    cJSON *steps = cJSON_GetObjectItemCaseSensitive(doc, "steps");
+    STEP(f, 0, r.status == 200 && cJSON_GetArraySize(steps) == 2,
+         "the formerly failing recipe answers 200 with 2 steps: %ld (%.2f s)",
+         r.status, r.seconds);
+    cJSON_Delete(doc);
     hc_clear(&r);
     free(body);
     free(af);

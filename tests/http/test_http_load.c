@@ -581,9 +581,13 @@ main(int argc, char **argv)
         return 2;
     double t0 = h_now();
     char *af = h_synthetic_airfoil(8000, 1e-5, 3);
+    /* knot reduction off: about half a second of real work per request
+     * on the 8000-point section (with it, this noise-free data's jump
+     * bounds at rounding level take the interior-point stage, seconds) */
     slow_body = h_fmt("{\"airfoil\":%s,\"recipe\":{\"steps\":[{\"surface\":"
-                      "\"upper\",\"epsilon\":0.01},{\"surface\":\"lower\","
-                      "\"epsilon\":0.01}]}}", af);
+                      "\"upper\",\"epsilon\":0.01,\"knot_reduction\":\"off\"},"
+                      "{\"surface\":\"lower\",\"epsilon\":0.01,"
+                      "\"knot_reduction\":\"off\"}]}}", af);
     free(af);
     if (calibrate() != 0)
         return check_summary("test_http_load");
