@@ -211,8 +211,8 @@ surface_step(cf_smoother *sm, const struct cf_airfoil *af,
 }
 
 static enum cf_status
-run_steps(const struct recipe *recipe, struct run_result *r,
-          struct cf_error *err)
+run_steps(const struct recipe *recipe, const struct run_observer *obs,
+          struct run_result *r, struct cf_error *err)
 {
     struct run_surface *u = &r->out_upper, *l = &r->out_lower;
     int size = u->n + l->n;
@@ -234,6 +234,10 @@ run_steps(const struct recipe *recipe, struct run_result *r,
             st = cf_smoother_le(sm, &af, &step->le, tmp_u, tmp_l, info, err);
             if (st != CF_OK)
                 break;
+            if (obs && obs->step_done) {
+                struct cf_airfoil out = {u->n, tmp_u, u->y, l->n, tmp_l, l->y};
+                obs->step_done(obs->ctx, k, step, &af, &out, info);
+            }
             mark_changed(u->x, tmp_u, u->n, r->changed_upper);
             mark_changed(l->x, tmp_l, l->n, r->changed_lower);
             memcpy(u->x, tmp_u, sizeof(double) * (size_t)u->n);
@@ -245,6 +249,14 @@ run_steps(const struct recipe *recipe, struct run_result *r,
             st = surface_step(sm, &af, step, tmp, info, &r->cdisc[k], err);
             if (st != CF_OK)
                 break;
+            if (obs && obs->step_done) {
+                struct cf_airfoil out = af;
+                if (upper)
+                    out.yu = tmp;
+                else
+                    out.yl = tmp;
+                obs->step_done(obs->ctx, k, step, &af, &out, info);
+            }
             mark_changed(s->y, tmp, s->n,
                          upper ? r->changed_upper : r->changed_lower);
             memcpy(s->y, tmp, sizeof(double) * (size_t)s->n);
@@ -393,6 +405,14 @@ run_recipe(const struct airfoil_io_data *af, bool normalize,
            const struct recipe *recipe, struct run_result *r,
            struct cf_error *err)
 {
+    return run_recipe_observed(af, normalize, recipe, NULL, r, err);
+}
+
+enum cf_status
+run_recipe_observed(const struct airfoil_io_data *af, bool normalize,
+                    const struct recipe *recipe, const struct run_observer *obs,
+                    struct run_result *r, struct cf_error *err)
+{
     if (!af || !recipe || !r)
         return CF_ERROR(err, CF_EINVAL, "NULL argument");
     struct frame fr = {NULL, NULL};
@@ -413,7 +433,7 @@ run_recipe(const struct airfoil_io_data *af, bool normalize,
             st = CF_ERROR(err, CF_ENOMEM, "cannot allocate change flags");
     }
     if (st == CF_OK)
-        st = run_steps(recipe, r, err);
+        st = run_steps(recipe, obs, r, err);
     if (st == CF_OK)
         st = to_caller_frame(af, r, &fr, err);
     if (st == CF_OK)

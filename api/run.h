@@ -83,4 +83,25 @@ enum cf_status run_recipe(const struct airfoil_io_data *af, bool normalize,
                           const struct recipe *recipe, struct run_result *r,
                           struct cf_error *err) CF_WARN_UNUSED;
 
+/* Watches a run step by step (tests use it to check each step's promises
+ * against an independent reference). step_done is called after each step
+ * that succeeded, before its result replaces the geometry: k is the step
+ * (0-based), before the geometry the step received and after the one it
+ * produced (normalized frame; borrowed for the call only), info its
+ * diagnostics. It must not call back into the run. */
+struct run_observer {
+    void (*step_done)(void *ctx, int k, const struct recipe_step *step,
+                      const struct cf_airfoil *before,
+                      const struct cf_airfoil *after,
+                      const struct cf_step_info *info); /* NULL: none */
+    void *ctx; /* passed to step_done */
+};
+
+/* run_recipe with an observer (NULL: none, exactly run_recipe). */
+enum cf_status run_recipe_observed(const struct airfoil_io_data *af,
+                                   bool normalize, const struct recipe *recipe,
+                                   const struct run_observer *obs,
+                                   struct run_result *r,
+                                   struct cf_error *err) CF_WARN_UNUSED;
+
 #endif /* CFACS_API_RUN_H */
