@@ -210,4 +210,27 @@ check-format:
 clean:
 	rm -rf build build-asan
 
+# The property-based stress test of issue 11 (tests/stress/): generator,
+# independent checker and driver in STRESS_OBJ; build/cfacs-stress runs a
+# large population by hand (make stress STRESS_ARGS="--count 100"), and the
+# programs tests/stress/test_*.c (a small run, the shipped files, the
+# reproducers of tests/data/stress/) run in make test.
+STRESS_SRC := $(filter-out tests/stress/test_%.c tests/stress/cfacs_stress.c,\
+                $(wildcard tests/stress/*.c))
+STRESS_OBJ := $(STRESS_SRC:%.c=$(BUILD)/%.o)
+TEST_STRESS_BIN := $(patsubst %.c,$(BUILD)/%,$(wildcard tests/stress/test_*.c))
+STRESS_ARGS ?= --count 440 --recipes 4
+
+build-all: $(BUILD)/cfacs-stress $(TEST_STRESS_BIN)
+
+$(BUILD)/cfacs-stress: $(BUILD)/tests/stress/cfacs_stress.o $(STRESS_OBJ) $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(STRESS_OBJ) $(API_LINK) -o $@
+
+$(TEST_STRESS_BIN): $(BUILD)/tests/stress/%: $(BUILD)/tests/stress/%.o $(STRESS_OBJ) $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(STRESS_OBJ) $(API_LINK) -o $@
+
+.PHONY: stress
+stress: all
+	@$(BUILD)/cfacs-stress $(STRESS_ARGS)
+
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,22 @@
+/*
+ * stress_driver.h - the stress run shared by build/cfacs-stress and the
+ * small run in `make test`: a population (generated, or an external one
+ * in gen_stress.py's layout) times recipes, each run checked by
+ * stress_check_run, then a summary (outcomes, broken promises with case,
+ * recipe and step, time and factorization distributions) ending in
+ * "<name>: N passed, N failed". Prints on stdout; single-threaded.
+ */
+#ifndef CFACS_TESTS_STRESS_DRIVER_H
+#define CFACS_TESTS_STRESS_DRIVER_H
+
+/* Runs the stress test with command-line options (argv[0] ignored):
+ *   --seed S --count N --recipes K --max-points P --time-limit MS
+ *   --cases DIR --only ID --verbose --name NAME --dump DIR
+ * (--dump writes the generated cases in gen_stress.py's layout, so that
+ * `cfacs smooth --recipe DIR/recipes/ID_K.json DIR/cases/ID.dat` and
+ * --cases DIR reproduce them.)
+ * Returns the exit status: 0 when every run kept every promise, 1 when
+ * some did not, 2 for bad options or an unreadable population. */
+int stress_driver_main(int argc, char **argv);
+
+#endif /* CFACS_TESTS_STRESS_DRIVER_H */
