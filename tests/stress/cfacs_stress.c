@@ -7,5 +7,5 @@
 int
 main(int argc, char **argv)
 {
-    return stress_driver_main(argc, argv);
+    return stress_driver_main(argc, (const char *const *)argv);
 }

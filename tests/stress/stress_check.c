@@ -119,6 +119,8 @@ on_step(void *ctx, int k, const struct recipe_step *step,
     st->n = info->n;
     st->outcome = info->outcome;
     st->n0 = info->n0;
+    st->epsilon_achieved = info->epsilon_achieved;
+    st->max_abs_change = info->max_abs_change;
     st->elapsed_ms = info->elapsed_ms;
     st->factorizations = info->factorizations;
     st->qp_solves = info->qp_solves;
@@ -241,17 +243,20 @@ now_ms(void)
 }
 
 /* Classifies a failed run: a fixed n0 that conflicts with the fixed
- * points makes the recipe invalid; anything else breaks promise 1. */
+ * points, or a segment that leaves no free point, makes the recipe
+ * invalid for this geometry (method.md 2.4, 2.7); anything else breaks
+ * promise 1. */
 static void
 classify_error(const struct recipe *recipe, struct stress_report *rep)
 {
     int k = rep->n_steps; /* the step that failed */
     const struct recipe_step *st =
         k < recipe->n_steps ? &recipe->steps[k] : NULL;
-    if (st && st->surface != RECIPE_LE && st->method == RECIPE_CFACS &&
-        st->surf.knot_reduction == CF_KNOTS_FIXED &&
-        strstr(rep->error, "conflicts with the fixed points")) {
-        rep->n0_conflict = true;
+    bool surf = st && st->surface != RECIPE_LE && st->method == RECIPE_CFACS;
+    if (surf && ((st->surf.knot_reduction == CF_KNOTS_FIXED &&
+                  strstr(rep->error, "conflicts with the fixed points")) ||
+                 strstr(rep->error, ": no free point"))) {
+        rep->recipe_invalid = true;
         return;
     }
     bool bad_input = rep->status == CF_EINVAL || rep->status == CF_EPARSE ||

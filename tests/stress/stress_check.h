@@ -61,6 +61,8 @@ struct stress_step_stat {
     int n;                         /* points smoothed */
     enum cf_outcome outcome;       /* reported outcome */
     int n0;                        /* reported n0 (0: none) */
+    double epsilon_achieved;       /* reported E */
+    double max_abs_change;         /* reported max |v - y| */
     double elapsed_ms;             /* reported wall time */
     int factorizations;            /* reported banded factorizations */
     int qp_solves;                 /* reported QP solves */
@@ -72,9 +74,11 @@ struct stress_step_stat {
 struct stress_report {
     enum cf_status status;         /* run_recipe's status */
     char error[CF_ERROR_MSG_SIZE]; /* its message when not CF_OK */
-    bool n0_conflict; /* an integer n0 conflicted with the fixed points:
-                       * an invalid recipe, not a failure */
-    int n_steps;      /* steps observed */
+    bool recipe_invalid; /* the recipe does not fit the geometry (a fixed
+                          * n0 that conflicts with the fixed points, a
+                          * segment with no free point): an invalid
+                          * recipe, not a failure */
+    int n_steps;         /* steps observed */
     struct stress_step_stat step[RECIPE_MAX_STEPS]; /* per step */
     int n_violations;                               /* kept in v */
     int more;                                       /* dropped past MAX */
@@ -91,7 +95,7 @@ const char *stress_outcome_name(enum cf_outcome o);
 
 /* Runs recipe on af (borrowed; normalize as the input says) and checks
  * every promise; fills rep (cleared first). Returns true when every
- * promise held (an n0 conflict counts as held). Cost: the run plus
+ * promise held (an invalid recipe counts as held). Cost: the run plus
  * O(n^2) per step for the dense reference. */
 bool stress_check_run(const struct airfoil_io_data *af, bool normalize,
                       const struct recipe *recipe, struct stress_report *rep);

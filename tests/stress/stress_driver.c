@@ -20,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <sys/stat.h>
 
 /* Options. */
@@ -33,6 +34,7 @@ struct options {
     const char *only;        /* --only ID */
     const char *name;        /* --name of the closing line */
     const char *dump;        /* --dump DIR: write the generated cases */
+    const char *airfoils;    /* --airfoils DIR: its *.dat, cleanup only */
     int verbose;             /* --verbose: a line per run */
 };
 
@@ -43,7 +45,7 @@ struct options {
 
 /* What the whole run gathers. */
 struct stats {
-    int runs, passed, failed, n0_conflicts, cases, rejected;
+    int runs, passed, failed, invalid_recipes, cases, rejected;
     int outcomes[5];                  /* per step */
     int promise_runs[STRESS_P_COUNT]; /* runs breaking each promise */
     int n0_checks[STRESS_N0_KINDS];   /* per auto step */
@@ -167,8 +169,8 @@ print_report(const char *id, int k, const struct stress_report *rep,
                    recipe_surface_name(rep->step[s].surface), rep->step[s].n,
                    stress_outcome_name(rep->step[s].outcome), rep->step[s].n0,
                    rep->step[s].elapsed_ms, rep->step[s].factorizations);
-        if (rep->n0_conflict)
-            printf(" (fixed n0 conflicts with the fixed points)");
+        if (rep->recipe_invalid)
+            printf(" (recipe invalid for this geometry: %s)", rep->error);
         printf("\n");
     }
     for (int v = 0; v < rep->n_violations; v++) {
@@ -225,8 +227,8 @@ run_one(const struct options *o, const char *id, int k,
             snprintf(s->listed[s->n_listed++], sizeof s->listed[0], "%s/%d", id,
                      k);
     }
-    s->n0_conflicts += rep->n0_conflict;
-    if (rep->status != CF_OK && !rep->n0_conflict) {
+    s->invalid_recipes += rep->recipe_invalid;
+    if (rep->status != CF_OK && !rep->recipe_invalid) {
         bool bad = rep->status == CF_EINVAL || rep->status == CF_EPARSE ||
                    rep->status == CF_ELIMIT;
         s->bad_input += bad;
@@ -245,8 +247,8 @@ run_one(const struct options *o, const char *id, int k,
 /* One airfoil with its recipes. */
 static void
 run_case(const struct options *o, const char *id, const char *desc,
-         const char *text, size_t len, char *const *recipes, int n_recipes,
-         struct stats *s)
+         const char *text, size_t len, const char *const *recipes,
+         int n_recipes, struct stats *s)
 {
     struct airfoil_json_airfoil af;
     char why[600];
@@ -336,7 +338,8 @@ run_generated(const struct options *o, struct stats *s)
         }
         if (man)
             dump_case(o->dump, &c, man);
-        run_case(o, c.id, c.desc, c.text, c.len, c.recipe, c.n_recipes, s);
+        run_case(o, c.id, c.desc, c.text, c.len, (const char *const *)c.recipe,
+                 c.n_recipes, s);
         stress_case_clear(&c);
         made++;
         if (o->only)
@@ -398,7 +401,7 @@ run_external(const struct options *o, bool count_set, struct stats *s)
         if (text)
             run_case(o, id->valuestring,
                      cJSON_IsString(fam) ? fam->valuestring : "", text, len,
-                     recipes, o->recipes, s);
+                     (const char *const *)recipes, o->recipes, s);
         else
             fprintf(stderr, "stress: cannot read %s\n", path);
         free(text);
@@ -407,6 +410,45 @@ run_external(const struct options *o, bool count_set, struct stats *s)
         done++;
     }
     cJSON_Delete(doc);
+    return 0;
+}
+
+static int
+cmp_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* Every *.dat file of a folder (sorted) with the cleanup preset. */
+static int
+run_files(const struct options *o, struct stats *s)
+{
+    DIR *dir = opendir(o->airfoils);
+    if (!dir) {
+        fprintf(stderr, "stress: cannot open %s\n", o->airfoils);
+        return 2;
+    }
+    char *names[1024];
+    int n = 0;
+    const struct dirent *e;
+    while (n < 1024 && (e = readdir(dir)) != NULL) {
+        size_t len = strlen(e->d_name);
+        if (len > 4 && strcmp(e->d_name + len - 4, ".dat") == 0)
+            names[n++] = strdup(e->d_name);
+    }
+    closedir(dir);
+    qsort(names, (size_t)n, sizeof names[0], cmp_name);
+    const char *recipes[1] = {"{\"preset\":\"cleanup\"}"};
+    for (int k = 0; k < n; k++) {
+        char path[4096];
+        size_t len = 0;
+        snprintf(path, sizeof path, "%s/%s", o->airfoils, names[k]);
+        char *text = names[k] ? slurp(path, &len) : NULL;
+        if (text && (!o->only || strcmp(o->only, names[k]) == 0))
+            run_case(o, names[k], path, text, len, recipes, 1, s);
+        free(text);
+        free(names[k]);
+    }
     return 0;
 }
 
@@ -437,7 +479,7 @@ summary(const struct options *o, struct stats *s)
         "n/a", "proved (dense bound)", "by history only", "inconclusive",
         "violated"};
     printf("\n%s summary: %d airfoils", o->name, s->cases);
-    if (!o->cases)
+    if (!o->cases && !o->airfoils)
         printf(" (seed %llu, %d draws rejected by the generator)", o->seed,
                s->rejected);
     printf(" x %d recipes = %d runs\n", o->recipes, s->runs);
@@ -446,8 +488,8 @@ summary(const struct options *o, struct stats *s)
         printf(" %s %d%s", stress_outcome_name((enum cf_outcome)k),
                s->outcomes[k], k < 4 ? "," : "\n");
     printf("  errors: %d internal (exit 3), %d bad input on a valid case "
-           "(exit 2); %d fixed-n0 recipes infeasible (not counted)\n",
-           s->internal, s->bad_input, s->n0_conflicts);
+           "(exit 2); %d recipes invalid for their geometry (not counted)\n",
+           s->internal, s->bad_input, s->invalid_recipes);
     printf("  runs breaking each promise:");
     for (int p = 0; p < STRESS_P_COUNT; p++)
         printf(" %s %d%s", stress_promise_name((enum stress_promise)p),
@@ -470,7 +512,7 @@ summary(const struct options *o, struct stats *s)
         for (int k = 0; k < s->n_listed; k++)
             printf(" %s", s->listed[k]);
         printf("%s\n", s->failed > s->n_listed ? " ..." : "");
-        if (!o->cases)
+        if (!o->cases && !o->airfoils)
             printf("  regenerate one: cfacs-stress --seed %llu --only ID "
                    "--recipes %d --max-points %d --verbose\n",
                    o->seed, o->recipes, o->max_points);
@@ -484,7 +526,8 @@ usage(void)
     fprintf(stderr,
             "usage: cfacs-stress [--seed S] [--count N] [--recipes K]\n"
             "       [--max-points P] [--time-limit MS] [--cases DIR]\n"
-            "       [--only ID] [--verbose] [--name NAME] [--dump DIR]\n");
+            "       [--only ID] [--verbose] [--name NAME] [--dump DIR]\n"
+            "       [--airfoils DIR]\n");
     return 2;
 }
 
@@ -500,18 +543,14 @@ num_arg(const char *s, double lo, double hi, double *out)
 }
 
 int
-stress_driver_main(int argc, char **argv)
+stress_driver_run(int argc, const char *const *argv, int *passed, int *failed)
 {
-    struct options o = {STRESS_DEFAULT_SEED,
-                        440,
-                        4,
-                        5000,
-                        60000.0,
-                        NULL,
-                        NULL,
-                        "stress",
-                        NULL,
-                        0};
+    struct options o = {.seed = STRESS_DEFAULT_SEED,
+                        .count = 440,
+                        .recipes = 4,
+                        .max_points = 5000,
+                        .time_limit_ms = 60000.0,
+                        .name = "stress"};
     bool count_set = false;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -542,6 +581,8 @@ stress_driver_main(int argc, char **argv)
             o.name = v;
         else if (strcmp(a, "--dump") == 0)
             o.dump = v;
+        else if (strcmp(a, "--airfoils") == 0)
+            o.airfoils = v;
         else
             return usage();
     }
@@ -550,13 +591,26 @@ stress_driver_main(int argc, char **argv)
     struct stats *s = calloc(1, sizeof *s);
     if (!s)
         return 2;
-    int rc = o.cases ? run_external(&o, count_set, s) : run_generated(&o, s);
+    if (o.airfoils)
+        o.recipes = 1;
+    int rc = o.airfoils ? run_files(&o, s)
+             : o.cases  ? run_external(&o, count_set, s)
+                        : run_generated(&o, s);
     if (rc == 0) {
         summary(&o, s);
         rc = s->failed ? 1 : 0;
     }
+    *passed = s->passed;
+    *failed = s->failed;
     free(s->ms);
     free(s->fact);
     free(s);
     return rc;
+}
+
+int
+stress_driver_main(int argc, const char *const *argv)
+{
+    int passed, failed;
+    return stress_driver_run(argc, argv, &passed, &failed);
 }

@@ -42,6 +42,8 @@ struct draw {
     int style;                 /* Selig column style */
     double *ux, *uy, *lx, *ly; /* final values as written */
     int nl_out;                /* lower points written */
+    double *nxu, *nxl;         /* normalized x of the accepted draw */
+    int nu_n, nl_n;            /* their counts */
 };
 
 static double
@@ -119,7 +121,7 @@ split_ok(const double *cx, const double *cy, int m, int le, double *buf,
 }
 
 static bool
-own_valid(const struct draw *d, int *nu_n, int *nl_n)
+own_valid(struct draw *d, int *nu_n, int *nl_n)
 {
     int m = 0, cap = d->nu + d->nl_out;
     double *c = malloc(sizeof(double) * 8 * (size_t)cap);
@@ -167,6 +169,10 @@ own_valid(const struct draw *d, int *nu_n, int *nl_n)
         }
         ok = c2 > 0.0 && split_ok(nx, ny, m, far, buf, nu_n, nl_n);
     }
+    if (ok) { /* keep the normalized x for the recipes' segments */
+        memcpy(d->nxu, buf, sizeof(double) * (size_t)*nu_n);
+        memcpy(d->nxl, buf + 2 * m, sizeof(double) * (size_t)*nl_n);
+    }
     free(c);
     return ok;
 }
@@ -185,7 +191,7 @@ static bool
 draw_alloc(struct draw *d)
 {
     size_t nu = (size_t)d->nu, nl = (size_t)d->nl;
-    double *b = malloc(sizeof(double) * (7 * nu + 7 * nl));
+    double *b = malloc(sizeof(double) * (9 * nu + 9 * nl));
     if (!b)
         return false;
     d->xu = b;
@@ -198,6 +204,8 @@ draw_alloc(struct draw *d)
     d->zl = d->xl + 2 * nl;
     d->lx = d->xl + 3 * nl;
     d->ly = d->xl + 4 * nl;
+    d->nxu = d->xl + 7 * nl;   /* nu + nl entries */
+    d->nxl = d->nxu + nu + nl; /* nu + nl entries */
     return true;
 }
 
@@ -495,10 +503,42 @@ file_text(const struct draw *d, const char *name, size_t *len)
 /* ------------------------------------------------------------------ */
 /* recipes                                                             */
 
-/* One random step appended to b; n_upper/n_lower for a fixed n0. */
-static void
-random_step(struct stress_rng *r, int nu, int nl, struct sbuf *b)
+/* 0-based index of the point of x nearest xs (first on a tie). */
+static int
+nearest(const double *x, int n, double xs)
 {
+    int best = 0;
+    for (int i = 1; i < n; i++)
+        if (fabs(x[i] - xs) < fabs(x[best] - xs))
+            best = i;
+    return best;
+}
+
+/* A segment [a, e] that leaves a free point on the surface x (n points:
+ * n1 < n2 - 1, method.md 2.4 (10)); false after 20 draws. */
+static bool
+draw_segment(struct stress_rng *r, const double *x, int n, double *a, double *e)
+{
+    for (int k = 0; k < 20; k++) {
+        *a = round(stress_rng_range(r, 0.0, 0.55) * 1e3) / 1e3;
+        *e = stress_rng_uniform(r) < 0.3
+                 ? 1.0
+                 : round(stress_rng_range(r, *a + 0.08, 1.0) * 1e3) / 1e3;
+        if (*a == 0.0 && *e == 1.0)
+            *a = 0.02;
+        int n1 = *a <= 0.0 ? 1 : nearest(x, n, *a) + 1;
+        int n2 = *e >= 1.0 ? n : nearest(x, n, *e) + 1;
+        if (n1 < n2 - 1)
+            return true;
+    }
+    return false;
+}
+
+/* One random step appended to b, for the normalized surfaces of d. */
+static void
+random_step(struct stress_rng *r, const struct draw *d, struct sbuf *b)
+{
+    int nu = d->nu_n, nl = d->nl_n;
     static const double surf_p[] = {0.42, 0.42, 0.16};
     static const double betas[] = {0.5, 2.0, 5.0};
     static const char *const names[] = {"upper", "lower", "le"};
@@ -520,13 +560,9 @@ random_step(struct stress_rng *r, int nu, int nl, struct sbuf *b)
         return;
     }
     bool full = stress_rng_uniform(r) < 0.45, stations = false;
-    if (!full) {
-        double a = round(stress_rng_range(r, 0.0, 0.55) * 1e3) / 1e3;
-        double e = stress_rng_uniform(r) < 0.3
-                       ? 1.0
-                       : round(stress_rng_range(r, a + 0.08, 1.0) * 1e3) / 1e3;
-        if (a == 0.0 && e == 1.0)
-            a = 0.02;
+    double a, e;
+    if (!full && draw_segment(r, surf == 0 ? d->nxu : d->nxl,
+                              surf == 0 ? nu : nl, &a, &e)) {
         snprintf(t, sizeof t, ",\"segment\":[%.3f,%.3f]", a, e);
         sb_put(b, t);
     }
@@ -574,7 +610,7 @@ random_step(struct stress_rng *r, int nu, int nl, struct sbuf *b)
 }
 
 static char *
-random_recipe(struct stress_rng *r, int nu, int nl)
+random_recipe(struct stress_rng *r, const struct draw *d)
 {
     static const double count_p[] = {0.45, 0.35, 0.20};
     int k = 1 + stress_rng_pick(r, count_p, 3);
@@ -583,7 +619,7 @@ random_recipe(struct stress_rng *r, int nu, int nl)
     for (int i = 0; i < k; i++) {
         if (i)
             sb_put(&b, ",");
-        random_step(r, nu, nl, &b);
+        random_step(r, d, &b);
     }
     sb_put(&b, "]}");
     if (b.bad) {
@@ -659,12 +695,14 @@ stress_gen_case(uint64_t seed, int index, int n_recipes, int max_points,
              stress_family_name(d.shape.family), c->id);
     c->text = file_text(&d, name, &c->len);
     c->json = d.fmt != F_SELIG && d.fmt != F_LEDNICER;
+    d.nu_n = nu_n;
+    d.nl_n = nl_n;
     c->n_upper = nu_n;
     c->n_lower = nl_n;
     c->n_recipes = n_recipes;
     c->recipe[0] = strdup("{\"preset\":\"cleanup\"}");
     for (int k = 1; k < n_recipes; k++)
-        c->recipe[k] = random_recipe(&r, nu_n, nl_n);
+        c->recipe[k] = random_recipe(&r, &d);
     draw_free(&d);
     bool ok = c->text != NULL;
     for (int k = 0; k < n_recipes; k++)
