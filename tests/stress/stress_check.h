@@ -40,7 +40,10 @@ enum stress_n0_check {
     STRESS_N0_PROVED,       /* dense bound: n0 - 1 is not admissible */
     STRESS_N0_HISTORY,      /* only the reported n0 history says so */
     STRESS_N0_INCONCLUSIVE, /* neither settles it */
-    STRESS_N0_VIOLATED,     /* n0 - 1 (or less) is admissible */
+    STRESS_N0_SUSPECT,      /* a point within rounding of feasibility for
+                             * n0 - 1 has E <= 0.05 eps (no proof: the
+                             * feasible set has an empty interior) */
+    STRESS_N0_VIOLATED,     /* the history shows a smaller admissible n0 */
     STRESS_N0_KINDS         /* number of kinds */
 };
 

@@ -476,8 +476,8 @@ static void
 summary(const struct options *o, struct stats *s)
 {
     static const char *const n0names[STRESS_N0_KINDS] = {
-        "n/a", "proved (dense bound)", "by history only", "inconclusive",
-        "violated"};
+        "n/a",          "proved (dense bound)",  "by history only",
+        "inconclusive", "suspect (not counted)", "violated (history)"};
     printf("\n%s summary: %d airfoils", o->name, s->cases);
     if (!o->cases && !o->airfoils)
         printf(" (seed %llu, %d draws rejected by the generator)", o->seed,

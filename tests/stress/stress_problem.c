@@ -170,8 +170,10 @@ check_epsilon(const struct stress_problem *pb, int k, const struct work *w,
  * problem min ||d|| s.t. C d = -J_R y, C = J_R on the free points, whose
  * solution d = -C' (C C')^-1 J_R y bounds the true minimum from below.
  * If 100 ||d||/sqrt(n) > 0.05 epsilon, n0 - 1 is not admissible (proved).
- * If it is below and y + d also meets (12) on the rows below n0 - 1, then
- * y + d is feasible for n0 - 1 and n0 is not minimal (a violation).
+ * If it is below and y + d also meets (12) on the rows below n0 - 1 to
+ * within the rounding floor, n0 is suspect, but that is no proof: (12)
+ * is tight at y on every row and the feasible set has an empty interior
+ * (method.md 2.5), so a point within rounding of it may be far from it.
  */
 static enum stress_n0_check
 dense_n0(const struct stress_problem *pb, struct stress_ref *ref,
@@ -224,11 +226,13 @@ dense_n0(const struct stress_problem *pb, struct stress_ref *ref,
     if (*e_lb > thr * (1.0 - 1e-7))
         goto done;
     stress_ref_jumps(ref, cand, w->jw);
-    res = STRESS_N0_VIOLATED;
-    for (int r = 0; r < r0 && res == STRESS_N0_VIOLATED; r++)
+    res = STRESS_N0_SUSPECT;
+    for (int r = 0; r < r0 && res == STRESS_N0_SUSPECT; r++) {
+        double floor_r = row_tol(w, r) - 1e-9 * w->amax; /* rounding only */
         if (fabs(w->jw[r]) / w->rowmax[r] >
-            fabs(w->jy[r]) / w->rowmax[r] + row_tol(w, r))
+            fabs(w->jy[r]) / w->rowmax[r] + floor_r)
             res = STRESS_N0_INCONCLUSIVE;
+    }
 done:
     free(f);
     free(g);
@@ -302,11 +306,6 @@ stress_check_problem(const struct stress_problem *pb, int k,
     if (keep) {
         double e_lb = 0.0;
         st->n0_check = dense_n0(pb, ref, &w, &e_lb);
-        if (st->n0_check == STRESS_N0_VIOLATED)
-            stress_violate(rep, STRESS_P_N0, k,
-                           "n0 = %d is not minimal: n0 - 1 admits E = %.4g "
-                           "<= 0.05 epsilon = %.4g with (12) holding",
-                           pb->n0, e_lb, 0.05 * pb->epsilon);
     }
     work_free(&w);
     stress_ref_destroy(ref);

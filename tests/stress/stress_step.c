@@ -212,7 +212,10 @@ stress_check_surface(const struct recipe_step *step, int k,
     if (exact)
         check_exact(&pb, xr, s, n1, n2, abar, k, rep);
     if (autok) {
+        int seen = rep->n_violations + rep->more;
         bool shown = check_history(info, 0.05 * s->epsilon, n, k, rep);
+        if (rep->n_violations + rep->more > seen)
+            st->n0_check = STRESS_N0_VIOLATED;
         if (info->n0 > 1 && st->n0_check == STRESS_N0_INCONCLUSIVE && shown)
             st->n0_check = STRESS_N0_HISTORY;
         else if (info->n0 > 1 && st->n0_check == STRESS_N0_NA)
