@@ -36,6 +36,7 @@ struct options {
     const char *dump;        /* --dump DIR: write the generated cases */
     const char *airfoils;    /* --airfoils DIR: its *.dat, cleanup only */
     int verbose;             /* --verbose: a line per run */
+    int list;                /* --list: print the cases, run nothing */
 };
 
 /* Step time above which a step is flagged (<= 5000 points). */
@@ -338,6 +339,14 @@ run_generated(const struct options *o, struct stats *s)
         }
         if (man)
             dump_case(o->dump, &c, man);
+        if (o->list) {
+            printf("%s %s\n", c.id, c.desc);
+            for (int k = 1; k < c.n_recipes; k++)
+                printf("    %s\n", c.recipe[k]);
+            stress_case_clear(&c);
+            made++;
+            continue;
+        }
         run_case(o, c.id, c.desc, c.text, c.len, (const char *const *)c.recipe,
                  c.n_recipes, s);
         stress_case_clear(&c);
@@ -527,7 +536,7 @@ usage(void)
             "usage: cfacs-stress [--seed S] [--count N] [--recipes K]\n"
             "       [--max-points P] [--time-limit MS] [--cases DIR]\n"
             "       [--only ID] [--verbose] [--name NAME] [--dump DIR]\n"
-            "       [--airfoils DIR]\n");
+            "       [--airfoils DIR] [--list]\n");
     return 2;
 }
 
@@ -555,8 +564,8 @@ stress_driver_run(int argc, const char *const *argv, int *passed, int *failed)
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         double x = 0.0;
-        if (strcmp(a, "--verbose") == 0) {
-            o.verbose = 1;
+        if (strcmp(a, "--verbose") == 0 || strcmp(a, "--list") == 0) {
+            *(a[2] == 'v' ? &o.verbose : &o.list) = 1;
             continue;
         }
         if (!v)
@@ -596,7 +605,7 @@ stress_driver_run(int argc, const char *const *argv, int *passed, int *failed)
     int rc = o.airfoils ? run_files(&o, s)
              : o.cases  ? run_external(&o, count_set, s)
                         : run_generated(&o, s);
-    if (rc == 0) {
+    if (rc == 0 && !o.list) {
         summary(&o, s);
         rc = s->failed ? 1 : 0;
     }

@@ -12,11 +12,12 @@
 /* Runs the stress test with command-line options (argv[0] ignored):
  *   --seed S --count N --recipes K --max-points P --time-limit MS
  *   --cases DIR --only ID --verbose --name NAME --dump DIR
- *   --airfoils DIR
+ *   --airfoils DIR --list
  * (--dump writes the generated cases in gen_stress.py's layout, so that
  * `cfacs smooth --recipe DIR/recipes/ID_K.json DIR/cases/ID.dat` and
  * --cases DIR reproduce them; --airfoils DIR runs every DIR/ *.dat file
- * with the cleanup preset only.)
+ * with the cleanup preset only; --list prints the generated cases and
+ * their recipes without running them.)
  * Returns the exit status: 0 when every run kept every promise, 1 when
  * some did not, 2 for bad options or an unreadable population. */
 int stress_driver_main(int argc, const char *const *argv);

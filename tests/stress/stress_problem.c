@@ -292,8 +292,22 @@ stress_check_problem(const struct stress_problem *pb, int k,
     }
     stress_ref_dense_rows(ref, w.rowmax, w.rowl1, keep ? pb->n0 - 2 : -1,
                           w.rows);
+    /* J v as J y + J (v - y): the change is small, so its jumps carry
+     * far less rounding than J v evaluated from v itself */
+    double *d = malloc(sizeof(double) * (size_t)pb->n);
+    if (!d) {
+        work_free(&w);
+        stress_ref_destroy(ref);
+        stress_violate(rep, STRESS_P_ERROR, k, "checker out of memory");
+        return false;
+    }
+    for (int i = 0; i < pb->n; i++)
+        d[i] = pb->v[i] - pb->y[i];
     stress_ref_jumps(ref, pb->y, w.jy);
-    stress_ref_jumps(ref, pb->v, w.jv);
+    stress_ref_jumps(ref, d, w.jv);
+    for (int r = 0; r < pb->n - 4; r++)
+        w.jv[r] += w.jy[r];
+    free(d);
     w.ymax = w.amax = 0.0;
     for (int i = 0; i < pb->n; i++)
         w.ymax = fmax(w.ymax, fmax(fabs(pb->y[i]), fabs(pb->v[i])));
