@@ -55,6 +55,8 @@ static void
 check_against_dense(int n, double p)
 {
     double t[200], v[200], j[200], jd[200], rmax[200], rl1[200];
+    if (n < 5 || n > 200) /* also tells the compiler the sizes are sane */
+        return;
     sites(t, n, p);
     for (int i = 0; i < n; i++)
         v[i] = 0.05 * sin(3.3 * t[i]) + 1e-4 * cos(91.0 * i);
