@@ -231,7 +231,12 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
         r->step_surface[k] = step->surface;
         r->step_method[k] = step->method;
         if (step->surface == RECIPE_LE) {
-            st = cf_smoother_le(sm, &af, &step->le, tmp_u, tmp_l, info, err);
+            /* the caller's frame, where the result is read back, must
+             * keep the LE foremost too */
+            struct cf_le_settings le = step->le;
+            if (r->transform.rotated && r->transform.axis_x > 0.0)
+                le.caller_slope = r->transform.axis_y / r->transform.axis_x;
+            st = cf_smoother_le(sm, &af, &le, tmp_u, tmp_l, info, err);
             if (st != CF_OK)
                 break;
             if (obs && obs->step_done) {

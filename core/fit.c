@@ -162,6 +162,7 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     sm->lo_ok = sm->hi_ok = false;
     cf__qp_reset(&sm->qp, n, CF__FIT_ROWS(n));
     sm->order_le = -1;
+    sm->order_slope = 0.0;
     sm->qp.has_feas = 0;
     sm->qp.feas_source = feasible_start_now;
     sm->qp.feas_ctx = sm;
@@ -328,6 +329,15 @@ load_order_rows(cf_smoother *sm, int m)
         double need = CF__LE_MIN_GAP * gap;
         if (need < LE_FARTHEST * dy2)
             need = LE_FARTHEST * dy2 < gap ? LE_FARTHEST * dy2 : gap;
+        /* in the caller's frame the gap is sign (dx - slope dy): it keeps
+         * 0.1 of itself where positive and does not shrink otherwise (a
+         * tie of x at the LE stays a tie), which the gap here can meet
+         * at v = y */
+        double dyc = sign * sm->order_slope * (sm->t[i + 1] - sm->t[i]);
+        double gap_c = gap - dyc;
+        double need_c = (gap_c > 0.0 ? CF__LE_MIN_GAP * gap_c : gap_c) + dyc;
+        if (need < need_c)
+            need = need_c < gap ? need_c : gap;
         set_row(qp, m++, c0, e, c1 + 4 - c0, 1.0, need - gap, HUGE_VAL);
     }
     return m;

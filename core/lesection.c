@@ -60,6 +60,8 @@ check_le_settings(const struct cf_le_settings *s, struct cf_error *err)
         return CF_ERROR(err, CF_EINVAL, "max_qp_solves must be >= 1");
     if (!isfinite(s->time_limit_ms) || s->time_limit_ms < 0.0)
         return CF_ERROR(err, CF_EINVAL, "time_limit_ms must be >= 0");
+    if (!isfinite(s->caller_slope))
+        return CF_ERROR(err, CF_EINVAL, "caller_slope must be finite");
     return CF_OK;
 }
 
@@ -174,6 +176,7 @@ run_le(cf_smoother *sm, const struct cf_airfoil *af,
     if (s->fix_le_point)
         sm->fixed[info->k2_lower - 1] = 1;
     sm->order_le = info->k2_lower - 1;
+    sm->order_slope = s->caller_slope;
     st = cf__fit_load_rows(sm, err);
     if (st != CF_OK)
         return st;

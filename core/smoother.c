@@ -50,6 +50,7 @@ cf_le_settings_default(struct cf_le_settings *s)
     s->beta = 1.0;
     s->delta = 0.001;
     s->fix_le_point = false;
+    s->caller_slope = 0.0;
     s->max_qp_solves = 400;
 }
 

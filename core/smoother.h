@@ -95,6 +95,11 @@ struct cf_le_settings {
     double beta;          /* flatness bound for k1 (default 1.0) */
     double delta;         /* minimum y increase for k2 (default 0.001) */
     bool fix_le_point;    /* keep the LE point itself */
+    double caller_slope;  /* the frame the caller reads the result in is
+                           * this one rotated, x_caller ~ x - caller_slope
+                           * y (the tangent of the angle; 0: the same
+                           * frame): x stays ordered there too, so the
+                           * result reads back with the same LE */
     int max_qp_solves;    /* budget of QP solves for the step */
     double time_limit_ms; /* wall-time budget of the epsilon search, ms;
                            * 0 = none */
@@ -144,7 +149,7 @@ struct cf_step_info {
 void cf_surface_settings_default(struct cf_surface_settings *s);
 
 /* Fills s with the defaults: beta = 1.0, delta = 0.001, LE point free,
- * 400 QPs; epsilon must still be set. */
+ * caller frame = this frame, 400 QPs; epsilon must still be set. */
 void cf_le_settings_default(struct cf_le_settings *s);
 
 /* Creates a workspace for surfaces of up to n_max points (5..CF_MAX_POINTS).

@@ -76,6 +76,8 @@ struct cf_smoother {
                                 * in the section, whose x must stay
                                 * ordered (decreasing before it, increasing
                                 * after); -1: no ordering rows */
+    double order_slope;             /* ... and in the caller's frame, x -
+                                * order_slope y (cf_le_settings) */
     double exact_t[CF_MAX_STATIONS + 1]; /* their sites */
     int n0;                        /* first reduced row, 1-based; 0 = none */
     int qp_solves, factorizations; /* counters of the current step */

@@ -31,8 +31,8 @@ stress_outcome_name(enum cf_outcome o)
 {
     static const char *const names[] = {"reached", "epsilon_too_large",
                                         "epsilon_too_small", "no_free_point",
-                                        "search_limit"};
-    return (int)o >= 0 && (int)o < 5 ? names[o] : "unknown";
+                                        "search_limit", "accuracy_limit"};
+    return (int)o >= 0 && (int)o < STRESS_OUTCOMES ? names[o] : "unknown";
 }
 
 void

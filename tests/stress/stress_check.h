@@ -48,6 +48,7 @@ enum stress_n0_check {
 };
 
 /* Most violations kept per run (further ones are counted). */
+#define STRESS_OUTCOMES 6 /* enum cf_outcome values, CF_ACCURACY_LIMIT last */
 #define STRESS_MAX_VIOLATIONS 16
 #define STRESS_MSG_SIZE 240
 

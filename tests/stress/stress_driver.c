@@ -47,7 +47,7 @@ struct options {
 /* What the whole run gathers. */
 struct stats {
     int runs, passed, failed, invalid_recipes, cases, rejected;
-    int outcomes[5];                  /* per step */
+    int outcomes[STRESS_OUTCOMES];    /* per step */
     int promise_runs[STRESS_P_COUNT]; /* runs breaking each promise */
     int n0_checks[STRESS_N0_KINDS];   /* per auto step */
     int internal, bad_input;          /* error runs */
@@ -75,7 +75,7 @@ stats_add_step(struct stats *s, const struct stress_step_stat *st)
     }
     s->ms[s->n_steps] = st->elapsed_ms;
     s->fact[s->n_steps++] = st->factorizations;
-    if ((int)st->outcome >= 0 && st->outcome < 5)
+    if ((int)st->outcome >= 0 && st->outcome < STRESS_OUTCOMES)
         s->outcomes[st->outcome]++;
     if (st->n0_check != STRESS_N0_NA)
         s->n0_checks[st->n0_check]++;
@@ -493,9 +493,9 @@ summary(const struct options *o, struct stats *s)
                s->rejected);
     printf(" x %d recipes = %d runs\n", o->recipes, s->runs);
     printf("  step outcomes:");
-    for (int k = 0; k < 5; k++)
+    for (int k = 0; k < STRESS_OUTCOMES; k++)
         printf(" %s %d%s", stress_outcome_name((enum cf_outcome)k),
-               s->outcomes[k], k < 4 ? "," : "\n");
+               s->outcomes[k], k + 1 < STRESS_OUTCOMES ? "," : "\n");
     printf("  errors: %d internal (exit 3), %d bad input on a valid case "
            "(exit 2); %d recipes invalid for their geometry (not counted)\n",
            s->internal, s->bad_input, s->invalid_recipes);

@@ -155,7 +155,8 @@ check_epsilon(const struct stress_problem *pb, int k, const struct work *w,
         ok = same;
         break;
     case CF_SEARCH_LIMIT:
-        break;
+    case CF_ACCURACY_LIMIT:
+        break; /* an iterate that stopped early: E only has to be true */
     }
     if (!ok)
         stress_violate(rep, STRESS_P_EPSILON, k,
