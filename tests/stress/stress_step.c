@@ -204,7 +204,10 @@ stress_check_surface(const struct recipe_step *step, int k,
                        info->n0, reduce ? "fixed n0 set" : "no reduction");
     bool exact =
         s->thickness_mode == CF_THICKNESS_EXACT && info->n_stations > 0;
-    bool autok = reduce && s->knot_reduction == CF_KNOTS_AUTO;
+    /* a step that fell back to its input (CF_WARN_BEST_FEASIBLE, n0 0)
+     * undid the knot reduction its history describes: no n0 to check */
+    bool undone = info->n0 == 0 && (info->warnings & CF_WARN_BEST_FEASIBLE);
+    bool autok = reduce && s->knot_reduction == CF_KNOTS_AUTO && !undone;
     struct stress_problem pb = {
         n, t, y, v, fixed, info->n0, s->epsilon, autok && !exact, info};
     if (!stress_check_problem(&pb, k, st, rep))
