@@ -558,6 +558,21 @@ h_metric_now(const struct hdaemon *d, const char *series)
     return v;
 }
 
+double
+h_metric_wait(const struct hdaemon *d, const char *series, double want,
+              int timeout_ms)
+{
+    double end = h_now() + timeout_ms / 1000.0;
+    double v = h_metric_now(d, series);
+    while (!(v >= want) && h_now() < end) {
+        h_sleep_ms(10);
+        double now = h_metric_now(d, series);
+        if (!isnan(now))
+            v = now;
+    }
+    return v;
+}
+
 long long
 h_time_ms(const char *s)
 {

@@ -282,6 +282,15 @@ cJSON *h_get_json(const struct hdaemon *d, const char *path, long *status);
 /* One series of GET /metrics (NAN when absent or no answer). */
 double h_metric_now(const struct hdaemon *d, const char *series);
 
+/* Polls GET /metrics every 10 ms until series is at least want or
+ * timeout_ms passed; returns the last value read (NAN when none was).
+ * The daemon records a request's metrics in libmicrohttpd's completion
+ * callback, after the response went out, so a client that has its answer
+ * can still read the counters from before it; a check of a counter moved
+ * by the test's own requests waits with this. */
+double h_metric_wait(const struct hdaemon *d, const char *series, double want,
+                     int timeout_ms);
+
 /* An RFC 3339 UTC time with milliseconds ("2026-12-13T15:20:31.042Z") in
  * ms since the epoch; -1 when it is not one. */
 long long h_time_ms(const char *s);

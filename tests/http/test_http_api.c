@@ -557,12 +557,14 @@ scenario_metrics(void)
         hc_get(D, "/livez", &r);
         hc_clear(&r);
     }
-    hc_get(D, "/metrics", &r);
-    double l1 = h_metric(r.body, live), c1 = h_metric(r.body, count);
-    STEP(f, 5, l1 >= (isnan(l0) ? 0 : l0) + 3 &&
-                   c1 >= (isnan(c0) ? 0 : c0) + 3,
-         "livez counter %g -> %g, histogram count %g -> %g", l0, l1, c0, c1);
-    hc_clear(&r);
+    /* the three are recorded once each has been sent (h_metric_wait) */
+    double want_l = (isnan(l0) ? 0 : l0) + 3;
+    double want_c = (isnan(c0) ? 0 : c0) + 3;
+    double l1 = h_metric_wait(D, live, want_l, 5000);
+    double c1 = h_metric_wait(D, count, want_c, 5000);
+    STEP(f, 5, l1 >= want_l && c1 >= want_c,
+         "livez counter %g -> %g, histogram count %g -> %g (5 s)", l0, l1, c0,
+         c1);
     return f;
 }
 
