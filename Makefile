@@ -2,13 +2,20 @@
 #
 # Layers build as static libraries so the linker enforces the dependency
 # direction: core (numerics, libc + LAPACK only) <- api (JSON, files) <- cli
-# and server. Every target that compiles first runs scripts/deps.sh, which
-# installs missing Debian packages and is a no-op otherwise.
+# and server. Every target that compiles first runs scripts/deps.sh for the
+# packages it needs (run: compiler and libraries; test: also libcurl and
+# Node.js; dev: clang-format), which installs the missing ones and is a
+# no-op otherwise. The targets that build do so in parallel, one job per
+# core, unless the command line says -j.
 
 BUILD      ?= build
 CC         ?= cc
 CXX        ?= g++
 PKG_CONFIG ?= pkg-config
+NPROC      := $(shell nproc 2>/dev/null || echo 2)
+# -j for the inner make of a target that builds: one job per core, unless
+# make was given -j itself (its jobserver is then shared)
+PARALLEL = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$(NPROC))
 
 # Warnings. Left out on purpose: -Wconversion and -Wdouble-promotion (index
 # and size arithmetic between int and size_t is checked by hand at the API
@@ -72,17 +79,27 @@ CLI_BIN   := $(BUILD)/cfacs-check $(BUILD)/cfacs $(BUILD)/cfacsd
 BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw \
              $(BUILD)/bench-document $(BUILD)/bench-inproc $(BUILD)/bench-sweep
 
-.PHONY: all deps test bench asan clean check-layers format check-format run
+.PHONY: all deps deps-run deps-test deps-dev test bench asan clean check-layers \
+        format check-format run
 .DEFAULT_GOAL := all
 
-all: deps
-	@$(MAKE) --no-print-directory build-all
+all: deps-test
+	@$(MAKE) --no-print-directory $(PARALLEL) build-all
 
 .PHONY: build-all
 build-all: $(CORE_LIB) $(API_LIB) $(SERVER_LIB) $(CLI_BIN) $(TEST_BIN) $(BENCH_BIN)
 
 deps:
-	@bash scripts/deps.sh
+	@bash scripts/deps.sh all
+
+deps-run:
+	@bash scripts/deps.sh run
+
+deps-test:
+	@bash scripts/deps.sh test
+
+deps-dev:
+	@bash scripts/deps.sh dev
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
@@ -161,8 +178,10 @@ $(BUILD)/bench-sweep: $(BUILD)/bench/bench_sweep.o $(API_LIB) $(CORE_LIB)
 
 # The daemon with its embedded defaults: 127.0.0.1:8080, one worker per
 # core, the SQLite job store in data/ (created on first start). Flags go in
-# ARGS, e.g. make run ARGS="--listen 127.0.0.1:9000 --workers 4".
-run: all
+# ARGS, e.g. make run ARGS="--listen 127.0.0.1:9000 --workers 4". Installs
+# and builds only what the daemon needs.
+run: deps-run
+	@$(MAKE) --no-print-directory $(PARALLEL) $(BUILD)/cfacsd
 	./$(BUILD)/cfacsd --db data/cfacs.db $(ARGS)
 
 # The test suite: every unit/property test program, then the reference
@@ -192,8 +211,8 @@ bench-http: all
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of everything, in its
 # own folder, running the same test suite.
-asan: deps
-	@$(MAKE) --no-print-directory BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" \
+asan: deps-test
+	@$(MAKE) --no-print-directory $(PARALLEL) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" \
 	    SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=all" build-all
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	    bash scripts/run-tests.sh build-asan
@@ -201,10 +220,10 @@ asan: deps
 check-layers:
 	@bash scripts/check-layers.sh
 
-format:
+format: deps-dev
 	clang-format -i $(CORE_SRC) $(wildcard core/*.h) $(API_SRC) $(wildcard api/*.h)
 
-check-format:
+check-format: deps-dev
 	clang-format --dry-run --Werror $(CORE_SRC) $(wildcard core/*.h) $(API_SRC) $(wildcard api/*.h)
 
 clean:
