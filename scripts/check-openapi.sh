@@ -36,12 +36,15 @@ fail() {
 command -v node >/dev/null && command -v npm >/dev/null ||
     fail "node and npm are needed (scripts/deps.sh installs them)"
 
-# @redocly/cli 2 needs Node.js 20.19 or later (Debian 12's own nodejs is
-# 18); say so rather than fail obscurely.
+# tests/openapi pins @redocly/cli 1.34, which supports Node.js 18.17 and
+# later, so that Debian 12's own nodejs (18.20) runs it; an older Node.js
+# is named here rather than failing obscurely. (Its packages also declare
+# npm >= 9.5; Debian's npm 9.2 installs them all the same, and npm ci runs
+# with --loglevel=error, so that mismatch prints nothing.)
 node -e 'const [a, b] = process.versions.node.split(".").map(Number);
-         process.exit(a > 20 || (a === 20 && b >= 19) ? 0 : 1)' ||
+         process.exit(a > 18 || (a === 18 && b >= 17) ? 0 : 1)' ||
     echo "check-openapi: warning: Node.js $(node --version) is older than" \
-         "20.19, which @redocly/cli needs" >&2
+         "18.17, which @redocly/cli 1.34 needs" >&2
 
 # Redocly: no usage data sent, no update check.
 export REDOCLY_TELEMETRY=off REDOCLY_SUPPRESS_UPDATE_NOTICE=true
@@ -57,8 +60,8 @@ fi
 passed=0
 failed=0
 
-# redocly writes everything to stderr; the box-drawn banners it adds
-# (Node.js 20 deprecation) are dropped.
+# redocly writes everything to stderr; box-drawn banners it may add (a
+# Node.js deprecation, an update notice) are dropped.
 lint_out=$("$pkg/node_modules/.bin/redocly" lint --config redocly.yaml \
     --format stylish openapi.yaml 2>&1)
 lint_rc=$?
