@@ -27,6 +27,8 @@
 
 #define BODY_MAX (4L << 20)   /* --body-max of the daemon */
 #define JOB_QUEUE_MAX 100     /* --job-queue-max of the daemon */
+#define SLOW_MS 120000        /* client timeout, --deadline-ms: slow runs */
+#define SLOW_MS_STR "120000"
 #define ORIGIN_A "https://a.example"
 #define ORIGIN_B "https://b.example"
 #define CLEANUP "{\"preset\":\"cleanup\"}"
@@ -72,9 +74,12 @@ run_round(int workers, const struct h_scenario *list, size_t n)
     snprintf(wbuf, sizeof wbuf, "%d", workers);
     snprintf(bbuf, sizeof bbuf, "%ld", BODY_MAX);
     snprintf(qbuf, sizeof qbuf, "%d", JOB_QUEUE_MAX);
+    /* --deadline-ms: scenario_numerical's request runs far longer on a
+     * busy machine than the default 30 s allow */
     const char *flags[] = {"--workers", wbuf, "--body-max", bbuf,
                            "--job-queue-max", qbuf, "--cors-origins",
-                           ORIGIN_A "," ORIGIN_B, NULL};
+                           ORIGIN_A "," ORIGIN_B, "--deadline-ms",
+                           SLOW_MS_STR, NULL};
     W = workers;
     D = hd_start(flags);
     CHECK(D != NULL, "workers %d: the daemon starts", workers);
@@ -339,7 +344,11 @@ scenario_numerical(void)
                        "\"surface\":\"upper\",\"epsilon\":0.01},{\"surface\":"
                        "\"upper\",\"epsilon\":0.02}]}}", af);
     struct hresp r;
-    hc_post(D, "/v1/smooth", body, &r);
+    /* 25 s at load 8 on two cores: waits up to SLOW_MS (the daemon's
+     * deadline is as long) */
+    hc_do(D, &(struct hreq){.path = "/v1/smooth", .body = body,
+                            .timeout_ms = SLOW_MS},
+          &r);
     STEP(f, 0, prob(&r, 422, "numerical-failure", "/v1/smooth"),
          "%s (%.2f s)", why, r.seconds);
     hc_clear(&r);
