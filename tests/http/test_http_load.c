@@ -29,6 +29,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#define DRAIN_MS "120000"   /* --drain-timeout-ms, --deadline-ms: drains */
+#define DRAIN_WAIT_MS 150000 /* how long a drain test waits for the exit */
 static char *slow_body;   /* /v1/smooth body that takes slow_s */
 static double slow_s;     /* its time alone on an idle daemon */
 static char *slow_doc;    /* its masked answer */
@@ -216,7 +218,10 @@ scenario_drain(int workers)
     unsigned f = 0;
     char wb[8];
     snprintf(wb, sizeof wb, "%d", workers);
-    const char *flags[] = {"--workers", wb, NULL};
+    /* generous drain and request deadlines: on a starved machine five
+     * slow requests in a row can take longer than the 30 s defaults */
+    const char *flags[] = {"--workers", wb, "--drain-timeout-ms", DRAIN_MS,
+                           "--deadline-ms", DRAIN_MS, NULL};
     struct hdaemon *d = start(flags);
     if (!d)
         return 1;
@@ -279,7 +284,7 @@ scenario_drain(int workers)
     }
     STEP(f, 5, ok == N && same == N,
          "%d of %d in-flight requests finished 200 (%d equal)", ok, N, same);
-    int rc = hd_wait(d, 30000);
+    int rc = hd_wait(d, DRAIN_WAIT_MS);
     STEP(f, 6, rc == 0 && hd_log_contains(d, "requests=done"),
          "exit status %d after the drain", rc);
     char name[32];
@@ -315,7 +320,8 @@ static unsigned
 scenario_drain_slow_reader(void)
 {
     unsigned f = 0;
-    const char *flags[] = {"--workers", "1", NULL};
+    const char *flags[] = {"--workers", "1", "--drain-timeout-ms", DRAIN_MS,
+                           "--deadline-ms", DRAIN_MS, NULL};
     struct hdaemon *d = start(flags);
     if (!d)
         return 1;
@@ -347,7 +353,7 @@ scenario_drain_slow_reader(void)
          "the slow reader got status %ld and %zu bytes of a %zu-byte body "
          "(the daemon had %s before the client read)", st, got, want,
          early == -1 ? "not exited" : "exited");
-    int rc = hd_wait(d, 30000);
+    int rc = hd_wait(d, DRAIN_WAIT_MS);
     STEP(f, 2, rc == 0, "exit status %d", rc);
     free(buf);
     if (fd >= 0)
