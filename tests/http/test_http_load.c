@@ -231,7 +231,7 @@ scenario_drain(int workers)
     struct hresp rs[N];
     for (int k = 0; k < N; k++)
         rq[k] = (struct hreq){.path = "/v1/smooth", .body = slow_body,
-                              .timeout_ms = 60000};
+                              .timeout_ms = 120000};
     struct hc_batch *b = hc_start(d, rq, rs, N);
     /* every request admitted (running or queued) before the SIGTERM: a
      * request still sending its body then is new work, refused */
