@@ -123,6 +123,12 @@ write_step_warnings(struct jsonw *w, unsigned bits)
          "the solver's last solution broke a jump bound beyond rounding; "
          "the best solution that keeps every bound is returned (the input "
          "itself when none did)."},
+        {CF_WARN_INTERPOLATED,
+         "epsilon could not be resolved to 1e-6 by theta on this data (its "
+         "QPs are solved to about 1e-4 of E): the checked solution just "
+         "above epsilon was moved toward the input (or the knot "
+         "reduction's least-distance solution) until E = epsilon; every "
+         "bound still holds."},
     };
     jsonw_key(w, "warnings");
     jsonw_begin_array(w);

@@ -26,17 +26,18 @@
 #define EPS_REL_TOL 1e-6    /* |E / epsilon - 1| */
 #define LN10 2.302585092994046
 #define PRE_SEARCH_QPS 16 /* QPs the relaxed start may take */
-#define BRACKET_MIN                                                            \
-    1e-9 /* a bracket of ln rho this narrow (relative) with
-                           * E still off by more than the tolerance: E is
-                           * not resolved that finely (CF_ACCURACY_LIMIT) */
-#define BOUND_ROUNDING                                                         \
-    (2e3 * DBL_EPSILON) /* rounding of a weighted jump
-                                             * (row entries <= 1, decaying),
-                                             * per unit of max |v| */
-#define LE_FARTHEST                                                            \
-    0.55 /* LE step: gaps of x at least this times the
-                           * growth of y^2 (1/2, with margin) */
+/* meet_epsilon moves an iterate at most this far above epsilon (relative
+ * E) */
+#define INTERP_GAP 1e-3
+/* A bracket of ln rho this narrow (relative) with E still off by more
+ * than the tolerance: E is not resolved that finely (CF_ACCURACY_LIMIT). */
+#define BRACKET_MIN 1e-9
+/* Rounding of a weighted jump (row entries <= 1, decaying), per unit of
+ * max |v|. */
+#define BOUND_ROUNDING (2e3 * DBL_EPSILON)
+/* LE step: gaps of x at least this times the growth of y^2 (1/2, with
+ * margin). */
+#define LE_FARTHEST 0.55
 
 /* Adds w row'row (row: width entries from column c0) to the band, only
  * the entries whose lower column is >= from. */
@@ -154,7 +155,7 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     memset(sm->fixed, 0, (size_t)n);
     sm->n_exact = 0;
     sm->n0 = 0;
-    sm->best_ok = sm->record_best = false;
+    sm->best_ok = sm->above_ok = sm->record_best = false;
     sm->basis_n0 = -1;
     sm->rows_n0 = 0;
     sm->basis = &sm->sp;
@@ -561,6 +562,12 @@ eval_log(cf_smoother *sm, double s, double epsilon, double *f, double *e,
             sm->best_e = *e;
             sm->best_s = s;
         }
+        if (*e >= epsilon && (!sm->above_ok || *e < sm->above_e)) {
+            memcpy(sm->v_above, sm->v, sizeof(double) * (size_t)sm->n);
+            sm->above_ok = true;
+            sm->above_e = *e;
+            sm->above_s = s;
+        }
     }
     return CF_OK;
 }
@@ -589,11 +596,13 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
             return CF_OK;
         }
         if (fabs(sb - sa) < BRACKET_MIN * fmax(1.0, fabs(s))) {
-            /* E jumps across the bracket: a warm-started QP stopped at a
-             * working set that meets the tolerances but is not optimal
-             * (a near-zero multiplier of the wrong sign along a direction
-             * the objective hardly sees, which moves E). The caller
-             * searches again with the dual stage first */
+            /* E jumps across a bracket shrunk to rounding: a QP stopped
+             * at a working set that meets the tolerances but is not
+             * optimal (a near-zero multiplier of the wrong sign along a
+             * direction the objective hardly sees, which moves E), or one
+             * solved only as finely as the data allow (the interior-point
+             * stage). The caller searches again with the dual stage
+             * first, then meets epsilon between checked solutions */
             sm->jumped = true;
             info->outcome = CF_ACCURACY_LIMIT;
             return CF_OK;
@@ -753,11 +762,6 @@ relaxed_start(cf_smoother *sm, double epsilon, double *s,
     return st;
 }
 
-/* The step's promise, whatever the outcome: the result keeps every bound
- * (12) and reduced row (13). When the last solution does not (an
- * unfinished QP), the best checked iterate replaces it, or the input
- * (always feasible) when there is none; the outcome then says the search
- * did not finish, and a warning says why. */
 /* E of values v (method.md 2.6). */
 static double
 error_of(const cf_smoother *sm, const double *v)
@@ -768,6 +772,11 @@ error_of(const cf_smoother *sm, const double *v)
     return 100.0 * sqrt(ss / sm->n);
 }
 
+/* The step's promise, whatever the outcome: the result keeps every bound
+ * (12) and reduced row (13). When the last solution does not (an
+ * unfinished QP), the best checked iterate replaces it, or the input
+ * (always feasible) when there is none; the outcome then says the search
+ * did not finish, and a warning says why. */
 void
 cf__fit_keep_promises(cf_smoother *sm, struct cf_step_info *info)
 {
@@ -798,13 +807,62 @@ cf__fit_keep_promises(cf_smoother *sm, struct cf_step_info *info)
         info->outcome = CF_ACCURACY_LIMIT;
 }
 
+/* Where the QPs do not resolve E to 1e-6 (CF_ACCURACY_LIMIT): the
+ * checked iterate with the smallest E >= epsilon, moved on the segment to
+ * a point that keeps every constraint and has E <= epsilon (the input;
+ * with knot reduction the n0 search's least-distance solution, which
+ * keeps (13) too) until E = epsilon. Both ends are feasible and the
+ * constraints are convex, so every point between is; E along the segment
+ * is a quadratic's root. The step then reaches epsilon, within the QPs'
+ * resolution of the method's answer, and says so (CF_WARN_INTERPOLATED). */
+static void
+meet_epsilon(cf_smoother *sm, double epsilon, struct cf_step_info *info)
+{
+    int n = sm->n;
+    const double *ref = sm->y;
+    if (sm->n0 > 0)
+        ref = sm->hi_ok && cf__fit_keeps_bounds(sm, sm->v_hi) ? sm->v_hi : NULL;
+    if (!sm->above_ok || !ref || !(error_of(sm, ref) <= epsilon) ||
+        !(sm->above_e <= (1.0 + INTERP_GAP) * epsilon))
+        return;
+    /* |ref - y + l (v_above - ref)|^2 = n (epsilon / 100)^2 */
+    double a = 0.0, b = 0.0, c = 0.0,
+           t = n * (epsilon / 100.0) * (epsilon / 100.0);
+    for (int i = 0; i < n; i++) {
+        double d0 = ref[i] - sm->y[i], d1 = sm->v_above[i] - ref[i];
+        a += d1 * d1;
+        b += 2.0 * d0 * d1;
+        c += d0 * d0;
+    }
+    c -= t;
+    double disc = b * b - 4.0 * a * c;
+    if (!(a > 0.0) || !(disc >= 0.0))
+        return;
+    double l = (-b + sqrt(disc)) / (2.0 * a);
+    if (!(l >= 0.0 && l <= 1.0))
+        return;
+    double *w = sm->v_best; /* its iterate is not needed any more */
+    for (int i = 0; i < n; i++)
+        w[i] = ref[i] + l * (sm->v_above[i] - ref[i]);
+    double e = error_of(sm, w);
+    if (!(fabs(e / epsilon - 1.0) <= EPS_REL_TOL) ||
+        !cf__fit_keeps_bounds(sm, w))
+        return;
+    memcpy(sm->v, w, sizeof(double) * (size_t)n);
+    sm->best_ok = false;
+    info->epsilon_achieved = e;
+    record_theta(info, sm->above_s);
+    info->outcome = CF_REACHED;
+    info->warnings |= CF_WARN_INTERPOLATED;
+}
+
 enum cf_status
 cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
                        struct cf_step_info *info, struct cf_error *err)
 {
     cf__fit_request_feasible_start(sm, sm->hi_ok ? sm->v_hi : NULL);
     double s = info->rho > 0.0 ? log(info->rho) : 0.0;
-    sm->best_ok = false;
+    sm->best_ok = sm->above_ok = false;
     sm->best_e = 0.0;
     sm->best_s = s;
     sm->search_tol = EPS_REL_TOL;
@@ -827,6 +885,8 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
     }
     sm->record_best = false;
     sm->feas_pending = false;
+    if (st == CF_OK && info->outcome == CF_ACCURACY_LIMIT)
+        meet_epsilon(sm, epsilon, info);
     if (st == CF_OK)
         cf__fit_keep_promises(sm, info);
     return st;

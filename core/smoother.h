@@ -69,6 +69,11 @@ enum cf_outcome {
     0x10u /* the search's last solution broke a bound to more than rounding:
            * the best iterate that keeps them all is returned (the input
            * itself when none did) */
+#define CF_WARN_INTERPOLATED                                                   \
+    0x20u /* E could not be resolved to 1e-6 by theta: the checked solution
+           * just above epsilon was moved toward the always-feasible point
+           * (the input, or the knot reduction's least-distance solution)
+           * until E = epsilon; feasible by convexity */
 
 /* One surface step (paper Steps 1-3). */
 struct cf_surface_settings {

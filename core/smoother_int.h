@@ -52,6 +52,10 @@ struct cf_smoother {
     bool record_best;               /* the search's solves are candidates
                                 * (not while the jump bounds are dropped) */
     double best_e, best_s;          /* its E and ln rho */
+    double *v_above;                /* the checked iterate with the smallest
+                                * E >= epsilon ... */
+    bool above_ok;                  /* ... if any, */
+    double above_e, above_s;        /* its E and ln rho */
     double *y_save;                 /* 3 m_max: multipliers and bounds kept
                                 * aside (y, lo, hi) */
     int m_save;                     /* m_max, the stride of y_save */
