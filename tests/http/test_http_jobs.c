@@ -511,9 +511,13 @@ slow_study(int n, double first_eps)
     char *vals = malloc(cap), *q = vals;
     for (int k = 0; k < n; k++)
         q += sprintf(q, "%s%g", k ? "," : "", first_eps + 0.001 * k);
+    /* knot reduction off: ~0.1 s a variant (with it, this noise-free
+     * data's jump bounds at rounding level take the interior-point stage
+     * and about 1.5 s) */
     char *body = h_fmt("{\"airfoil\":%s,\"recipe\":{\"steps\":[{\"surface\":"
-                       "\"upper\",\"epsilon\":0.01}]},\"sweep\":{"
-                       "\"/steps/0/epsilon\":[%s]}}", slow_af, vals);
+                       "\"upper\",\"epsilon\":0.01,\"knot_reduction\":"
+                       "\"off\"}]},\"sweep\":{\"/steps/0/epsilon\":[%s]}}",
+                       slow_af, vals);
     free(vals);
     return body;
 }
@@ -837,9 +841,12 @@ scenario_kill9(void)
     if (!D)
         return f;
     enum { NJ = 3, NV = 8 };
+    /* knot reduction off, as in slow_study */
     static const char recipe[] = "{\"steps\":[{\"surface\":\"upper\","
-                                 "\"epsilon\":0.01},{\"surface\":\"lower\","
-                                 "\"epsilon\":0.01}]}";
+                                 "\"epsilon\":0.01,\"knot_reduction\":"
+                                 "\"off\"},{\"surface\":\"lower\","
+                                 "\"epsilon\":0.01,\"knot_reduction\":"
+                                 "\"off\"}]}";
     char *body = h_fmt("{\"airfoil\":%s,\"recipe\":%s,\"sweep\":{"
                        "\"/steps/0/epsilon\":[0.004,0.008,0.012,0.016],"
                        "\"/steps/1/epsilon\":[0.005,0.02]}}", mid_af, recipe);
@@ -869,8 +876,10 @@ scenario_kill9(void)
     double t_restart = h_now();
     char *want[NV];
     for (int k = 0; k < NV; k++) {
-        char *r = h_fmt("{\"steps\":[{\"surface\":\"upper\",\"epsilon\":%g},"
-                        "{\"surface\":\"lower\",\"epsilon\":%g}]}",
+        char *r = h_fmt("{\"steps\":[{\"surface\":\"upper\",\"epsilon\":%g,"
+                        "\"knot_reduction\":\"off\"},{\"surface\":"
+                        "\"lower\",\"epsilon\":%g,\"knot_reduction\":"
+                        "\"off\"}]}",
                         0.004 * (k / 2 + 1), k % 2 ? 0.02 : 0.005);
         want[k] = smooth_doc(mid_af, r);
         free(r);
