@@ -12,14 +12,20 @@
  * corrector, Nocedal and Wright, Numerical Optimization, 2006, 16.6) is
  * a few dozen whatever n and however many rows bind.
  *
- * Inequality rows get a slack and a multiplier per finite side; rows
- * whose interval is at rounding width, and equality rows, are equalities
- * handled by a regularised KKT block [K C_E'; C_E -delta] whose
- * multiplier correction is refined twice per solve (the proximal method
- * of multipliers on the linear system), which tolerates dependent rows.
- * The iterate's slacks stay positive, so the result keeps every bound
- * up to the final primal residual: a step that ends here is never
- * rougher than its input. Deterministic (fixed loop order).
+ * Inequality rows get a slack and a multiplier per finite side; equality
+ * rows enter through a regularised KKT block [K C_E'; C_E -delta] whose
+ * multiplier correction is refined up to three times per solve (the
+ * proximal method of multipliers on the linear system), which tolerates
+ * dependent rows. An interval narrower than 8 primal tolerances (4e-13
+ * of the data) is widened to that about its middle: at rounding width
+ * the barrier terms are unbounded in floating point, and the step's
+ * bound check (fit.c) accepts that much as rounding. The iterate's
+ * slacks stay positive, so the result keeps every bound up to the final
+ * primal residual. It ends when the complementarity has dropped by 1e-8
+ * and the last step moved b by less than 1e-9 of it: the primal answer
+ * is then as accurate as the solves allow (its dual residual stalls
+ * near 1e-11 on the hardest data, which is why qp.c polishes it).
+ * Deterministic (fixed loop order).
  */
 #include "qp_int.h"
 
@@ -34,20 +40,10 @@
 #define STEP_TO_EDGE 0.995 /* fraction of the step to the boundary */
 #define EQ_WEIGHT 1e9      /* 1/delta of the equality block, x hscale/|C_i|^2 */
 #define EQ_REFINE 3        /* multiplier refinements of the equality block */
-#define MIN_WIDTH                                                              \
-    8.0 /* intervals narrower than this (x eps_primal,
-                          * i.e. 1e-11 of the data) are widened to it
-                          * about their middle: a rounding-width interval
-                          * makes the barrier terms unbounded in floating
-                          * point; the result keeps the original bound to
-                          * that accuracy */
-#define ACTIVE_FRAC                                                            \
-    1e-4             /* a slack below this part of its interval marks
-                          * an active row (the polish's working set) */
-#define MU_DROP 1e-8 /* converged: complementarity down by this, ... */
-#define MOVE_TOL                                                               \
-    1e-9 /* ... and the last step moved b by less than this
-                          * (relative to max |b|) */
+#define MIN_WIDTH 8.0      /* narrowest interval, x eps_primal */
+#define ACTIVE_FRAC 1e-4   /* slack/interval below which a row is active */
+#define MU_DROP 1e-8       /* converged: complementarity down by this ... */
+#define MOVE_TOL 1e-9      /* ... and the last move below this of max |b| */
 
 /* Row kinds. */
 enum { ROW_FREE = 0, ROW_EQ, ROW_LO, ROW_HI, ROW_BOX };

@@ -247,6 +247,28 @@ compare_stages(const char *what, unsigned long long seed, int n, double qs,
         CHECK(diff <= 1e-9 * scale, "%s: stages differ by %.3g (scale %.3g)",
               what, diff, scale);
     }
+    /* the interior-point stage from cold: the same minimiser to its
+     * accuracy (about 1e-6 where rows are dependent; the polish of qp.c
+     * makes it exact), every bound kept, a few dozen iterations */
+    cf__qp_reset(&p.qp, n, p.qp.m);
+    memset(&info, 0, sizeof info);
+    CHECK(cf__qp_solve_interior(&p.qp, &s, &info, &solved, &err) == CF_OK,
+          "%s: interior point: %s", what, err.msg);
+    CHECK(solved && info.newton <= 60,
+          "%s: interior point converged (%d iterations)", what, info.newton);
+    {
+        double diff = 0.0, scale = 0.0;
+        for (int j = 0; j < n; j++) {
+            diff = fmax(diff, fabs(bd[j] - p.qp.b[j]));
+            scale = fmax(scale, fabs(bd[j]));
+        }
+        CHECK(diff <= 1e-5 * scale,
+              "%s: interior point differs by %.3g (scale %.3g)", what, diff,
+              scale);
+        CHECK(kkt_of(&p.qp).primal <= 1e-12,
+              "%s: interior point keeps the bounds (%.3g)", what,
+              kkt_of(&p.qp).primal);
+    }
     /* the full driver warm-started from the dual answer agrees at once */
     memcpy(p.qp.b, bd, sizeof(double) * (size_t)n);
     p.qp.use_dual = 1;
