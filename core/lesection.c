@@ -177,6 +177,16 @@ run_le(cf_smoother *sm, const struct cf_airfoil *af,
         sm->fixed[info->k2_lower - 1] = 1;
     sm->order_le = info->k2_lower - 1;
     sm->order_slope = s->caller_slope;
+    /* neighbours whose x ties (or runs backwards) in the caller's frame
+     * stay as they are: moved, rounding in that frame could break the tie
+     * the other way and the result would read back with another LE */
+    for (int i = 0; s->caller_slope != 0.0 && i + 1 < n; i++) {
+        double sign = i < sm->order_le ? -1.0 : 1.0;
+        double gap_c = sign * ((sm->y[i + 1] - sm->y[i]) -
+                               s->caller_slope * (sm->t[i + 1] - sm->t[i]));
+        if (!(gap_c > 0.0))
+            sm->fixed[i] = sm->fixed[i + 1] = 1;
+    }
     st = cf__fit_load_rows(sm, err);
     if (st != CF_OK)
         return st;
