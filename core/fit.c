@@ -26,6 +26,9 @@
 #define EPS_REL_TOL 1e-6    /* |E / epsilon - 1| */
 #define LN10 2.302585092994046
 #define PRE_SEARCH_QPS 16 /* QPs the relaxed start may take */
+/* E outside its bracket's values by more than this (in ln E): the QPs do
+ * not resolve E finer (CF_ACCURACY_LIMIT). */
+#define E_NOISE 1e-7
 /* meet_epsilon moves an iterate at most this far above epsilon (relative
  * E) */
 #define INTERP_GAP 1e-3
@@ -578,7 +581,7 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
        double fb, struct cf_step_info *info, struct cf_error *err)
 {
     int side = 0;
-    double s = sb, e = 0.0;
+    double s = sb, e = 0.0, ta = fa, tb = fb; /* f at the bracket's ends */
     while (budget_left(sm)) {
         double fa_c = isfinite(fa) ? fa : 50.0,
                fb_c = isfinite(fb) ? fb : -50.0;
@@ -595,8 +598,10 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
             info->outcome = CF_REACHED;
             return CF_OK;
         }
-        if (fabs(sb - sa) < BRACKET_MIN * fmax(1.0, fabs(s))) {
-            /* E jumps across a bracket shrunk to rounding: a QP stopped
+        if (f > ta + E_NOISE || f < tb - E_NOISE ||
+            fabs(sb - sa) < BRACKET_MIN * fmax(1.0, fabs(s))) {
+            /* E falls outside the bracket's values (it decreases in rho)
+             * or jumps across a bracket shrunk to rounding: a QP stopped
              * at a working set that meets the tolerances but is not
              * optimal (a near-zero multiplier of the wrong sign along a
              * direction the objective hardly sees, which moves E), or one
@@ -609,13 +614,13 @@ refine(cf_smoother *sm, double epsilon, double sa, double fa, double sb,
         }
         if (f > 0.0) {
             sa = s;
-            fa = f;
+            fa = ta = f;
             if (side == -1)
                 fb *= 0.5;
             side = -1;
         } else {
             sb = s;
-            fb = f;
+            fb = tb = f;
             if (side == 1)
                 fa *= 0.5;
             side = 1;
