@@ -494,7 +494,12 @@ cf__qp_solve_interior(struct cf__qp *qp, const struct cf__qp_settings *s,
          * less than the primal tolerance */
         if (it == 0)
             mu0 = mu;
-        if (pr <= s->eps_primal && mu <= MU_DROP * mu0 && move <= MOVE_TOL) {
+        /* converged: with equality rows only, the KKT conditions to the
+         * tolerances; else the complementarity has dropped and b stopped
+         * moving */
+        bool kkt = sides == 0 && pr <= s->eps_primal && dr <= s->eps_dual;
+        if (kkt ||
+            (pr <= s->eps_primal && mu <= MU_DROP * mu0 && move <= MOVE_TOL)) {
             *solved = true;
             break;
         }

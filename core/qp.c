@@ -321,6 +321,14 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
         st = cf__qp_solve_equality(qp, s, info, &solved, err);
         if (st != CF_OK || solved)
             return st;
+        /* equality rows only, the refinement did not settle (dependent
+         * rows): the interior-point stage's regularised block, no
+         * working set to find */
+        int fact0 = info->factorizations;
+        memset(info, 0, sizeof *info);
+        st = cf__qp_solve_interior(qp, s, info, &solved, err);
+        info->factorizations += fact0;
+        return st;
     }
     if (qp->use_dual == 1 && bounded) {
         st = cf__qp_solve_dual(qp, s, info, &solved, err);
