@@ -350,17 +350,8 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
                 return st;
         }
     }
-    st = interior_then_polish(qp, s, info, &solved, err);
-    if (st != CF_OK || solved)
-        return st;
-    /* the interior-point iterate keeps its bounds up to its primal
-     * residual; the primal stage, exact from a feasible point, may still
-     * finish it; otherwise that iterate stands (outcome MAX_ITER, the
-     * caller judges its residual) */
-    if (info->primal_res <= IPM_ACCEPT * s->eps_primal)
-        return CF_OK;
-    struct cf__qp_info ipm_info = *info;
-    memcpy(qp->dual_z, qp->b, sizeof(double) * (size_t)n);
+    /* the primal stage, exact from a feasible point: cheap where the
+     * guesses only cycled on a few coupled rows */
     if (!qp->has_feas && qp->feas_source)
         qp->feas_source(qp->feas_ctx);
     if (qp->has_feas) {
@@ -372,9 +363,10 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
         info->newton += newton0;
         if (solved)
             return CF_OK;
-        ipm_info.factorizations = info->factorizations;
     }
-    memcpy(qp->b, qp->dual_z, sizeof(double) * (size_t)n);
-    *info = ipm_info;
-    return CF_OK;
+    /* the interior-point stage; its iterate keeps every bound up to its
+     * primal residual and stands when not finished (outcome MAX_ITER,
+     * the caller judges the residual) */
+    (void)n;
+    return interior_then_polish(qp, s, info, &solved, err);
 }
