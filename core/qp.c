@@ -3,13 +3,14 @@
  * share (banded products, the factorization that keeps leading columns).
  *
  * cf__qp_solve runs the stages in turn until one finishes: the equality
- * fast path (no inequality rows), the dual active-set method (first for
- * the least-distance QPs of the n0 search), the primal-dual active-set
- * method (warm-started: the stage of the epsilon search), the dual method
- * again when its guesses cycle, then the interior-point method of
- * interior_point.c polished by the primal-dual method from the working
- * set it identifies, and last the primal active-set method from a
- * feasible point. No stage gives up with an error: an unfinished QP
+ * fast path (no inequality rows; when it does not settle, the
+ * interior-point stage's regularised block), the dual active-set method
+ * (first for the least-distance QPs of the n0 search), the primal-dual
+ * active-set method (warm-started: the stage of the epsilon search), the
+ * dual method again when its guesses cycle, the primal active-set method
+ * from a feasible point, and last the interior-point method of
+ * interior_point.c, polished by the primal-dual method from the working
+ * set it identifies. No stage gives up with an error: an unfinished QP
  * returns its best iterate with outcome MAX_ITER and its residuals, and
  * the fit layer decides (core/README.md).
  */
