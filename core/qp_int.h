@@ -12,10 +12,10 @@
  * subproblems are solved by iterative refinement of the regularised KKT
  * system (one banded Cholesky of H + C_W'M C_W each), which tolerates the
  * linearly dependent and implicit equalities of method.md 2.5; when their
- * guesses cycle (hundreds of nearly dependent rows binding at once), a
- * primal-dual interior-point method (Mehrotra), polished by the
- * active-set method from the working set it identifies; last a primal
- * active-set method from a caller-supplied feasible point.
+ * guesses cycle, a primal active-set method from a caller-supplied
+ * feasible point, and last (hundreds of nearly dependent rows binding at
+ * once) a primal-dual interior-point method (Mehrotra), polished by the
+ * active-set method from the working set it identifies.
  * All storage is allocated by the owner once (cf__qp_size); solves never
  * allocate. Warm starts: b, the multipliers and the penalties are kept
  * between solves.
