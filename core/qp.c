@@ -23,10 +23,6 @@
 
 #define W CF__QP_ROW_WIDTH
 #define LD CF__QP_LDAB
-#define IPM_ACCEPT                                                             \
-    1e4 /* an unfinished interior-point iterate within this
-                        * many primal tolerances (1e-9 of the data) is
-                        * taken as it is */
 
 static size_t
 align8(size_t bytes)
@@ -306,7 +302,6 @@ enum cf_status
 cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
              struct cf__qp_info *info, struct cf_error *err)
 {
-    int n = qp->n;
     double hscale = cf__qp_diag_max(qp);
     if (!(hscale > 0.0) || !isfinite(hscale))
         return CF_ERROR(err, CF_ENUMERIC,
@@ -368,6 +363,5 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
     /* the interior-point stage; its iterate keeps every bound up to its
      * primal residual and stands when not finished (outcome MAX_ITER,
      * the caller judges the residual) */
-    (void)n;
     return interior_then_polish(qp, s, info, &solved, err);
 }
