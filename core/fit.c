@@ -38,6 +38,8 @@
 /* Rounding of a weighted jump (row entries <= 1, decaying), per unit of
  * max |v|. */
 #define BOUND_ROUNDING (2e3 * DBL_EPSILON)
+/* Rounding of a spline value from its interpolant, per unit of max |v|. */
+#define STATION_ROUNDING (1e3 * DBL_EPSILON)
 /* LE step: gaps of x at least this times the growth of y^2 (1/2, with
  * margin). */
 #define LE_FARTHEST 0.55
@@ -972,6 +974,15 @@ cf__fit_keeps_bounds(cf_smoother *sm, const double *v)
     for (int i = 0; sm->order_le >= 0 && i + 1 < n; i++) {
         double sign = i < sm->order_le ? -1.0 : 1.0;
         if (!(sign * (v[i + 1] - v[i]) > 0.0))
+            return false;
+    }
+    /* exact-mode stations (11): the spline through v (its coefficients
+     * are in scratch2 now) keeps the value there */
+    for (int k = 0; k < sm->n_exact; k++) {
+        double fy = 0.0, fv = 0.0;
+        cf__spline_eval(&sm->sp, sm->ay, sm->exact_t[k], &fy, NULL, NULL);
+        cf__spline_eval(&sm->sp, sm->scratch2, sm->exact_t[k], &fv, NULL, NULL);
+        if (!(fabs(fv - fy) <= STATION_ROUNDING * (vs > vv ? vs : vv)))
             return false;
     }
     return true;

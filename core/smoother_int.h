@@ -102,7 +102,8 @@ struct cf_smoother {
 /* Whether values v keep the promises of the step (method.md 2.4): every
  * jump within its bound (12) and the knot-reduced jumps zero (13), to
  * 1e-9 of the largest bound plus the rounding of a jump evaluated in
- * double (2e3 eps of the largest |v|). Uses scratch1, scratch2. O(n). */
+ * double (2e3 eps of the largest |v|), exact-mode stations (11) to 1e3
+ * eps of it, and the LE step's x order. Uses scratch1, scratch2. O(n). */
 bool cf__fit_keeps_bounds(cf_smoother *sm, const double *v);
 
 /* Makes sm->v keep the step's promises (cf__fit_keeps_bounds): when it
