@@ -193,14 +193,17 @@ mark_changed(const double *before, const double *after, int n,
 /* One upper or lower step by its method into y_out. */
 static enum cf_status
 surface_step(cf_smoother *sm, const struct cf_airfoil *af,
-             const struct recipe_step *step, double *y_out,
+             const struct recipe_step *step, double caller_slope, double *y_out,
              struct cf_step_info *info, struct cf_cdisc_info *cinfo,
              struct cf_error *err)
 {
     memset(cinfo, 0, sizeof *cinfo);
     switch (step->method) {
-    case RECIPE_CFACS:
-        return cf_smoother_surface(sm, af, &step->surf, y_out, info, err);
+    case RECIPE_CFACS: {
+        struct cf_surface_settings surf = step->surf;
+        surf.caller_slope = caller_slope;
+        return cf_smoother_surface(sm, af, &surf, y_out, info, err);
+    }
     case RECIPE_SMOOTHING_SPLINE:
         return cf_smoother_smoothing_spline(sm, af, &step->spline, y_out, info,
                                             err);
@@ -251,7 +254,11 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
             bool upper = step->surface == RECIPE_UPPER;
             struct run_surface *s = upper ? u : l;
             double *tmp = upper ? tmp_u : tmp_l;
-            st = surface_step(sm, &af, step, tmp, info, &r->cdisc[k], err);
+            double slope = r->transform.rotated && r->transform.axis_x > 0.0
+                               ? r->transform.axis_y / r->transform.axis_x
+                               : 0.0;
+            st = surface_step(sm, &af, step, slope, tmp, info, &r->cdisc[k],
+                              err);
             if (st != CF_OK)
                 break;
             if (obs && obs->step_done) {

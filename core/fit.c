@@ -169,6 +169,7 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     cf__qp_reset(&sm->qp, n, CF__FIT_ROWS(n));
     sm->order_le = -1;
     sm->order_slope = 0.0;
+    sm->surf_slope = 0.0;
     sm->qp.has_feas = 0;
     sm->qp.feas_source = feasible_start_now;
     sm->qp.feas_ctx = sm;
@@ -306,9 +307,44 @@ row_in_frozen(const cf_smoother *sm, int first, int last)
  * surfaces and the LE point stays the foremost. The rows are differences
  * of two collocation rows: at most 5 consecutive columns, like the jump
  * rows, and v = y (the change 0) keeps every one of them strictly. */
+/* A surface step in a rotated caller's frame: near the LE the pairs that
+ * keep_le_rule (surface.c) left free keep 0.1 of their caller gap
+ * g = dx - slope dv (dx fixed): slope (v_{i+1} - v_i) <= slope dy + 0.9 g,
+ * a row of 5 consecutive columns in either basis, kept by v = y. */
+static int
+load_surface_order_rows(cf_smoother *sm, int m)
+{
+    struct cf__qp *qp = &sm->qp;
+    const struct cf__spline *sp = sm->basis;
+    double k = sm->surf_slope;
+    for (int i = 0; k != 0.0 && i + 1 < sm->n; i++) {
+        if (sm->fixed[i] && sm->fixed[i + 1])
+            continue;
+        double dx = sm->xsurf[i + 1] - sm->xsurf[i];
+        double dy = sm->y[i + 1] - sm->y[i];
+        if (!(fabs(k * dy) >= 1e-2 * dx))
+            continue;
+        double g = dx - k * dy;
+        int c0 = sp->col_start[i], c1 = sp->col_start[i + 1];
+        if (!(g > 0.0) || c1 < c0 || c1 + 4 - c0 > CF__QP_ROW_WIDTH)
+            continue;
+        double e[CF__QP_ROW_WIDTH] = {0.0};
+        for (int j = 0; j < 4; j++) {
+            e[c1 - c0 + j] += k * sp->col[4 * (i + 1) + j];
+            e[j] -= k * sp->col[4 * i + j];
+        }
+        /* variables: the change (n0 = 0) or the values (reduced basis) */
+        double hi = (1.0 - CF__LE_MIN_GAP) * g + (sm->n0 > 0 ? k * dy : 0.0);
+        set_row(qp, m++, c0, e, c1 + 4 - c0, 1.0, -HUGE_VAL, hi);
+    }
+    return m;
+}
+
 static int
 load_order_rows(cf_smoother *sm, int m)
 {
+    if (sm->surf_slope != 0.0 && sm->order_le < 0)
+        return load_surface_order_rows(sm, m);
     if (sm->order_le < 0 || sm->n0 > 0)
         return m;
     struct cf__qp *qp = &sm->qp;
@@ -974,6 +1010,15 @@ cf__fit_keeps_bounds(cf_smoother *sm, const double *v)
     for (int i = 0; sm->order_le >= 0 && i + 1 < n; i++) {
         double sign = i < sm->order_le ? -1.0 : 1.0;
         if (!(sign * (v[i + 1] - v[i]) > 0.0))
+            return false;
+    }
+    for (int i = 0; sm->surf_slope != 0.0 && sm->order_le < 0 && i + 1 < n;
+         i++) {
+        double dx = sm->xsurf[i + 1] - sm->xsurf[i];
+        double dy = sm->y[i + 1] - sm->y[i];
+        if (fabs(sm->surf_slope * dy) >= 1e-2 * dx &&
+            dx - sm->surf_slope * dy > 0.0 &&
+            !(dx - sm->surf_slope * (v[i + 1] - v[i]) > 0.0))
             return false;
     }
     /* exact-mode stations (11): the spline through v (its coefficients

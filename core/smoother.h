@@ -92,6 +92,11 @@ struct cf_surface_settings {
     int max_qp_solves;    /* budget of QP solves for the step */
     double time_limit_ms; /* wall-time budget of the epsilon
                                   * search, ms; 0 = none */
+    double caller_slope;  /* as in cf_le_settings: the caller's frame is
+                           * this one rotated (x_caller ~ x - slope y);
+                           * near the LE, where that makes x depend on y,
+                           * the order of x there is kept, so the result
+                           * reads back with the same LE (0: none) */
 };
 
 /* One LE section step (paper Steps 4-6). */

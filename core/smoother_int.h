@@ -82,6 +82,9 @@ struct cf_smoother {
                                 * after); -1: no ordering rows */
     double order_slope;             /* ... and in the caller's frame, x -
                                 * order_slope y (cf_le_settings) */
+    double *xsurf;                  /* surface step: x - x_LE of the points */
+    double surf_slope;              /* ... and its caller's frame slope
+                                * (cf_surface_settings); 0: none */
     double exact_t[CF_MAX_STATIONS + 1]; /* their sites */
     int n0;                        /* first reduced row, 1-based; 0 = none */
     int qp_solves, factorizations; /* counters of the current step */

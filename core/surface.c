@@ -60,6 +60,8 @@ check_settings(const struct cf_surface_settings *s, struct cf_error *err)
         return CF_ERROR(err, CF_EINVAL, "max_qp_solves must be >= 1");
     if (!isfinite(s->time_limit_ms) || s->time_limit_ms < 0.0)
         return CF_ERROR(err, CF_EINVAL, "time_limit_ms must be >= 0");
+    if (!isfinite(s->caller_slope))
+        return CF_ERROR(err, CF_EINVAL, "caller_slope must be finite");
     return CF_OK;
 }
 
@@ -108,6 +110,30 @@ setup_constraints(cf_smoother *sm, const struct cf_surface_settings *s,
             sm->fixed[idx] = 1;
         else if (inside)
             sm->exact_t[sm->n_exact++] = pow(xs, me->abar);
+    }
+}
+
+/* A rotated caller's frame (method.md 1): there x_caller ~ x - slope y
+ * changes with y, and the re-read of the result must find the same LE.
+ * Near the LE (where |slope dy| >= 1e-2 dx) a pair whose caller x does not
+ * increase is fixed as it is, and the others keep their caller gap
+ * (fit.c's ordering rows); a point the step could make farther from the
+ * TE midpoint than the LE (y^2 within 0.1 % of 2x - x^2) is fixed. */
+static void
+keep_le_rule(cf_smoother *sm, const double *xr, double slope)
+{
+    int n = sm->n;
+    memcpy(sm->xsurf, xr, sizeof(double) * (size_t)n);
+    sm->surf_slope = slope;
+    if (slope == 0.0)
+        return;
+    for (int i = 1; i < n; i++) {
+        double dx = xr[i] - xr[i - 1], dy = sm->y[i] - sm->y[i - 1];
+        if (fabs(slope * dy) >= 1e-2 * dx && !(dx - slope * dy > 0.0))
+            sm->fixed[i - 1] = sm->fixed[i] = 1;
+        double lim = 2.0 * xr[i] - xr[i] * xr[i];
+        if (sm->y[i] * sm->y[i] >= 0.999 * lim)
+            sm->fixed[i] = 1;
     }
 }
 
@@ -250,6 +276,7 @@ run_surface(cf_smoother *sm, const struct cf_airfoil *af,
             return st;
     }
     setup_constraints(sm, s, me, &o, info);
+    keep_le_rule(sm, xr, s->caller_slope);
     bool too_small;
     st = choose_n0(sm, s, info, &too_small, err);
     if (st != CF_OK)
