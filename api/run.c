@@ -227,6 +227,11 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
         st = sm ? CF_ERROR(err, CF_ENOMEM, "cannot allocate the run")
                 : (err ? err->code : CF_ENOMEM);
     r->all_reached = true;
+    /* the caller's frame, where the result is read back, is the normalized
+     * one rotated: its slope goes to every CFACS step (core/smoother.h) */
+    double slope = r->transform.rotated && r->transform.axis_x > 0.0
+                       ? r->transform.axis_y / r->transform.axis_x
+                       : 0.0;
     for (int k = 0; st == CF_OK && k < recipe->n_steps; k++) {
         const struct recipe_step *step = &recipe->steps[k];
         struct cf_airfoil af = {u->n, u->x, u->y, l->n, l->x, l->y};
@@ -237,8 +242,7 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
             /* the caller's frame, where the result is read back, must
              * keep the LE foremost too */
             struct cf_le_settings le = step->le;
-            if (r->transform.rotated && r->transform.axis_x > 0.0)
-                le.caller_slope = r->transform.axis_y / r->transform.axis_x;
+            le.caller_slope = slope;
             st = cf_smoother_le(sm, &af, &le, tmp_u, tmp_l, info, err);
             if (st != CF_OK)
                 break;
@@ -254,9 +258,6 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
             bool upper = step->surface == RECIPE_UPPER;
             struct run_surface *s = upper ? u : l;
             double *tmp = upper ? tmp_u : tmp_l;
-            double slope = r->transform.rotated && r->transform.axis_x > 0.0
-                               ? r->transform.axis_y / r->transform.axis_x
-                               : 0.0;
             st = surface_step(sm, &af, step, slope, tmp, info, &r->cdisc[k],
                               err);
             if (st != CF_OK)

@@ -47,19 +47,6 @@
 #define PENALTY_RETRIES 3 /* factorizations with weaker penalties ... */
 #define PENALTY_CUT 1e-2  /* ... each this factor weaker */
 
-/* max without libm's NaN handling (fmax is a library call at -O2) */
-static inline double
-dmax(double a, double b)
-{
-    return a > b ? a : b;
-}
-
-static inline double
-dmin(double a, double b)
-{
-    return a < b ? a : b;
-}
-
 static double
 row_dot(const struct cf__qp *qp, int i, const double *x)
 {
@@ -72,7 +59,7 @@ row_norm1(const struct cf__qp *qp, int i)
     const double *row = qp->row + W * i;
     double s = 0.0;
     for (int a = 0; a < cf__qp_row_width(qp, i); a++)
-        s = dmax(s, fabs(row[a]));
+        s = cf__qp_max(s, fabs(row[a]));
     return s;
 }
 
@@ -166,7 +153,7 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
         cf__qp_band_times(qp->h, n, qp->b, g);
         double gscale = 0.0;
         for (int j = 0; j < n; j++) {
-            gscale = dmax(gscale, fabs(g[j]) + fabs(qp->q[j]));
+            gscale = cf__qp_max(gscale, fabs(g[j]) + fabs(qp->q[j]));
             g[j] += qp->q[j];
         }
         double res = 0.0;
@@ -174,14 +161,14 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
             if (qp->act[i] == 0)
                 continue;
             cf__qp_row_axpy(qp, i, qp->y[i], g);
-            gscale = dmax(gscale, fabs(qp->y[i]) * row_norm1(qp, i));
+            gscale = cf__qp_max(gscale, fabs(qp->y[i]) * row_norm1(qp, i));
             double r = row_dot(qp, i, qp->b) - target(qp, i);
             qp->cb[i] = r;
-            res = dmax(res, fabs(r));
+            res = cf__qp_max(res, fabs(r));
         }
         double gres = 0.0;
         for (int j = 0; j < n; j++) {
-            gres = dmax(gres, fabs(g[j]));
+            gres = cf__qp_max(gres, fabs(g[j]));
             rhs[j] = -g[j];
         }
         /* at least one solve: the stationarity test is relative to terms
@@ -202,8 +189,8 @@ solve_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
         for (int i = 0; i < qp->m; i++)
             if (qp->act[i] != 0)
                 qp->y[i] += qp->pmu[i] * (row_dot(qp, i, rhs) + qp->cb[i]);
-        double score = dmax(res / dmax(s->eps_primal, 1e-300),
-                            gres / dmax(1e-11 * gscale, 1e-300));
+        double score = cf__qp_max(res / cf__qp_max(s->eps_primal, 1e-300),
+                                  gres / cf__qp_max(1e-11 * gscale, 1e-300));
         slow = score > 0.5 * prev ? slow + 1 : 0;
         if (slow >= 6)
             break;
@@ -236,7 +223,7 @@ update_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
     double ymax = 0.0;
     for (int i = 0; i < qp->m; i++)
         if (qp->act[i] != 2)
-            ymax = dmax(ymax, fabs(qp->y[i]));
+            ymax = cf__qp_max(ymax, fabs(qp->y[i]));
     double ytol = YTOL * loose * ymax, ptol = PTOL * s->eps_primal * loose;
     int changes = 0, worst = -1, worst_kind = 0;
     double worst_score = 0.0;
@@ -257,9 +244,10 @@ update_working_set(struct cf__qp *qp, const struct cf__qp_settings *s,
              * left free, it flips in and out in the exact phase */
             double pt = ptol;
             if (loose > 1.0)
-                pt = dmax(PTOL * s->eps_primal,
-                          dmin(ptol, LOOSE_REL * dmax(fabs(qp->hi[i]),
-                                                      fabs(qp->lo[i]))));
+                pt = cf__qp_max(
+                    PTOL * s->eps_primal,
+                    cf__qp_min(ptol, LOOSE_REL * cf__qp_max(fabs(qp->hi[i]),
+                                                            fabs(qp->lo[i]))));
             if (v > qp->hi[i] + pt)
                 na = 1, score = v - qp->hi[i], kind = 2;
             else if (v < qp->lo[i] - pt)
@@ -308,7 +296,7 @@ cf__qp_final_residuals(struct cf__qp *qp, struct cf__qp_info *info)
     double pr = 0.0;
     for (int i = 0; i < qp->m; i++) {
         double v = row_dot(qp, i, qp->b);
-        pr = dmax(pr, dmax(v - qp->hi[i], qp->lo[i] - v));
+        pr = cf__qp_max(pr, cf__qp_max(v - qp->hi[i], qp->lo[i] - v));
     }
     cf__qp_band_times(qp->h, n, qp->b, qp->g);
     for (int j = 0; j < n; j++)
@@ -318,7 +306,7 @@ cf__qp_final_residuals(struct cf__qp *qp, struct cf__qp_info *info)
             cf__qp_row_axpy(qp, i, qp->y[i], qp->g);
     double dr = 0.0;
     for (int j = 0; j < n; j++)
-        dr = dmax(dr, fabs(qp->g[j]));
+        dr = cf__qp_max(dr, fabs(qp->g[j]));
     info->primal_res = pr > 0.0 ? pr : 0.0;
     info->dual_res = dr;
 }
@@ -396,11 +384,11 @@ cf__qp_solve_equality(struct cf__qp *qp, const struct cf__qp_settings *s,
         qp->g[j] += qp->q[j];
     for (int i = 0; i < qp->m; i++)
         if (qp->act[i] == 2) {
-            pr = dmax(pr, fabs(row_dot(qp, i, qp->b) - qp->lo[i]));
+            pr = cf__qp_max(pr, fabs(row_dot(qp, i, qp->b) - qp->lo[i]));
             cf__qp_row_axpy(qp, i, qp->y[i], qp->g);
         }
     for (int j = 0; j < qp->n; j++)
-        dr = dmax(dr, fabs(qp->g[j]));
+        dr = cf__qp_max(dr, fabs(qp->g[j]));
     info->primal_res = pr;
     info->dual_res = dr;
     info->outcome = CF__QP_SOLVED;
@@ -469,7 +457,7 @@ violation_at(const struct cf__qp *qp, const double *x)
     double v = 0.0;
     for (int i = 0; i < qp->m; i++) {
         double c = row_dot(qp, i, x);
-        v = dmax(v, dmax(c - qp->hi[i], qp->lo[i] - c));
+        v = cf__qp_max(v, cf__qp_max(c - qp->hi[i], qp->lo[i] - c));
     }
     return v;
 }
@@ -513,7 +501,7 @@ release_worst(struct cf__qp *qp)
     double ymax = 0.0, worst = 0.0;
     int wi = -1;
     for (int i = 0; i < qp->m; i++)
-        ymax = dmax(ymax, fabs(qp->y[i]));
+        ymax = cf__qp_max(ymax, fabs(qp->y[i]));
     for (int i = 0; i < qp->m; i++) {
         double wrong = qp->act[i] == 1    ? -qp->y[i]
                        : qp->act[i] == -1 ? qp->y[i]
@@ -562,8 +550,8 @@ cf__qp_solve_primal(struct cf__qp *qp, const struct cf__qp_settings *s,
         double pmax = 0.0, xmax = 0.0;
         for (int j = 0; j < n; j++) {
             p[j] = qp->b[j] - x[j];
-            pmax = dmax(pmax, fabs(p[j]));
-            xmax = dmax(xmax, fabs(x[j]));
+            pmax = cf__qp_max(pmax, fabs(p[j]));
+            xmax = cf__qp_max(xmax, fabs(x[j]));
         }
         /* a step at rounding level is no step: blocking it row by row
          * would only grow the working set with degenerate rows */

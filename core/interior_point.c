@@ -48,18 +48,6 @@
 /* Row kinds. */
 enum { ROW_FREE = 0, ROW_EQ, ROW_LO, ROW_HI, ROW_BOX };
 
-static inline double
-dmax(double a, double b)
-{
-    return a > b ? a : b;
-}
-
-static inline double
-dmin(double a, double b)
-{
-    return a < b ? a : b;
-}
-
 /* The per-row arrays of the stage, bound to qp->ipm. */
 struct ipm_rows {
     double *sl, *su, *zl, *zu; /* slacks and multipliers per side */
@@ -179,7 +167,7 @@ dual_residual(struct cf__qp *qp, const struct ipm_rows *r, double *rd)
     }
     double mx = 0.0;
     for (int j = 0; j < qp->n; j++)
-        mx = dmax(mx, fabs(rd[j]));
+        mx = cf__qp_max(mx, fabs(rd[j]));
     return mx;
 }
 
@@ -192,17 +180,17 @@ primal_residual(const struct cf__qp *qp, const struct ipm_rows *r)
         double c = r->cb[i];
         switch (r->kind[i]) {
         case ROW_EQ:
-            mx = dmax(mx, fabs(c - r->target[i]));
+            mx = cf__qp_max(mx, fabs(c - r->target[i]));
             break;
         case ROW_LO:
-            mx = dmax(mx, fabs(c - r->sl[i] - r->lo[i]));
+            mx = cf__qp_max(mx, fabs(c - r->sl[i] - r->lo[i]));
             break;
         case ROW_HI:
-            mx = dmax(mx, fabs(c + r->su[i] - r->hi[i]));
+            mx = cf__qp_max(mx, fabs(c + r->su[i] - r->hi[i]));
             break;
         case ROW_BOX:
-            mx = dmax(mx, fabs(c - r->sl[i] - r->lo[i]));
-            mx = dmax(mx, fabs(c + r->su[i] - r->hi[i]));
+            mx = cf__qp_max(mx, fabs(c - r->sl[i] - r->lo[i]));
+            mx = cf__qp_max(mx, fabs(c + r->su[i] - r->hi[i]));
             break;
         default:
             break;
@@ -226,7 +214,7 @@ factor(struct cf__qp *qp, const struct ipm_rows *r, double hscale,
                 cf__qp_add_row_outer(qp, qp->k, i, r->sig[i]);
         double kmax = 0.0;
         for (int j = 0; j < n; j++)
-            kmax = dmax(kmax, qp->k[LD * j]);
+            kmax = cf__qp_max(kmax, qp->k[LD * j]);
         for (int j = 0; j < n; j++)
             qp->k[LD * j] += reg;
         info->factorizations++;
@@ -234,7 +222,7 @@ factor(struct cf__qp *qp, const struct ipm_rows *r, double hscale,
         cf_error_init(&local);
         if (cf__linalg_band_cholesky(n, CF__QP_KD, qp->k, LD, &local) == CF_OK)
             return CF_OK;
-        reg = reg > 0.0 ? reg * 100.0 : 1e-14 * dmax(kmax, hscale);
+        reg = reg > 0.0 ? reg * 100.0 : 1e-14 * cf__qp_max(kmax, hscale);
         if (!isfinite(reg))
             break;
     }
@@ -295,10 +283,10 @@ direction(struct cf__qp *qp, struct ipm_rows *r, const double *rd,
             double re = r->cb[i] - r->target[i];
             double v = cf__qp_row_value(qp, i, db) + re;
             r->dlam[i] += r->sig[i] * v;
-            worst = dmax(worst, fabs(v));
-            scale = dmax(scale, fabs(re));
+            worst = cf__qp_max(worst, fabs(v));
+            scale = cf__qp_max(scale, fabs(re));
         }
-        if (worst <= 1e-14 * dmax(scale, 1e-300))
+        if (worst <= 1e-14 * cf__qp_max(scale, 1e-300))
             break;
     }
     /* the rows' directions from db */
@@ -332,7 +320,7 @@ eq_residual(const struct cf__qp *qp, const struct ipm_rows *r, const double *b,
         double v = cf__qp_row_value(qp, i, b) - r->target[i];
         if (a != 0.0)
             v += a * cf__qp_row_value(qp, i, qp->d);
-        mx = dmax(mx, fabs(v));
+        mx = cf__qp_max(mx, fabs(v));
     }
     return mx;
 }
@@ -346,15 +334,15 @@ max_step(const struct cf__qp *qp, const struct ipm_rows *r)
         int kd = r->kind[i];
         if (kd == ROW_LO || kd == ROW_BOX) {
             if (r->dsl[i] < 0.0)
-                a = dmin(a, -r->sl[i] / r->dsl[i]);
+                a = cf__qp_min(a, -r->sl[i] / r->dsl[i]);
             if (r->dzl[i] < 0.0)
-                a = dmin(a, -r->zl[i] / r->dzl[i]);
+                a = cf__qp_min(a, -r->zl[i] / r->dzl[i]);
         }
         if (kd == ROW_HI || kd == ROW_BOX) {
             if (r->dsu[i] < 0.0)
-                a = dmin(a, -r->su[i] / r->dsu[i]);
+                a = cf__qp_min(a, -r->su[i] / r->dsu[i]);
             if (r->dzu[i] < 0.0)
-                a = dmin(a, -r->zu[i] / r->dzu[i]);
+                a = cf__qp_min(a, -r->zu[i] / r->dzu[i]);
         }
     }
     return a;
@@ -386,12 +374,12 @@ start_point(struct cf__qp *qp, struct ipm_rows *r, double zscale,
         r->lam[i] = 0.0;
         if (kd == ROW_BOX) {
             double w = hi - lo, fl = 0.1 * w;
-            r->sl[i] = dmax(c - lo, fl);
-            r->su[i] = dmax(hi - c, fl);
+            r->sl[i] = cf__qp_max(c - lo, fl);
+            r->su[i] = cf__qp_max(hi - c, fl);
         } else if (kd == ROW_LO) {
-            r->sl[i] = dmax(c - lo, dmax(floor_s, 1e-3 * fabs(lo)));
+            r->sl[i] = cf__qp_max(c - lo, cf__qp_max(floor_s, 1e-3 * fabs(lo)));
         } else if (kd == ROW_HI) {
-            r->su[i] = dmax(hi - c, dmax(floor_s, 1e-3 * fabs(hi)));
+            r->su[i] = cf__qp_max(hi - c, cf__qp_max(floor_s, 1e-3 * fabs(hi)));
         }
     }
     /* multipliers balanced with the slacks: s z the same for all sides,
@@ -472,7 +460,7 @@ cf__qp_solve_interior(struct cf__qp *qp, const struct cf__qp_settings *s,
     /* scales: rows in b's units (eps_primal ~ 1e-13 of them), the
      * multipliers in the gradient's */
     double bscale = s->eps_primal * 1e13;
-    double zscale = dmax(s->eps_dual * 1e12, hscale * bscale) * 1e-2;
+    double zscale = cf__qp_max(s->eps_dual * 1e12, hscale * bscale) * 1e-2;
     cf__qp_rows_times(qp, qp->b, r.cb);
     start_point(qp, &r, zscale, 1e-3 * bscale);
     for (int i = 0; i < qp->m; i++)
@@ -551,17 +539,17 @@ cf__qp_solve_interior(struct cf__qp *qp, const struct cf__qp_settings *s,
         double eq_now = eq_residual(qp, &r, qp->b, 0.0);
         for (int cut = 0; cut < 6 && eq_now <= s->eps_primal; cut++) {
             if (eq_residual(qp, &r, qp->b, a) <=
-                dmax(4.0 * eq_now, 0.5 * s->eps_primal))
+                cf__qp_max(4.0 * eq_now, 0.5 * s->eps_primal))
                 break;
             a *= 0.25;
         }
         double dbmax = 0.0, bmax = 0.0;
         for (int j = 0; j < n; j++) {
             qp->b[j] += a * qp->d[j];
-            dbmax = dmax(dbmax, fabs(a * qp->d[j]));
-            bmax = dmax(bmax, fabs(qp->b[j]));
+            dbmax = cf__qp_max(dbmax, fabs(a * qp->d[j]));
+            bmax = cf__qp_max(bmax, fabs(qp->b[j]));
         }
-        move = dbmax / dmax(bmax, 1e-300);
+        move = dbmax / cf__qp_max(bmax, 1e-300);
         for (int i = 0; i < qp->m; i++) {
             int kd = r.kind[i];
             if (kd == ROW_EQ)

@@ -257,6 +257,20 @@ void cf__qp_band_times(const double *h, int n, const double *x, double *out);
 /* Adds w C_i' C_i to the band matrix k. */
 void cf__qp_add_row_outer(const struct cf__qp *qp, double *k, int i, double w);
 
+/* max and min without libm's NaN handling (fmax is a library call at
+ * -O2); shared by the stages. */
+static inline double
+cf__qp_max(double a, double b)
+{
+    return a > b ? a : b;
+}
+
+static inline double
+cf__qp_min(double a, double b)
+{
+    return a < b ? a : b;
+}
+
 /* C_i b for one row. */
 /* Entries of row i inside the variables (5, fewer at the last columns). */
 static inline int
