@@ -79,9 +79,13 @@ static enum cf_status
 assemble_bands(cf_smoother *sm, struct cf_error *err)
 {
     int n = sm->n;
-    int from = sm->n0 > 0 && sm->basis_n0 > 0
+    int from = sm->n0 > 0 && sm->basis_n0 > 0 && !sm->ref_on
                    ? first_changed_column(sm->n0, sm->basis_n0)
                    : 0;
+    if (sm->ref_on) { /* back to the coefficients themselves */
+        sm->ref_on = false;
+        sm->rows_n0 = 0;
+    }
     if (sm->n0 > 0) {
         enum cf_status st = cf__spline_setup_reduced(
             &sm->red, &sm->sp, sm->t, n, sm->n0 - 1,
@@ -163,6 +167,8 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     sm->best_ok = sm->above_ok = sm->record_best = false;
     sm->basis_n0 = -1;
     sm->rows_n0 = 0;
+    sm->ref_on = false;
+    sm->ref_v = NULL;
     sm->basis = &sm->sp;
     sm->nj = n - 4;
     sm->lo_ok = sm->hi_ok = false;
@@ -431,7 +437,8 @@ cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
         int first = sp->col_start[i];
         if (!sm->fixed[i] || row_in_frozen(sm, first, first + 3))
             continue;
-        set_row(qp, m++, first, sp->col + 4 * i, 4, 1.0, sm->e[i], sm->e[i]);
+        double target = sm->n0 > 0 ? sm->y[i] : 0.0;
+        set_row(qp, m++, first, sp->col + 4 * i, 4, 1.0, target, target);
     }
     for (int k = 0; k < sm->n_exact; k++) {
         double d[4][4], f = 0.0;
@@ -442,7 +449,78 @@ cf__fit_load_rows(cf_smoother *sm, struct cf_error *err)
     }
     m = load_order_rows(sm, m);
     qp->m = m;
+    if (sm->ref_on) /* rows of a, shifted to rows of x = a - a_ref */
+        for (int i = 0; i < m; i++) {
+            double r0 = cf__qp_row_value(qp, i, sm->a_ref);
+            if (isfinite(qp->lo[i]))
+                qp->lo[i] -= r0;
+            if (isfinite(qp->hi[i]))
+                qp->hi[i] -= r0;
+        }
     return CF_OK;
+}
+
+/* In a reduced basis (n0 > 0) the variables become x = a - a0, a0 the
+ * coefficients closest to values v (the n0 search's least-distance
+ * solution, else y): the QP's answer is then a small change, solved to
+ * the accuracy of the change rather than of the coefficients. Without it
+ * E(rho) near rho = 1e-8 (a few thousand smooth points) carried the
+ * rounding of coefficients 1e4 times larger than the change, and the
+ * epsilon search saw E jump by a quarter between neighbouring rho. The
+ * terms q, qf, qfu, e and every row's bounds follow a0 (as they follow
+ * a_y in the full basis). One factorization of B'B. */
+static enum cf_status
+set_reference(cf_smoother *sm, const double *v, struct cf_error *err)
+{
+    struct cf__qp *qp = &sm->qp;
+    const struct cf__spline *sp = sm->basis;
+    int n = sm->n, nv = sp->n;
+    double *a0 = sm->a_ref;
+    memset(a0, 0, sizeof(double) * (size_t)nv);
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < 4 && sp->col_start[i] + j < nv; j++)
+            a0[sp->col_start[i] + j] += sp->col[4 * i + j] * v[i];
+    memcpy(qp->k, sm->p1u, sizeof(double) * LD * (size_t)nv);
+    qp->k_valid = 0;
+    sm->factorizations++;
+    enum cf_status st = cf__linalg_band_cholesky(nv, CF__QP_KD, qp->k, LD, err);
+    if (st == CF_OK)
+        st = cf__linalg_band_cholesky_solve(nv, CF__QP_KD, qp->k, LD, a0, err);
+    if (st != CF_OK)
+        return st;
+    cf__spline_values(sp, a0, sm->scratch1);
+    double dev = 0.0; /* v in the basis' span: x = 0 is v itself */
+    for (int i = 0; i < n; i++)
+        dev = cf__qp_max(dev, fabs(sm->scratch1[i] - v[i]));
+    sm->ref_v = dev <= BOUND_ROUNDING * cf__fit_max_abs(v, n) ? v : NULL;
+    memset(sm->q, 0, sizeof(double) * (size_t)nv);
+    memset(sm->qf, 0, sizeof(double) * (size_t)nv);
+    memset(sm->qfu, 0, sizeof(double) * (size_t)nv);
+    for (int i = 0; i < n; i++) {
+        const double *row = sp->col + 4 * i;
+        int c0 = sp->col_start[i];
+        sm->e[i] = sm->y[i] - sm->scratch1[i];
+        for (int j = 0; j < 4 && c0 + j < nv; j++) {
+            sm->qf[c0 + j] -= sm->w[i] * sm->e[i] * row[j];
+            sm->qfu[c0 + j] -= sm->e[i] * row[j];
+        }
+    }
+    for (int r = 0; r < sm->nj; r++) {
+        double g[5], c0 = 0.0;
+        for (int j = 0; j < 5; j++) {
+            g[j] = sm->dw[r] * sp->jump[5 * r + j];
+            c0 += g[j] * a0[r + j];
+        }
+        for (int j = 0; j < 5; j++)
+            sm->q[r + j] += g[j] * c0;
+    }
+    sm->ref_on = true;
+    sm->rows_n0 = 0; /* every row again, then shifted */
+    st = cf__fit_load_rows(sm, err);
+    memset(qp->b, 0, sizeof(double) * (size_t)nv); /* a = a0 */
+    qp->k_valid = 0;
+    qp->has_feas = 0;
+    return st;
 }
 
 double
@@ -903,6 +981,12 @@ enum cf_status
 cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
                        struct cf_step_info *info, struct cf_error *err)
 {
+    if (sm->n0 > 0) {
+        enum cf_status st0 =
+            set_reference(sm, sm->hi_ok ? sm->v_hi : sm->y, err);
+        if (st0 != CF_OK)
+            return st0;
+    }
     cf__fit_request_feasible_start(sm, sm->hi_ok ? sm->v_hi : NULL);
     double s = info->rho > 0.0 ? log(info->rho) : 0.0;
     sm->best_ok = sm->above_ok = false;
@@ -942,7 +1026,9 @@ cf__fit_request_feasible_start(cf_smoother *sm, const double *v)
     qp->has_feas = 0;
     sm->feas_v = v;
     sm->feas_pending = false;
-    if (sm->basis == &sm->sp) {
+    if (sm->basis == &sm->sp || (v && sm->ref_on && v == sm->ref_v)) {
+        /* x = 0 is v itself: the change of the full basis, or a reduced
+         * basis' reference fitted to v */
         memset(qp->bfeas, 0, sizeof(double) * (size_t)sm->basis->n);
         qp->has_feas = 1;
     } else if (v) {
@@ -974,6 +1060,9 @@ feasible_start_now(void *ctx)
         cf__linalg_band_cholesky_solve(nv, CF__QP_KD, qp->k, LD, qp->bfeas,
                                        NULL) != CF_OK)
         return;
+    if (sm->ref_on)
+        for (int j = 0; j < nv; j++)
+            qp->bfeas[j] -= sm->a_ref[j];
     qp->has_feas = 1;
 }
 

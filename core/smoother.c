@@ -66,13 +66,13 @@ layout(cf_smoother *sm, char *mem, int n_max)
 {
     size_t n = (size_t)n_max, d = sizeof(double), off = 0;
     int m_max = CF__FIT_ROWS(n_max);
-    double **vec[] = {&sm->t,         &sm->y,        &sm->w,
-                      &sm->dw,        &sm->ay,       &sm->c,
-                      &sm->q,         &sm->v,        &sm->aux_a,
-                      &sm->scratch1,  &sm->scratch2, &sm->kap_before,
-                      &sm->kap_after, &sm->qf,       &sm->qfu,
-                      &sm->e,         &sm->v_lo,     &sm->v_hi,
-                      &sm->v_best,    &sm->v_above,  &sm->xsurf};
+    double **vec[] = {
+        &sm->t,         &sm->y,        &sm->w,        &sm->dw,
+        &sm->ay,        &sm->c,        &sm->q,        &sm->v,
+        &sm->aux_a,     &sm->scratch1, &sm->scratch2, &sm->kap_before,
+        &sm->kap_after, &sm->qf,       &sm->qfu,      &sm->e,
+        &sm->v_lo,      &sm->v_hi,     &sm->v_best,   &sm->v_above,
+        &sm->xsurf,     &sm->a_ref};
     for (size_t k = 0; k < sizeof vec / sizeof vec[0]; k++) {
         if (mem)
             *vec[k] = (double *)(void *)(mem + off);

@@ -71,6 +71,10 @@ struct cf_smoother {
     double *q;                      /* G'c0: roughness linear term */
     double *qf, *qfu;               /* fit linear terms -B'We, -B'e */
     double *e;                      /* fit target y - B a0 of the variables */
+    double *a_ref;                  /* a0 of a reduced basis (ref_on) */
+    bool ref_on;                    /* n0 > 0 and the variables are a - a_ref
+                                * (the epsilon search), else a itself */
+    const double *ref_v;            /* the values a_ref was fitted to */
     unsigned char *fixed;           /* 1 where v_i = y_i */
     double *v, *aux_a;              /* result values; coefficients of aux */
     double *scratch1, *scratch2;    /* n-sized scratch */
