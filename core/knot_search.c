@@ -162,8 +162,8 @@ try_n0(cf_smoother *sm, int n0, double target, bool *good,
     sm->feas_pending = false; /* v_lo changes below */
     if (st != CF_OK)
         return st;
-    if (!feasible)
-        e = HUGE_VAL;
+    if (!feasible || (e <= target && !cf__fit_keeps_bounds(sm, sm->v)))
+        e = HUGE_VAL; /* infeasible, or unfinished: no evidence for n0 */
     else if (e <= target) {
         memcpy(sm->v_hi, sm->v, sizeof(double) * (size_t)sm->n);
         sm->hi_ok = true;

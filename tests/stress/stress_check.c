@@ -121,6 +121,7 @@ on_step(void *ctx, int k, const struct recipe_step *step,
     st->n0 = info->n0;
     st->epsilon_achieved = info->epsilon_achieved;
     st->max_abs_change = info->max_abs_change;
+    st->rho = info->rho;
     st->elapsed_ms = info->elapsed_ms;
     st->factorizations = info->factorizations;
     st->qp_solves = info->qp_solves;

@@ -67,6 +67,7 @@ struct stress_step_stat {
     int n0;                        /* reported n0 (0: none) */
     double epsilon_achieved;       /* reported E */
     double max_abs_change;         /* reported max |v - y| */
+    double rho;                    /* reported rho = theta / (1 - theta) */
     double elapsed_ms;             /* reported wall time */
     int factorizations;            /* reported banded factorizations */
     int qp_solves;                 /* reported QP solves */

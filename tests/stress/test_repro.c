@@ -87,6 +87,48 @@ num(const cJSON *o, const char *key)
     return cJSON_IsNumber(v) ? v->valuedouble : NAN;
 }
 
+/* Both say "epsilon too large", and our E at theta -> 0 is the larger:
+ * the independent solver stopped its search at a larger rho (E keeps
+ * rising as rho falls on smooth data). Agreement then means our step,
+ * asked for the independent E with the same n0, reaches it at the
+ * independent rho with the independent change (each to 1e-4). 0 when
+ * so. */
+static int
+check_oracle_floor(const cJSON *oracle, const struct stress_report *rep,
+                   const struct airfoil_json_airfoil *af,
+                   const struct recipe *rc, FILE *out)
+{
+    double e = num(oracle, "epsilon_achieved"), c = num(oracle, "change_max"),
+           rho = num(oracle, "rho");
+    struct recipe again = *rc;
+    if (again.n_steps != 1 || again.steps[0].surface == RECIPE_LE ||
+        !(rho > 0.0))
+        return 1;
+    again.steps[0].surf.epsilon = e;
+    if (num(oracle, "n0") > 0.0) { /* n0 follows epsilon: keep the same */
+        again.steps[0].surf.knot_reduction = CF_KNOTS_FIXED;
+        again.steps[0].surf.n0 = (int)num(oracle, "n0");
+    }
+    struct stress_report *r2 = calloc(1, sizeof *r2);
+    bool kept = r2 && stress_check_run(&af->data, af->normalize, &again, r2);
+    int bad = kept && r2->n_steps == 1 ? 0 : 1;
+    if (!bad) {
+        const struct stress_step_stat *st = &r2->step[0];
+        bool same = st->outcome == CF_REACHED &&
+                    fabs(st->rho / rho - 1.0) <= 1e-4 &&
+                    fabs(st->max_abs_change / c - 1.0) <= 1e-4;
+        fprintf(out,
+                "    oracle: at its E %.10g ours reaches rho %.10g (the "
+                "independent %.10g), max change %.10g (%.10g)%s\n",
+                e, st->rho, rho, st->max_abs_change, c,
+                same ? ": the same solution; E rises further below" : "");
+        bad = same ? 0 : 1;
+    }
+    (void)rep;
+    free(r2);
+    return bad;
+}
+
 /* The independent solution's figures against the step's. */
 static int
 check_oracle(const cJSON *oracle, const struct stress_report *rep, FILE *out)
@@ -188,8 +230,17 @@ run_case(const char *dir, const char *name, double time_limit_ms)
     size_t extra_len = 0;
     FILE *out = open_memstream(&extra, &extra_len);
     const cJSON *oracle = cJSON_GetObjectItemCaseSensitive(c, "oracle");
-    if (rep && oracle && out)
-        bad += check_oracle(oracle, rep, out);
+    if (rep && oracle && out) {
+        bool both_large =
+            rep->n_steps == 1 && rep->step[0].outcome == CF_EPSILON_TOO_LARGE &&
+            !cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(oracle, "reached")) &&
+            rep->step[0].epsilon_achieved >
+                num(oracle, "epsilon_achieved") * (1.0 + 1e-5);
+        if (both_large)
+            bad += check_oracle_floor(oracle, rep, &af, &rc, out);
+        else
+            bad += check_oracle(oracle, rep, out);
+    }
     bool timeout = strcmp(cls->valuestring, "timeout") == 0;
     if (rep && timeout && rep->wall_ms > TIMEOUT_BUDGET_MS && out) {
         fprintf(out, "    took %.1f s (budget %.0f s)\n", rep->wall_ms / 1e3,
@@ -242,8 +293,6 @@ static bool
 is_open(const char *name)
 {
     static const char *const open_cases[] = {
-        "v0273_oracle003_disagreement",
-        "v0279_oracle006_disagreement",
         "v0298_oracle037_disagreement",
     };
     for (size_t k = 0; k < sizeof open_cases / sizeof open_cases[0]; k++)
