@@ -43,6 +43,9 @@
 /* LE step: gaps of x at least this times the growth of y^2 (1/2, with
  * margin). */
 #define LE_FARTHEST 0.55
+/* Caller-x rows for the points whose caller x is within this (of the
+ * chord) of the smallest: the changes of a step stay far below it. */
+#define CALLER_X_RANGE 0.05
 
 /* Adds w row'row (row: width entries from column c0) to the band, only
  * the entries whose lower column is >= from. */
@@ -176,6 +179,7 @@ cf__fit_prepare(cf_smoother *sm, const double *t, const double *y,
     sm->order_le = -1;
     sm->order_slope = 0.0;
     sm->surf_slope = 0.0;
+    sm->gap_sign = 0.0;
     sm->qp.has_feas = 0;
     sm->qp.feas_source = feasible_start_now;
     sm->qp.feas_ctx = sm;
@@ -343,12 +347,60 @@ load_surface_order_rows(cf_smoother *sm, int m)
         double hi = (1.0 - CF__LE_MIN_GAP) * g + (sm->n0 > 0 ? k * dy : 0.0);
         set_row(qp, m++, c0, e, c1 + 4 - c0, 1.0, -HUGE_VAL, hi);
     }
+    /* caller-x rows: every free point near the LE keeps 0.1 of its caller
+     * gap above the smallest caller x (keep_le_rule):
+     * slope v_i <= slope y_i + 0.9 (x_i - slope y_i - xc_min) */
+    for (int i = 0; k != 0.0 && i < sm->n; i++) {
+        double gap = sm->xsurf[i] - k * sm->y[i] - sm->surf_xc_min;
+        if (sm->fixed[i] || !(gap >= 0.0 && gap < CALLER_X_RANGE))
+            continue;
+        double e[4];
+        for (int j = 0; j < 4; j++)
+            e[j] = k * sp->col[4 * i + j];
+        double hi =
+            (1.0 - CF__LE_MIN_GAP) * gap + (sm->n0 > 0 ? k * sm->y[i] : 0.0);
+        set_row(qp, m++, sp->col_start[i], e, 4, 1.0, -HUGE_VAL, hi);
+        /* and no point comes farther from the TE midpoint (1, 0) than the
+         * LE (distance 1), the rule the reader splits at in a rotated
+         * frame: |v_i| <= sqrt(2 x - x^2), keeping 0.1 of the room */
+        double x = sm->xsurf[i], r2 = 2.0 * x - x * x, ay = fabs(sm->y[i]);
+        if (!(r2 > 0.0) || !(ay < sqrt(r2)))
+            continue;
+        double lim = ay + (1.0 - CF__LE_MIN_GAP) * (sqrt(r2) - ay),
+               off = sm->n0 > 0 ? 0.0 : sm->y[i];
+        set_row(qp, m++, sp->col_start[i], sp->col + 4 * i, 4, 1.0, -lim - off,
+                lim - off);
+    }
+    return m;
+}
+
+/* A surface step's crossing rows (surface.c's keep_off_other): where the
+ * other surface is near, the point keeps 0.1 of its room to it:
+ * sign (v_i - y_i) <= 0.9 gap_i, a collocation row, kept by v = y. */
+static int
+load_crossing_rows(cf_smoother *sm, int m)
+{
+    struct cf__qp *qp = &sm->qp;
+    const struct cf__spline *sp = sm->basis;
+    double k = sm->gap_sign;
+    for (int i = 0; i < sm->n; i++) {
+        if (sm->fixed[i] || !(sm->gap_other[i] > 0.0))
+            continue;
+        double e[4];
+        for (int j = 0; j < 4; j++)
+            e[j] = k * sp->col[4 * i + j];
+        double hi = (1.0 - CF__LE_MIN_GAP) * sm->gap_other[i] +
+                    (sm->n0 > 0 ? k * sm->y[i] : 0.0);
+        set_row(qp, m++, sp->col_start[i], e, 4, 1.0, -HUGE_VAL, hi);
+    }
     return m;
 }
 
 static int
 load_order_rows(cf_smoother *sm, int m)
 {
+    if (sm->order_le < 0 && sm->gap_sign != 0.0)
+        m = load_crossing_rows(sm, m);
     if (sm->surf_slope != 0.0 && sm->order_le < 0)
         return load_surface_order_rows(sm, m);
     if (sm->order_le < 0 || sm->n0 > 0)
@@ -1110,6 +1162,20 @@ cf__fit_keeps_bounds(cf_smoother *sm, const double *v)
             !(dx - sm->surf_slope * (v[i + 1] - v[i]) > 0.0))
             return false;
     }
+    for (int i = 0; sm->surf_slope != 0.0 && sm->order_le < 0 && i < n; i++) {
+        double k = sm->surf_slope, xc = sm->xsurf[i] - k * v[i];
+        if (i != sm->surf_xc_point &&
+            sm->xsurf[i] - k * sm->y[i] > sm->surf_xc_min &&
+            !(xc > sm->surf_xc_min))
+            return false;
+        double x = sm->xsurf[i], r2 = 2.0 * x - x * x;
+        if (i > 0 && sm->y[i] * sm->y[i] < r2 && !(v[i] * v[i] < r2))
+            return false;
+    }
+    for (int i = 0; sm->order_le < 0 && sm->gap_sign != 0.0 && i < n; i++)
+        if (sm->gap_other[i] > 0.0 &&
+            !(sm->gap_sign * (v[i] - sm->y[i]) < sm->gap_other[i]))
+            return false;
     /* exact-mode stations (11): the spline through v (its coefficients
      * are in scratch2 now) keeps the value there */
     for (int k = 0; k < sm->n_exact; k++) {

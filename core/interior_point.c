@@ -468,6 +468,7 @@ cf__qp_solve_interior(struct cf__qp *qp, const struct cf__qp_settings *s,
             r.sig[i] = EQ_WEIGHT * hscale / row_norm2(qp, i);
     double *rd = qp->g, *cl = qp->dual_ye, *cu = qp->dual_re;
     double best_pr = HUGE_VAL, best_dr = HUGE_VAL, mu0 = 0.0, move = HUGE_VAL;
+    bool blown = false;
     for (int it = 0; it < MAX_ITER; it++) {
         double dr = dual_residual(qp, &r, rd);
         double pr = primal_residual(qp, &r);
@@ -543,6 +544,13 @@ cf__qp_solve_interior(struct cf__qp *qp, const struct cf__qp_settings *s,
                 break;
             a *= 0.25;
         }
+        bool finite = true; /* a direction of a singular matrix: stop */
+        for (int j = 0; j < n && finite; j++)
+            finite = isfinite(a * qp->d[j]);
+        if (!finite) {
+            blown = true;
+            break;
+        }
         double dbmax = 0.0, bmax = 0.0;
         for (int j = 0; j < n; j++) {
             qp->b[j] += a * qp->d[j];
@@ -571,6 +579,15 @@ cf__qp_solve_interior(struct cf__qp *qp, const struct cf__qp_settings *s,
         if (!isfinite(qp->b[j]))
             return CF_ERROR(err, CF_ENUMERIC,
                             "interior-point iterate is not finite");
+    if (blown || !isfinite(best_pr) || !isfinite(best_dr)) {
+        /* the last finite iterate, unfinished: the caller's checks keep
+         * it out of the result, and its multipliers out of the warm
+         * start */
+        info->primal_res = info->dual_res = HUGE_VAL;
+        info->outcome = CF__QP_MAX_ITER;
+        qp->act_valid = 0;
+        return CF_OK;
+    }
     export_solution(qp, &r);
     info->outcome = *solved ? CF__QP_SOLVED : CF__QP_MAX_ITER;
     return CF_OK;

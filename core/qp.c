@@ -259,6 +259,23 @@ cf__qp_add_row_outer(const struct cf__qp *qp, double *k, int i, double w)
     }
 }
 
+/* A stage whose iterate is not finite (a nearly singular working set)
+ * leaves nothing to build on: b = 0 again (the change 0, or the
+ * reference of a reduced basis) and no warm start, for the next stage. */
+static bool
+stage_blew_up(struct cf__qp *qp, bool *solved)
+{
+    for (int j = 0; j < qp->n; j++)
+        if (!isfinite(qp->b[j])) {
+            memset(qp->b, 0, sizeof(double) * (size_t)qp->n);
+            qp->act_valid = 0;
+            qp->k_valid = 0;
+            *solved = false;
+            return true;
+        }
+    return false;
+}
+
 /* The interior-point stage, then the primal-dual active-set stage from
  * the working set it identifies (exact when it converges; otherwise the
  * interior-point solution stands when it met its tolerances). Counts of
@@ -285,6 +302,7 @@ interior_then_polish(struct cf__qp *qp, const struct cf__qp_settings *s,
     qp->polish = 0;
     if (st != CF_OK)
         return st;
+    (void)stage_blew_up(qp, solved);
     fact += info->factorizations;
     newton += info->newton;
     if (!*solved) {
@@ -328,20 +346,29 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
     }
     if (qp->use_dual == 1 && bounded) {
         st = cf__qp_solve_dual(qp, s, info, &solved, err);
-        if (st != CF_OK || solved || info->outcome == CF__QP_INFEASIBLE)
+        if (st != CF_OK)
+            return st;
+        if (!stage_blew_up(qp, &solved) &&
+            (solved || info->outcome == CF__QP_INFEASIBLE))
             return st;
     }
     st = cf__qp_solve_active_set(qp, s, info, &solved, err);
+    if (st == CF_OK)
+        (void)stage_blew_up(qp, &solved);
     if (st != CF_OK || solved)
         return st;
     if (!qp->use_dual) {
         /* the guesses cycled: the dual method is exact where it applies */
         st = cf__qp_solve_dual(qp, s, info, &solved, err);
-        if (st != CF_OK || solved || info->outcome == CF__QP_INFEASIBLE)
+        if (st == CF_OK && stage_blew_up(qp, &solved))
+            qp->dual_handoff = 0;
+        else if (st != CF_OK || solved || info->outcome == CF__QP_INFEASIBLE)
             return st;
         if (qp->dual_handoff) {
             /* its working set is close: the primal-dual method again */
             st = cf__qp_solve_active_set(qp, s, info, &solved, err);
+            if (st == CF_OK)
+                (void)stage_blew_up(qp, &solved);
             if (st != CF_OK || solved)
                 return st;
         }
@@ -355,6 +382,7 @@ cf__qp_solve(struct cf__qp *qp, const struct cf__qp_settings *s,
         st = cf__qp_solve_primal(qp, s, info, &solved, err);
         if (st != CF_OK)
             return st;
+        (void)stage_blew_up(qp, &solved);
         info->factorizations += fact0;
         info->newton += newton0;
         if (solved)

@@ -72,7 +72,7 @@ layout(cf_smoother *sm, char *mem, int n_max)
         &sm->aux_a,     &sm->scratch1, &sm->scratch2, &sm->kap_before,
         &sm->kap_after, &sm->qf,       &sm->qfu,      &sm->e,
         &sm->v_lo,      &sm->v_hi,     &sm->v_best,   &sm->v_above,
-        &sm->xsurf,     &sm->a_ref};
+        &sm->xsurf,     &sm->a_ref,    &sm->gap_other};
     for (size_t k = 0; k < sizeof vec / sizeof vec[0]; k++) {
         if (mem)
             *vec[k] = (double *)(void *)(mem + off);

@@ -23,8 +23,10 @@
 #include <stdbool.h>
 
 /* Constraint rows of a data set of n points, at most: jump rows, fixed
- * points or frozen coefficients, the LE step's ordering rows, stations. */
-#define CF__FIT_ROWS(n) (3 * (n) + CF_MAX_STATIONS + 1)
+ * points or frozen coefficients, the ordering rows of the LE step (or of
+ * a surface step: caller-x and farthest-point rows in a rotated frame,
+ * rows that keep it off the other surface), stations. */
+#define CF__FIT_ROWS(n) (5 * (n) + CF_MAX_STATIONS + 1)
 
 /* The LE step keeps every gap of x along each surface at least this part
  * of the original gap (ordering rows; beyond the paper, core/README.md). */
@@ -89,6 +91,14 @@ struct cf_smoother {
     double *xsurf;                  /* surface step: x - x_LE of the points */
     double surf_slope;              /* ... and its caller's frame slope
                                 * (cf_surface_settings); 0: none */
+    double *gap_other;              /* surface step: room to the other
+                                * surface at each point, toward it (0:
+                                * none, no row) */
+    double gap_sign;                /* +1: the other lies above, -1: below */
+    double surf_xc_min;             /* ... the smallest caller x, x - slope
+                                * y, over both surfaces (kept smallest) */
+    int surf_xc_point;              /* ... its point here (fixed); -1: on
+                                * the other surface */
     double exact_t[CF_MAX_STATIONS + 1]; /* their sites */
     int n0;                        /* first reduced row, 1-based; 0 = none */
     int qp_solves, factorizations; /* counters of the current step */

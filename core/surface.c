@@ -15,6 +15,8 @@
 #include <float.h>
 #include <math.h>
 #include <string.h>
+
+#define THIN_GAP 0.01 /* crossing rows where the surfaces are this close */
 #include <time.h>
 
 static double
@@ -119,14 +121,61 @@ setup_constraints(cf_smoother *sm, const struct cf_surface_settings *s,
  * increase is fixed as it is, and the others keep their caller gap
  * (fit.c's ordering rows); a point the step could make farther from the
  * TE midpoint than the LE (y^2 within 0.1 % of 2x - x^2) is fixed. */
+/* The room to the other surface o at each point of this one (linear
+ * between o's points, the reader's own test of crossing surfaces), where
+ * under THIN_GAP of the chord: the surface step keeps 0.1 of it (fit.c's
+ * crossing rows), so a step never makes the surfaces cross. */
 static void
-keep_le_rule(cf_smoother *sm, const double *xr, double slope)
+keep_off_other(cf_smoother *sm, const double *xr, const struct cf__side *o,
+               bool upper)
+{
+    int n = sm->n, j = 0;
+    sm->gap_sign = upper ? -1.0 : 1.0;
+    for (int i = 0; i < n; i++) {
+        sm->gap_other[i] = 0.0;
+        double x = xr[i];
+        while (j + 1 < o->n && o->x[j + 1] - o->x[0] < x)
+            j++;
+        if (i == 0 || j + 1 >= o->n)
+            continue;
+        double x0 = o->x[j] - o->x[0], x1 = o->x[j + 1] - o->x[0];
+        if (!(x1 > x0) || x < x0 || x > x1)
+            continue;
+        double f = (x - x0) / (x1 - x0);
+        double yo = o->y[j] + f * (o->y[j + 1] - o->y[j]);
+        double gap = sm->gap_sign * (yo - sm->y[i]);
+        if (gap > 0.0 && gap < THIN_GAP)
+            sm->gap_other[i] = gap;
+    }
+}
+
+static void
+keep_le_rule(cf_smoother *sm, const double *xr, const struct cf__side *o,
+             double slope)
 {
     int n = sm->n;
     memcpy(sm->xsurf, xr, sizeof(double) * (size_t)n);
     sm->surf_slope = slope;
+    sm->surf_xc_point = -1;
     if (slope == 0.0)
         return;
+    /* the reader first splits at the smallest caller x (method.md 1):
+     * that point stays the smallest, so the split it tries is the same
+     * (fit.c's caller-x rows keep the others above it) */
+    double xc_min = HUGE_VAL;
+    for (int i = 0; i < n; i++)
+        if (xr[i] - slope * sm->y[i] < xc_min) {
+            xc_min = xr[i] - slope * sm->y[i];
+            sm->surf_xc_point = i;
+        }
+    for (int i = 0; i < o->n; i++)
+        if ((o->x[i] - o->x[0]) - slope * o->y[i] < xc_min) {
+            xc_min = (o->x[i] - o->x[0]) - slope * o->y[i];
+            sm->surf_xc_point = -1;
+        }
+    sm->surf_xc_min = xc_min;
+    if (sm->surf_xc_point >= 0)
+        sm->fixed[sm->surf_xc_point] = 1;
     for (int i = 1; i < n; i++) {
         double dx = xr[i] - xr[i - 1], dy = sm->y[i] - sm->y[i - 1];
         if (fabs(slope * dy) >= 1e-2 * dx && !(dx - slope * dy > 0.0))
@@ -276,7 +325,8 @@ run_surface(cf_smoother *sm, const struct cf_airfoil *af,
             return st;
     }
     setup_constraints(sm, s, me, &o, info);
-    keep_le_rule(sm, xr, s->caller_slope);
+    keep_le_rule(sm, xr, &o, s->caller_slope);
+    keep_off_other(sm, xr, &o, upper);
     bool too_small;
     st = choose_n0(sm, s, info, &too_small, err);
     if (st != CF_OK)
