@@ -1029,6 +1029,31 @@ meet_epsilon(cf_smoother *sm, double epsilon, struct cf_step_info *info)
     info->warnings |= CF_WARN_INTERPOLATED;
 }
 
+/* An upper bound on E at every rho >= the search's floor, from v = y
+ * (full basis: feasible, objective rho F(y) + R(y) = R(y)): the solution
+ * has rho F <= R(y), F = sum w (v - y)^2 over the free points, so
+ * E <= 100 sqrt(R(y) / (rho n min w)). On a smooth full-precision surface
+ * R(y) is near 1e-20 and the bound settles "epsilon too large" before
+ * the search (which took 50 QPs of a thousand nearly tight bounds each).
+ * HUGE_VAL in a reduced basis (y is not feasible there). */
+static double
+floor_bound(const cf_smoother *sm)
+{
+    if (sm->n0 > 0 || sm->basis != &sm->sp)
+        return HUGE_VAL;
+    int n = sm->n;
+    double r = 0.0, wmin = HUGE_VAL;
+    for (int k = 0; k < n - 4; k++)
+        r += sm->c[k] * sm->c[k];
+    for (int i = 0; i < n; i++)
+        if (!sm->fixed[i] && sm->w[i] < wmin)
+            wmin = sm->w[i];
+    if (!(wmin > 0.0) || !isfinite(wmin))
+        return HUGE_VAL;
+    /* 1 + 1e-6: the rounding of the sums, on the safe side */
+    return 100.0 * sqrt(r / (exp(LOG_RHO_MIN) * n * wmin)) * (1.0 + 1e-6);
+}
+
 enum cf_status
 cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
                        struct cf_step_info *info, struct cf_error *err)
@@ -1047,6 +1072,21 @@ cf__fit_search_epsilon(cf_smoother *sm, double epsilon,
     sm->search_tol = EPS_REL_TOL;
     sm->exact_qp = sm->jumped = false;
     double s0 = s, step0 = LN10;
+    if (floor_bound(sm) < epsilon) {
+        /* even theta -> 0 cannot reach epsilon: one solve at the floor */
+        sm->record_best = true;
+        double f, e;
+        enum cf_status st = eval_log(sm, LOG_RHO_MIN, epsilon, &f, &e, err);
+        sm->record_best = false;
+        sm->feas_pending = false;
+        if (st != CF_OK)
+            return st;
+        record_theta(info, LOG_RHO_MIN);
+        info->epsilon_achieved = e;
+        info->outcome = CF_EPSILON_TOO_LARGE;
+        cf__fit_keep_promises(sm, info);
+        return CF_OK;
+    }
     enum cf_status st = relaxed_start(sm, epsilon, &s, info, err);
     if (st != CF_OK)
         return st;

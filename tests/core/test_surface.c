@@ -540,6 +540,55 @@ check_time_limit(void)
     tu_airfoil_free(&af);
 }
 
+/* A smooth full-precision surface (NACA 0012 evaluated in double, 2500
+ * cosine-spaced points): its roughness is near rounding, and the bound
+ * on E at the search's floor (fit.c) settles "epsilon too large" with
+ * one solve at rho = 1e-9 instead of a search, whose E keeps the bound
+ * and whose result keeps every promise. */
+static void
+check_smooth_floor(void)
+{
+    enum { N = 2500 };
+    double *xs = malloc(sizeof(double) * N * 4), *yu = xs + N, *yl = yu + N,
+           *v = yl + N;
+    if (!xs) {
+        CHECK(0, "smooth floor: no memory");
+        return;
+    }
+    for (int i = 0; i < N; i++) {
+        double x = 0.5 * (1.0 - cos(M_PI * i / (N - 1)));
+        double t = 0.6 * (0.2969 * sqrt(x) - 0.1260 * x - 0.3516 * x * x +
+                          0.2843 * x * x * x - 0.1036 * x * x * x * x);
+        xs[i] = x;
+        yu[i] = i == 0 ? 0.0 : t;
+        yl[i] = -yu[i];
+    }
+    struct cf_airfoil a = {N, xs, yu, N, xs, yl};
+    struct cf_surface_settings s;
+    cf_surface_settings_default(&s);
+    s.epsilon = 0.05;
+    s.knot_reduction = CF_KNOTS_OFF;
+    struct cf_step_info info;
+    struct cf_error err;
+    cf_error_init(&err);
+    CHECK(cf_smoother_surface(sm, &a, &s, v, &info, &err) == CF_OK, "%s",
+          err.msg);
+    CHECK(info.outcome == CF_EPSILON_TOO_LARGE && info.qp_solves <= 2,
+          "smooth floor: outcome %d after %d QPs (roughness %.3g)",
+          info.outcome, info.qp_solves, info.roughness_before);
+    double ss = 0.0;
+    for (int i = 0; i < N; i++)
+        ss += (v[i] - yu[i]) * (v[i] - yu[i]);
+    double e = 100.0 * sqrt(ss / N);
+    CHECK(e < s.epsilon && fabs(e - info.epsilon_achieved) <=
+                               1e-9 * s.epsilon,
+          "smooth floor: E %.6g (reported %.6g)", e, info.epsilon_achieved);
+    CHECK(info.roughness_after <= info.roughness_before,
+          "smooth floor: roughness %.6g -> %.6g", info.roughness_before,
+          info.roughness_after);
+    free(xs);
+}
+
 int
 main(void)
 {
@@ -570,6 +619,7 @@ main(void)
     check_alloc_failures();
     check_threads();
     check_time_limit();
+    check_smooth_floor();
     cf_smoother_destroy(sm);
     return check_summary("test_surface");
 }
