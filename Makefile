@@ -40,6 +40,9 @@ MHD_CFLAGS = $(shell $(PKG_CONFIG) --cflags libmicrohttpd 2>/dev/null)
 MHD_LIBS = $(shell $(PKG_CONFIG) --libs libmicrohttpd 2>/dev/null || echo -lmicrohttpd)
 SQLITE_LIBS = $(shell $(PKG_CONFIG) --libs sqlite3 2>/dev/null || echo -lsqlite3)
 CURL_LIBS = $(shell $(PKG_CONFIG) --libs libcurl 2>/dev/null || echo -lcurl)
+# GnuTLS: SHA-256 of bearer tokens and the TLS credentials (server/ only)
+GNUTLS_CFLAGS = $(shell $(PKG_CONFIG) --cflags gnutls 2>/dev/null)
+GNUTLS_LIBS = $(shell $(PKG_CONFIG) --libs gnutls 2>/dev/null || echo -lgnutls)
 
 CORE_SRC := $(wildcard core/*.c)
 CORE_OBJ := $(CORE_SRC:%.c=$(BUILD)/%.o)
@@ -57,7 +60,8 @@ SERVER_LIB := $(BUILD)/libcfserver.a
 
 CORE_LINK := $(CORE_LIB) $(LAPACK_LIBS) -lm
 API_LINK  := $(API_LIB) $(CORE_LINK) $(CJSON_LIBS) $(DC_LIBS)
-SERVER_LINK := $(SERVER_LIB) $(API_LINK) $(MHD_LIBS) $(SQLITE_LIBS) -lpthread
+SERVER_LINK := $(SERVER_LIB) $(API_LINK) $(MHD_LIBS) $(SQLITE_LIBS) \
+               $(GNUTLS_LIBS) -lpthread
 
 TEST_CORE_SRC := $(wildcard tests/core/test_*.c)
 TEST_API_SRC  := $(wildcard tests/api/test_*.c)
@@ -103,7 +107,7 @@ deps-dev:
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) $(CJSON_CFLAGS) $(MHD_CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS_ALL) $(CJSON_CFLAGS) $(MHD_CFLAGS) $(GNUTLS_CFLAGS) -c $< -o $@
 
 $(BUILD)/%.o: %.cc
 	@mkdir -p $(dir $@)
@@ -179,10 +183,15 @@ $(BUILD)/bench-sweep: $(BUILD)/bench/bench_sweep.o $(API_LIB) $(CORE_LIB)
 # The daemon with its embedded defaults: 127.0.0.1:8080, one worker per
 # core, the SQLite job store in data/ (created on first start). Flags go in
 # ARGS, e.g. make run ARGS="--listen 127.0.0.1:9000 --workers 4". Installs
-# and builds only what the daemon needs.
+# and builds only what the daemon needs. cfacsd refuses to run as root
+# unless told --allow-root; make run is a developer's command on their own
+# checkout, so as root (a container, a CI machine) it passes the flag and
+# says so.
+RUN_ROOT_FLAG = $(if $(filter 0,$(shell id -u)),--allow-root)
 run: deps-run
 	@$(MAKE) --no-print-directory $(PARALLEL) $(BUILD)/cfacsd
-	./$(BUILD)/cfacsd --db data/cfacs.db $(ARGS)
+	@$(if $(RUN_ROOT_FLAG),echo "make run: running as root, so with --allow-root" >&2)
+	./$(BUILD)/cfacsd --db data/cfacs.db $(RUN_ROOT_FLAG) $(ARGS)
 
 # The test suite: every unit/property test program, then the reference
 # check on the shipped cases. Ends with the summed "N passed, N failed".

@@ -52,8 +52,12 @@ info:
     lists the allowed origins; a request whose `Origin` is in the list
     gets `Access-Control-Allow-Origin: <origin>` and `Vary: Origin` on its
     response, whatever the route.
-# No authentication: the daemon has none (it listens on 127.0.0.1 by
-# default), so no operation has a security requirement.
+# Access control (docs/http-api.md, "Access control"): with --tokens, every
+# operation that lists `security` needs an `Authorization: Bearer` token
+# whose principal holds the scopes named there (an empty list: any valid
+# token; `admin` holds every scope). The others (health probes, CORS
+# preflights) are open, hence no default here. Without --tokens (allowed
+# on a loopback listen only) no token is asked for at all.
 security: []
 servers:
   - url: /
@@ -74,8 +78,10 @@ x-unrouted-responses:
     list, whose Allow header names exactly the methods listed for it.
   unknown-path:
     '404': '#/components/responses/NotFound'
+    '421': '#/components/responses/Misdirected'
   other-method:
     '405': '#/components/responses/MethodNotAllowed'
+    '421': '#/components/responses/Misdirected'
 paths:
   /v1/smooth:
     parameters:
@@ -93,7 +99,15 @@ paths:
       x-req: R-SMOOTH-001
       requestBody:
         $ref: '#/components/requestBodies/Smooth'
+      security:
+        - bearerAuth: [smooth]
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: The run succeeded.
           headers:
@@ -150,6 +164,8 @@ paths:
       tags: [smoothing]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -168,7 +184,15 @@ paths:
       x-req: R-CURV-001
       requestBody:
         $ref: '#/components/requestBodies/Curvature'
+      security:
+        - bearerAuth: [smooth]
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: The analysis document.
           headers:
@@ -201,6 +225,8 @@ paths:
       tags: [smoothing]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -221,7 +247,15 @@ paths:
       x-req: R-CMP-001
       requestBody:
         $ref: '#/components/requestBodies/Compare'
+      security:
+        - bearerAuth: [smooth]
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: The comparison document.
           headers:
@@ -250,6 +284,8 @@ paths:
       tags: [smoothing]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -271,7 +307,15 @@ paths:
         - $ref: '#/components/parameters/IdempotencyKey'
       requestBody:
         $ref: '#/components/requestBodies/Job'
+      security:
+        - bearerAuth: [jobs:submit]
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '202':
           description: >-
             The job was accepted (or, for a replayed `Idempotency-Key`, the
@@ -357,7 +401,15 @@ paths:
         - $ref: '#/components/parameters/Limit'
         - $ref: '#/components/parameters/Cursor'
         - $ref: '#/components/parameters/StateFilter'
+      security:
+        - bearerAuth: [jobs:read]
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: One page of jobs.
           headers:
@@ -380,6 +432,8 @@ paths:
       tags: [jobs]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -392,7 +446,15 @@ paths:
       tags: [jobs]
       summary: Get a job
       x-req: R-JOB-010
+      security:
+        - bearerAuth: [jobs:read]
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: The job.
           headers:
@@ -419,7 +481,15 @@ paths:
         become `cancelled` and are not run; finished variants keep their
         results.
       x-req: R-CANCEL-001
+      security:
+        - bearerAuth: [jobs:submit]
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: The job, now `cancelled`.
           headers:
@@ -460,6 +530,8 @@ paths:
       tags: [jobs]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -476,7 +548,15 @@ paths:
         of succeeded variants carry their numbers, the others show their
         state (and, for a failed variant, its error).
       x-req: R-RESULT-001
+      security:
+        - bearerAuth: [jobs:read]
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: The result table.
           headers:
@@ -499,6 +579,8 @@ paths:
       tags: [jobs]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -512,7 +594,15 @@ paths:
       tags: [jobs]
       summary: Get a variant's result document
       x-req: R-VARIANT-001
+      security:
+        - bearerAuth: [jobs:read]
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: >-
             The variant's result document, as POST /v1/smooth would have
@@ -555,6 +645,8 @@ paths:
       tags: [jobs]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -569,7 +661,13 @@ paths:
         Every name a recipe's "preset" accepts, with the steps it stands
         for, each step written in full (defaults included).
       x-req: R-PRESET-001
+      security:
+        - bearerAuth: []
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: The presets.
           headers:
@@ -590,6 +688,8 @@ paths:
       tags: [service]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -602,7 +702,13 @@ paths:
       summary: This interface description
       description: This file, as shipped with the daemon.
       x-req: R-SPEC-001
+      security:
+        - bearerAuth: []
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: The OpenAPI description.
           headers:
@@ -624,6 +730,8 @@ paths:
       tags: [service]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -637,6 +745,8 @@ paths:
       description: Answers 200 for as long as the process serves, draining or not.
       x-req: R-HEALTH-001
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: The process serves.
           headers:
@@ -644,6 +754,8 @@ paths:
               $ref: '#/components/headers/X-Request-Id'
             Cache-Control:
               $ref: '#/components/headers/Cache-Control'
+            Strict-Transport-Security:
+              $ref: '#/components/headers/Strict-Transport-Security'
           content:
             application/json:
               schema:
@@ -657,6 +769,8 @@ paths:
       tags: [service]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -669,6 +783,8 @@ paths:
       summary: Readiness
       description: Whether the daemon takes new work.
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: Ready.
           x-req: R-HEALTH-002
@@ -708,6 +824,8 @@ paths:
       tags: [service]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 
@@ -728,7 +846,15 @@ paths:
         `cfacs_workers_busy`, `cfacs_rejected_total{reason}`,
         `cfacs_variant_attempts_total`.
       x-req: R-METRICS-001
+      security:
+        - bearerAuth: [metrics]
       responses:
+        '401':
+          $ref: '#/components/responses/Unauthorized'
+        '403':
+          $ref: '#/components/responses/Forbidden'
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '200':
           description: The metrics.
           headers:
@@ -749,6 +875,8 @@ paths:
       tags: [service]
       summary: CORS preflight
       responses:
+        '421':
+          $ref: '#/components/responses/Misdirected'
         '204':
           $ref: '#/components/responses/Preflight'
 components:
@@ -2543,6 +2671,9 @@ components:
             - urn:cfacs:problem:deadline-exceeded
             - urn:cfacs:problem:out-of-memory
             - urn:cfacs:problem:unavailable
+            - urn:cfacs:problem:unauthorized
+            - urn:cfacs:problem:forbidden
+            - urn:cfacs:problem:misdirected-request
         title:
           description: Short, fixed per kind ("Invalid field").
           type: string
@@ -2682,8 +2813,10 @@ components:
         whitespace does not matter) answers with the job the first one
         created: 202, the same Location, and `Idempotent-Replayed: true`;
         no new job is made. The same key with another body is 422
-        idempotency-key-reuse. A key is kept as long as its job.
-      x-req: R-JOB-004
+        idempotency-key-reuse. A key is kept as long as its job. Keys
+        belong to the principal of the token: two principals using the
+        same key never meet (neither a replay nor a 422).
+      x-req: [R-JOB-004, R-AUTH-005]
       schema:
         type: string
         pattern: '^[\x20-\x7E]{1,128}$'
@@ -2743,7 +2876,39 @@ components:
       schema:
         $ref: '#/components/schemas/JobState'
 
+  securitySchemes:
+    bearerAuth:
+      type: http
+      scheme: bearer
+      description: >-
+        A token made by `cfacsd token new NAME --scopes LIST`
+        (`cfacs_` and 64 hex digits: 256 random bits), sent as
+        `Authorization: Bearer <token>`; never in a URL. The daemon's
+        --tokens file holds only its SHA-256, with the principal and the
+        scopes: smooth (the synchronous routes), jobs:submit (submit and
+        cancel own jobs), jobs:read (list and read own jobs), metrics
+        (/metrics) and admin (every scope, on every job). Jobs belong to
+        the principal that submitted them; another principal's job
+        answers 404.
+      x-req: [R-AUTH-001, R-AUTH-003]
   headers:
+    WWW-Authenticate:
+      description: >-
+        The Bearer challenge (RFC 6750): `Bearer realm="cfacs"`, with
+        `error="invalid_token"` for a token no line of the file matches,
+        or `error="insufficient_scope", scope="<needed>"` on 403.
+      required: true
+      schema:
+        type: string
+        pattern: '^Bearer realm="cfacs"'
+    Strict-Transport-Security:
+      description: >-
+        `max-age=31536000` on every response when the daemon serves TLS
+        (--tls-cert).
+      x-req: R-TLS-001
+      schema:
+        type: string
+        const: max-age=31536000
     X-Request-Id:
       description: >-
         The request's own X-Request-Id when it sent a valid one (1 to 64
@@ -2810,7 +2975,7 @@ components:
       schema:
         type: string
     Access-Control-Allow-Headers:
-      description: '`Content-Type, Idempotency-Key, X-Request-Id`, for an allowed Origin.'
+      description: '`Authorization, Content-Type, Idempotency-Key, X-Request-Id`, for an allowed Origin.'
       schema:
         type: string
     Access-Control-Max-Age:
@@ -2820,11 +2985,78 @@ components:
         const: 600
 
   responses:
+    Unauthorized:
+      description: >-
+        No `Authorization: Bearer` token, or one that no line of the
+        --tokens file matches (unauthorized). Only with --tokens.
+      x-req: R-AUTH-002
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+        WWW-Authenticate:
+          $ref: '#/components/headers/WWW-Authenticate'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    const: urn:cfacs:problem:unauthorized
+                  status:
+                    const: 401
+    Forbidden:
+      description: >-
+        A valid token whose principal lacks the operation's scope
+        (forbidden).
+      x-req: R-AUTH-004
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+        WWW-Authenticate:
+          $ref: '#/components/headers/WWW-Authenticate'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    const: urn:cfacs:problem:forbidden
+                  status:
+                    const: 403
+    Misdirected:
+      description: >-
+        The request's Host names neither the listen address, nor
+        localhost on a loopback listen, nor a name of --allowed-hosts
+        (misdirected-request): the defence against DNS rebinding, checked
+        first, on every path and method.
+      x-req: R-HOST-001
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/HttpProblem'
+              - properties:
+                  type:
+                    const: urn:cfacs:problem:misdirected-request
+                  status:
+                    const: 421
     Preflight:
       description: >-
         A CORS preflight: OPTIONS on any path listed here answers 204 with
         no body. For an allowed Origin it also carries the allowed methods
-        and headers (Content-Type, Idempotency-Key, X-Request-Id) and
+        and headers (Authorization, Content-Type, Idempotency-Key,
+        X-Request-Id) and
         Access-Control-Max-Age: 600.
       x-req: [R-HTTP-005, R-CORS-002]
       headers:

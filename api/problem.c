@@ -56,6 +56,10 @@ static const struct problem_row rows[] = {
         ROW(503, "deadline-exceeded", "Deadline exceeded"),
     [PROBLEM_OUT_OF_MEMORY] = ROW(503, "out-of-memory", "Out of memory"),
     [PROBLEM_UNAVAILABLE] = ROW(503, "unavailable", "Service unavailable"),
+    [PROBLEM_UNAUTHORIZED] = ROW(401, "unauthorized", "Unauthorized"),
+    [PROBLEM_FORBIDDEN] = ROW(403, "forbidden", "Forbidden"),
+    [PROBLEM_MISDIRECTED] =
+        ROW(421, "misdirected-request", "Misdirected request"),
 };
 
 _Static_assert(sizeof rows / sizeof rows[0] == PROBLEM_KIND_COUNT,

@@ -43,6 +43,9 @@ enum problem_kind {
     PROBLEM_DEADLINE_EXCEEDED = 16,     /* 503 deadline-exceeded */
     PROBLEM_OUT_OF_MEMORY = 17,         /* 503 out-of-memory */
     PROBLEM_UNAVAILABLE = 18,           /* 503 unavailable */
+    PROBLEM_UNAUTHORIZED = 19,          /* 401 unauthorized */
+    PROBLEM_FORBIDDEN = 20,             /* 403 forbidden */
+    PROBLEM_MISDIRECTED = 21,           /* 421 misdirected-request */
     PROBLEM_KIND_COUNT                  /* number of kinds; not a kind */
 };
 

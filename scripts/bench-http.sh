@@ -188,6 +188,10 @@ start_daemon() {
     if [ -n "$io_threads" ]; then
         args+=(--io-threads "$io_threads")
     fi
+    # cfacsd refuses uid 0 without --allow-root (CI machines run as root)
+    if [ "$(id -u)" -eq 0 ]; then
+        args+=(--allow-root)
+    fi
     rm -f "$tmp/b.db" "$tmp/b.db-wal" "$tmp/b.db-shm"
     "$build/cfacsd" "${args[@]}" >"$tmp/daemon.out" 2>"$tmp/daemon.err" &
     daemon_pid=$!

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages cfacs needs, by purpose:
-#   run   the compiler and the five libraries of the daemon and the command
-#         line (LAPACK, BLAS, cJSON, libmicrohttpd, SQLite)  - make run
-#   test  run's, plus libcurl for the HTTP tests and Node.js with npm for
-#         the OpenAPI check (scripts/check-openapi.sh)        - make test
+#   run   the compiler and the six libraries of the daemon and the command
+#         line (LAPACK, BLAS, cJSON, libmicrohttpd, SQLite, GnuTLS for
+#         token hashes and TLS)                              - make run
+#   test  run's, plus libcurl for the HTTP tests, openssl (the TLS tests
+#         make certificates and probe protocol versions with it) and
+#         Node.js with npm for the OpenAPI check              - make test
 #   dev   the formatter (clang-format)                      - make format
 #   all   every group                                       - .ci/run
 # Usage: scripts/deps.sh [GROUP]... (default: all). Called by the make
@@ -19,9 +21,11 @@ run_packages=(
     libcjson-dev
     libmicrohttpd-dev
     libsqlite3-dev
+    libgnutls28-dev
 )
 test_packages=(
     libcurl4-openssl-dev
+    openssl
 )
 dev_packages=(
     clang-format

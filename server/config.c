@@ -8,14 +8,18 @@
  */
 #include "server/config.h"
 
+#include <arpa/inet.h>
 #include <ctype.h>
 #include <errno.h>
+#include <netinet/in.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
-enum opt_kind { OPT_INT, OPT_LONG, OPT_SIZE, OPT_I64, OPT_SPECIAL };
+enum opt_kind { OPT_INT, OPT_LONG, OPT_SIZE, OPT_I64, OPT_SPECIAL,
+                OPT_BOOL, OPT_PATH };
 
 struct opt {
     const char *name;  /* flag without "--" */
@@ -51,6 +55,12 @@ static const struct opt options[] = {
     {"cors-origins", OPT_SPECIAL, 0, 0, 0},
     {"log-format", OPT_SPECIAL, 0, 0, 0},
     {"log-requests", OPT_SPECIAL, 0, 0, 0},
+    {"tokens", OPT_PATH, OFF(tokens), 0, 0},
+    {"insecure-no-auth", OPT_BOOL, OFF(insecure_no_auth), 0, 0},
+    {"allowed-hosts", OPT_SPECIAL, 0, 0, 0},
+    {"tls-cert", OPT_PATH, OFF(tls_cert), 0, 0},
+    {"tls-key", OPT_PATH, OFF(tls_key), 0, 0},
+    {"allow-root", OPT_BOOL, OFF(allow_root), 0, 0},
 };
 
 #define N_OPTIONS (sizeof options / sizeof options[0])
@@ -115,11 +125,13 @@ parse_listen(struct config *c, const char *v, struct cf_error *err)
     return CF_OK;
 }
 
-/* Comma-separated origins. */
+/* A comma-separated list into max strings of size bytes each (list is
+ * max * size chars); *n receives the count. flag names the option. */
 static enum cf_status
-parse_origins(struct config *c, const char *v, struct cf_error *err)
+parse_list(const char *flag, const char *v, char *list, int max,
+           size_t size, int *n, struct cf_error *err)
 {
-    c->n_origins = 0;
+    *n = 0;
     while (*v) {
         const char *comma = strchr(v, ',');
         size_t len = comma ? (size_t)(comma - v) : strlen(v);
@@ -130,15 +142,16 @@ parse_origins(struct config *c, const char *v, struct cf_error *err)
         while (len > 0 && v[len - 1] == ' ')
             len--;
         if (len > 0) {
-            if (c->n_origins == CONFIG_MAX_ORIGINS)
-                return CF_ERROR(err, CF_EINVAL, "--cors-origins: more than "
-                                "%d origins", CONFIG_MAX_ORIGINS);
-            if (len >= CONFIG_ORIGIN_SIZE)
-                return CF_ERROR(err, CF_EINVAL, "--cors-origins: origin "
-                                "longer than %d bytes", CONFIG_ORIGIN_SIZE - 1);
-            memcpy(c->origins[c->n_origins], v, len);
-            c->origins[c->n_origins][len] = '\0';
-            c->n_origins++;
+            if (*n == max)
+                return CF_ERROR(err, CF_EINVAL, "--%s: more than %d names",
+                                flag, max);
+            if (len >= size)
+                return CF_ERROR(err, CF_EINVAL, "--%s: a name longer than "
+                                "%zu bytes", flag, size - 1);
+            char *dst = list + (size_t)*n * size;
+            memcpy(dst, v, len);
+            dst[len] = '\0';
+            (*n)++;
         }
         if (!comma)
             break;
@@ -184,7 +197,12 @@ apply_special(struct config *c, const struct opt *o, const char *v,
     if (!strcmp(o->name, "listen"))
         return parse_listen(c, v, err);
     if (!strcmp(o->name, "cors-origins"))
-        return parse_origins(c, v, err);
+        return parse_list(o->name, v, &c->origins[0][0], CONFIG_MAX_ORIGINS,
+                          CONFIG_ORIGIN_SIZE, &c->n_origins, err);
+    if (!strcmp(o->name, "allowed-hosts"))
+        return parse_list(o->name, v, &c->allowed_hosts[0][0],
+                          CONFIG_MAX_HOSTS, CONFIG_HOST_SIZE,
+                          &c->n_allowed_hosts, err);
     if (!strcmp(o->name, "db")) {
         if (!*v || strlen(v) >= sizeof c->db)
             return CF_ERROR(err, CF_EINVAL, "--db: path empty or longer than "
@@ -213,11 +231,26 @@ apply(struct config *c, const struct opt *o, const char *v,
 {
     if (o->kind == OPT_SPECIAL)
         return apply_special(c, o, v, err);
+    char *p = (char *)c + o->offset;
+    if (o->kind == OPT_PATH) {
+        if (!*v || strlen(v) >= CONFIG_PATH_SIZE)
+            return CF_ERROR(err, CF_EINVAL, "--%s: path empty or longer "
+                            "than %d bytes", o->name, CONFIG_PATH_SIZE - 1);
+        snprintf(p, CONFIG_PATH_SIZE, "%s", v);
+        return CF_OK;
+    }
+    if (o->kind == OPT_BOOL) {
+        bool on = !strcmp(v, "on") || !strcmp(v, "1") || !strcmp(v, "true");
+        bool off = !strcmp(v, "off") || !strcmp(v, "0") || !strcmp(v, "false");
+        if (!on && !off)
+            return CF_ERROR(err, CF_EINVAL, "--%s=%s: on or off", o->name, v);
+        *(bool *)(void *)p = on;
+        return CF_OK;
+    }
     long long x = 0;
     enum cf_status st = parse_number(o, v, &x, err);
     if (st != CF_OK)
         return st;
-    char *p = (char *)c + o->offset;
     if (o->kind == OPT_INT)
         *(int *)(void *)p = (int)x;
     else if (o->kind == OPT_LONG)
@@ -280,7 +313,8 @@ config_parse(struct config *c, int argc, char **argv, bool *help,
         if (!o)
             return CF_ERROR(err, CF_EINVAL, "unknown option %s (see --help)",
                             a);
-        const char *v = eq ? eq + 1 : (i + 1 < argc ? argv[++i] : NULL);
+        const char *v = eq ? eq + 1 : o->kind == OPT_BOOL ? "on"
+                                    : (i + 1 < argc ? argv[++i] : NULL);
         if (!v)
             return CF_ERROR(err, CF_EINVAL, "--%s needs a value", o->name);
         st = apply(c, o, v, err);
@@ -290,7 +324,88 @@ config_parse(struct config *c, int argc, char **argv, bool *help,
     if (c->job_workers > c->workers)
         return CF_ERROR(err, CF_EINVAL, "--job-workers %d exceeds --workers "
                         "%d", c->job_workers, c->workers);
+    if ((c->tls_cert[0] != '\0') != (c->tls_key[0] != '\0'))
+        return CF_ERROR(err, CF_EINVAL, "--tls-cert and --tls-key go "
+                        "together");
     return CF_OK;
+}
+
+bool
+config_is_loopback(const struct config *c)
+{
+    struct in_addr a4;
+    struct in6_addr a6;
+    if (inet_pton(AF_INET, c->host, &a4) == 1)
+        return (ntohl(a4.s_addr) >> 24) == 127;
+    if (inet_pton(AF_INET6, c->host, &a6) == 1)
+        return IN6_IS_ADDR_LOOPBACK(&a6);
+    return false;
+}
+
+/* Whether the listen address is a wildcard (every interface). */
+static bool
+is_wildcard(const struct config *c)
+{
+    struct in_addr a4;
+    struct in6_addr a6;
+    if (inet_pton(AF_INET, c->host, &a4) == 1)
+        return a4.s_addr == htonl(INADDR_ANY);
+    if (inet_pton(AF_INET6, c->host, &a6) == 1)
+        return IN6_IS_ADDR_UNSPECIFIED(&a6);
+    return false;
+}
+
+/* The name part of a Host value ("[::1]:80" -> "::1", "a.b:80" -> "a.b")
+ * into buf; false when it is malformed or too long. */
+static bool
+host_name(const char *host, char *buf, size_t size)
+{
+    const char *s = host, *e;
+    if (*s == '[') {
+        e = strchr(s, ']');
+        if (!e || (e[1] && e[1] != ':'))
+            return false;
+        s++;
+    } else {
+        e = strchr(s, ':');
+        if (!e)
+            e = s + strlen(s);
+    }
+    size_t n = (size_t)(e - s);
+    if (n == 0 || n >= size)
+        return false;
+    memcpy(buf, s, n);
+    buf[n] = '\0';
+    for (size_t k = 0; k < n; k++)
+        if (buf[k] <= ' ' || buf[k] == '/' || buf[k] == '@')
+            return false;
+    return true;
+}
+
+static bool
+is_ip_literal(const char *name)
+{
+    unsigned char b[sizeof(struct in6_addr)];
+    return inet_pton(AF_INET, name, b) == 1 || inet_pton(AF_INET6, name, b) == 1;
+}
+
+bool
+config_is_host_allowed(const struct config *c, const char *host)
+{
+    if (!host)
+        return true;
+    char name[CONFIG_HOST_SIZE];
+    if (!host_name(host, name, sizeof name))
+        return false;
+    for (int k = 0; k < c->n_allowed_hosts; k++)
+        if (!strcmp(c->allowed_hosts[k], "*") ||
+            !strcasecmp(c->allowed_hosts[k], name))
+            return true;
+    if (!strcasecmp(name, c->host))
+        return true;
+    if (config_is_loopback(c) && !strcasecmp(name, "localhost"))
+        return true;
+    return is_wildcard(c) && is_ip_literal(name);
 }
 
 bool
@@ -336,5 +451,22 @@ config_usage(void)
            "  --cors-origins LIST       comma-separated allowed origins\n"
            "                            (* = any)\n"
            "  --log-format text|json    log line format (text)\n"
-           "  --log-requests on|off     one log line per request (on)\n";
+           "  --log-requests on|off     one log line per request (on)\n"
+           "  --tokens FILE             bearer tokens (lines of SHA256HEX\n"
+           "                            PRINCIPAL SCOPES; see `cfacsd token\n"
+           "                            new`); reread on SIGHUP. Without it\n"
+           "                            there is no authentication, allowed\n"
+           "                            only on a loopback --listen\n"
+           "  --insecure-no-auth        allow a non-loopback --listen\n"
+           "                            without --tokens\n"
+           "  --allowed-hosts LIST      Host names served besides the listen\n"
+           "                            address (and localhost on loopback)\n"
+           "  --tls-cert FILE           PEM certificate chain: serve HTTPS\n"
+           "  --tls-key FILE            its PEM private key (both reread on\n"
+           "                            SIGHUP)\n"
+           "  --allow-root              run even as root (uid 0)\n"
+           "\n"
+           "       cfacsd token new NAME --scopes LIST\n"
+           "  prints a new token and the line for the --tokens file; scopes:\n"
+           "  smooth, jobs:submit, jobs:read, metrics, admin\n";
 }

@@ -16,6 +16,8 @@
 #define CONFIG_MAX_ORIGINS 16   /* CORS origins kept */
 #define CONFIG_ORIGIN_SIZE 256  /* bytes of one origin */
 #define CONFIG_PATH_SIZE 1024   /* bytes of the database path */
+#define CONFIG_MAX_HOSTS 16     /* --allowed-hosts names kept */
+#define CONFIG_HOST_SIZE 256    /* bytes of one allowed host name */
 
 enum config_log_format {
     CONFIG_LOG_TEXT = 0, /* key=value pairs */
@@ -47,6 +49,16 @@ struct config {
     char origins[CONFIG_MAX_ORIGINS][CONFIG_ORIGIN_SIZE]; /* "*" = any */
     enum config_log_format log_format; /* text or json */
     bool log_requests;           /* one line per request */
+    char tokens[CONFIG_PATH_SIZE]; /* token file; "" = no authentication */
+    bool insecure_no_auth;       /* allow a non-loopback listen without
+                                  * tokens */
+    int n_allowed_hosts;         /* names in allowed_hosts */
+    char allowed_hosts[CONFIG_MAX_HOSTS][CONFIG_HOST_SIZE]; /* Host names
+                                  * served besides the listen address;
+                                  * "*" = any */
+    char tls_cert[CONFIG_PATH_SIZE]; /* PEM certificate chain; "" = no TLS */
+    char tls_key[CONFIG_PATH_SIZE];  /* PEM private key */
+    bool allow_root;             /* run even as uid 0 */
 };
 
 /* Fills c with the defaults: 127.0.0.1:8080, one worker per core, queue
@@ -66,5 +78,15 @@ const char *config_usage(void);
 
 /* Whether origin is allowed by the CORS list. */
 bool config_is_origin_allowed(const struct config *c, const char *origin);
+
+/* Whether c->host is a loopback address (127.0.0.0/8 or ::1). */
+bool config_is_loopback(const struct config *c);
+
+/* Whether a Host header value (NULL: absent) may be served: its name
+ * (port dropped, case ignored) is the listen address, any IP literal when
+ * listening on every address (0.0.0.0, ::), "localhost" on a loopback
+ * listen, or one of --allowed-hosts ("*" allows every name). An absent
+ * Host (HTTP/1.0) passes. */
+bool config_is_host_allowed(const struct config *c, const char *host);
 
 #endif /* CFACS_SERVER_CONFIG_H */

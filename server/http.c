@@ -186,12 +186,50 @@ is_json_type(const char *ct)
     return c == '\0' || c == ';' || c == ' ';
 }
 
+/* Authentication and scope of a routed request (not OPTIONS): fills
+ * rq->who, or answers 401 / 403 with a Bearer challenge (RFC 6750). */
+static void
+check_auth(struct request *rq)
+{
+    struct server *srv = rq->srv;
+    unsigned need = routes_need(rq->route, rq->method);
+    if (!srv->auth || need == AUTH_OPEN)
+        return;
+    enum auth_result r = auth_check(srv->auth,
+                                    http_header(rq, "Authorization"), need,
+                                    &rq->who);
+    struct reply *re = &rq->reply;
+    if (r == AUTH_MISSING || r == AUTH_INVALID) {
+        reply_problem(rq, PROBLEM_UNAUTHORIZED, NULL, "%s",
+                      r == AUTH_MISSING
+                          ? "this route needs an Authorization: Bearer token"
+                          : "the bearer token is not valid");
+        snprintf(re->www_auth, sizeof re->www_auth, "Bearer realm=\"cfacs\"%s",
+                 r == AUTH_INVALID ? ", error=\"invalid_token\"" : "");
+    } else if (r == AUTH_FORBIDDEN) {
+        char names[96];
+        auth_scope_names(need, names, sizeof names);
+        reply_problem(rq, PROBLEM_FORBIDDEN, NULL,
+                      "principal %s lacks the scope %s", rq->who.principal,
+                      names);
+        snprintf(re->www_auth, sizeof re->www_auth,
+                 "Bearer realm=\"cfacs\", error=\"insufficient_scope\", "
+                 "scope=\"%s\"", names);
+    }
+}
+
 /* The checks that can be answered from the headers alone. */
 static void
 check_headers(struct request *rq)
 {
     struct server *srv = rq->srv;
     const char *allow = NULL;
+    const char *host = http_header(rq, "Host");
+    if (!config_is_host_allowed(&srv->cfg, host)) {
+        reply_problem(rq, PROBLEM_MISDIRECTED, NULL, "this daemon does not "
+                      "serve the host name %s (see --allowed-hosts)", host);
+        return;
+    }
     if (rq->route == ROUTE_UNKNOWN) {
         reply_problem(rq, PROBLEM_NOT_FOUND, NULL, "no route for %s",
                       rq->url);
@@ -206,7 +244,8 @@ check_headers(struct request *rq)
         rq->reply.allow = allow;
         return;
     }
-    if (!routes_has_body(rq->route, rq->method))
+    check_auth(rq);
+    if (rq->phase == PHASE_DONE || !routes_has_body(rq->route, rq->method))
         return;
     if (!is_json_type(http_header(rq, "Content-Type"))) {
         reply_problem(rq, PROBLEM_UNSUPPORTED_MEDIA_TYPE, NULL,
@@ -242,6 +281,8 @@ request_create(struct server *srv, struct MHD_Connection *conn,
              strlen(method) < sizeof rq->method ? method : "other");
     set_request_id(rq);
     rq->route = routes_match(rq, url);
+    if (!srv->auth)
+        rq->who.scopes = SCOPE_ALL; /* principal "": no authentication */
     atomic_fetch_add(&srv->live, 1);
     return rq;
 }
@@ -291,8 +332,8 @@ add_cors(struct request *rq, struct MHD_Response *resp)
                                 rq->reply.allow ? rq->reply.allow
                                                 : "OPTIONS");
         MHD_add_response_header(resp, "Access-Control-Allow-Headers",
-                                "Content-Type, Idempotency-Key, "
-                                "X-Request-Id");
+                                "Authorization, Content-Type, "
+                                "Idempotency-Key, X-Request-Id");
         MHD_add_response_header(resp, "Access-Control-Max-Age", "600");
     }
 }
@@ -322,6 +363,11 @@ send_reply(struct request *rq)
         MHD_add_response_header(resp, "Idempotent-Replayed", "true");
     if (r->allow)
         MHD_add_response_header(resp, "Allow", r->allow);
+    if (r->www_auth[0])
+        MHD_add_response_header(resp, "WWW-Authenticate", r->www_auth);
+    if (rq->srv->tls)
+        MHD_add_response_header(resp, "Strict-Transport-Security",
+                                "max-age=31536000");
     add_cors(rq, resp);
     enum MHD_Result ret = MHD_queue_response(rq->conn, (unsigned)r->status,
                                              resp);
@@ -385,6 +431,8 @@ completed(void *cls, struct MHD_Connection *conn, void **con_cls,
             log_str("request_id", rq->request_id),
             log_str("method", rq->method),
             log_str("path", routes_names()[rq->route]),
+            log_str("principal", rq->who.principal[0] ? rq->who.principal
+                                                      : "-"),
             log_int("status", status),
             log_num("ms", secs * 1e3),
             log_int("bytes_in", (long long)(rq->len + rq->discarded)),
@@ -446,9 +494,23 @@ http_start(struct server *srv, struct cf_error *err)
     enum cf_status st = make_address(c, &ss, &flags, err);
     if (st != CF_OK)
         return st;
+    if (srv->tls && !MHD_is_feature_supported(MHD_FEATURE_TLS))
+        return CF_ERROR(err, CF_EINVAL, "this libmicrohttpd was built "
+                        "without TLS support; --tls-cert cannot be used");
+    if (srv->tls)
+        flags |= MHD_USE_TLS;
+    /* Without TLS the two TLS options are skipped: MHD_OPTION_ARRAY with
+     * an empty array ends at once. */
+    struct MHD_OptionItem tls_opts[] = {
+        {MHD_OPTION_HTTPS_PRIORITIES, 0, (void *)(uintptr_t)TLS_PRIORITIES},
+        {MHD_OPTION_HTTPS_CERT_CALLBACK, 0,
+         (void *)(uintptr_t)tls_cert_callback()},
+        {MHD_OPTION_END, 0, NULL},
+    };
     srv->mhd = MHD_start_daemon(
         flags, (uint16_t)c->port, NULL, NULL, access_handler, srv,
         MHD_OPTION_EXTERNAL_LOGGER, mhd_logger, srv,
+        MHD_OPTION_ARRAY, srv->tls ? tls_opts : tls_opts + 2,
         MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&ss,
         MHD_OPTION_THREAD_POOL_SIZE, (unsigned)c->io_threads,
         MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)c->connection_timeout_s,

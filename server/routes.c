@@ -21,27 +21,41 @@
 
 enum { M_GET = 1, M_POST = 2, M_DELETE = 4 };
 
+/* What each method of a route needs (auth.h): AUTH_OPEN (no token),
+ * AUTH_ANY (any valid token) or scope bits. A route added without them
+ * needs a valid token (0 = AUTH_ANY): closed unless marked open. */
 struct route {
     const char *path;  /* OpenAPI path template */
     unsigned methods;  /* M_* bits */
     const char *allow; /* Allow header */
+    unsigned get;      /* need of GET (and HEAD) */
+    unsigned post;     /* need of POST */
+    unsigned del;      /* need of DELETE */
 };
 
 static const struct route table[ROUTE_COUNT] = {
-    [ROUTE_SMOOTH] = {"/v1/smooth", M_POST, "POST, OPTIONS"},
-    [ROUTE_CURVATURE] = {"/v1/curvature", M_POST, "POST, OPTIONS"},
-    [ROUTE_JOBS] = {"/v1/jobs", M_GET | M_POST, "GET, POST, OPTIONS"},
-    [ROUTE_JOB] = {"/v1/jobs/{id}", M_GET | M_DELETE,
-                   "GET, DELETE, OPTIONS"},
-    [ROUTE_JOB_RESULT] = {"/v1/jobs/{id}/result", M_GET, "GET, OPTIONS"},
+    [ROUTE_SMOOTH] = {"/v1/smooth", M_POST, "POST, OPTIONS",
+                      .post = SCOPE_SMOOTH},
+    [ROUTE_CURVATURE] = {"/v1/curvature", M_POST, "POST, OPTIONS",
+                         .post = SCOPE_SMOOTH},
+    [ROUTE_JOBS] = {"/v1/jobs", M_GET | M_POST, "GET, POST, OPTIONS",
+                    .get = SCOPE_JOBS_READ, .post = SCOPE_JOBS_SUBMIT},
+    [ROUTE_JOB] = {"/v1/jobs/{id}", M_GET | M_DELETE, "GET, DELETE, OPTIONS",
+                   .get = SCOPE_JOBS_READ, .del = SCOPE_JOBS_SUBMIT},
+    [ROUTE_JOB_RESULT] = {"/v1/jobs/{id}/result", M_GET, "GET, OPTIONS",
+                          .get = SCOPE_JOBS_READ},
     [ROUTE_JOB_VARIANT] = {"/v1/jobs/{id}/variants/{k}", M_GET,
-                           "GET, OPTIONS"},
-    [ROUTE_PRESETS] = {"/v1/presets", M_GET, "GET, OPTIONS"},
-    [ROUTE_OPENAPI] = {"/openapi.yaml", M_GET, "GET, OPTIONS"},
-    [ROUTE_LIVEZ] = {"/livez", M_GET, "GET, OPTIONS"},
-    [ROUTE_READYZ] = {"/readyz", M_GET, "GET, OPTIONS"},
-    [ROUTE_METRICS] = {"/metrics", M_GET, "GET, OPTIONS"},
-    [ROUTE_COMPARE] = {"/v1/compare", M_POST, "POST, OPTIONS"},
+                           "GET, OPTIONS", .get = SCOPE_JOBS_READ},
+    [ROUTE_PRESETS] = {"/v1/presets", M_GET, "GET, OPTIONS",
+                       .get = AUTH_ANY},
+    [ROUTE_OPENAPI] = {"/openapi.yaml", M_GET, "GET, OPTIONS",
+                       .get = AUTH_ANY},
+    [ROUTE_LIVEZ] = {"/livez", M_GET, "GET, OPTIONS", .get = AUTH_OPEN},
+    [ROUTE_READYZ] = {"/readyz", M_GET, "GET, OPTIONS", .get = AUTH_OPEN},
+    [ROUTE_METRICS] = {"/metrics", M_GET, "GET, OPTIONS",
+                       .get = SCOPE_METRICS},
+    [ROUTE_COMPARE] = {"/v1/compare", M_POST, "POST, OPTIONS",
+                       .post = SCOPE_SMOOTH},
     [ROUTE_UNKNOWN] = {"other", 0, ""},
 };
 
@@ -143,6 +157,18 @@ routes_is_allowed(int route, const char *method, const char **allow)
     return (table[route].methods & method_bit(method)) != 0;
 }
 
+unsigned
+routes_need(int route, const char *method)
+{
+    if (route < 0 || route >= ROUTE_UNKNOWN || !strcmp(method, "OPTIONS"))
+        return AUTH_OPEN; /* 404 and CORS preflights carry no token */
+    unsigned m = method_bit(method);
+    return m == M_GET ? table[route].get
+           : m == M_POST ? table[route].post
+           : m == M_DELETE ? table[route].del
+                           : AUTH_OPEN;
+}
+
 bool
 routes_has_body(int route, const char *method)
 {
@@ -164,6 +190,23 @@ is_expired(const struct store_job *job)
     return job->expires_ms > 0 && job->expires_ms <= server_wall_ms();
 }
 
+/* Whether the caller may see job: its owner, or admin (every request is
+ * admin without --tokens). Another principal's job is "not found", so a
+ * job id tells nothing to whoever does not own it. */
+static bool
+is_visible(const struct request *rq, const struct store_job *job)
+{
+    return (rq->who.scopes & SCOPE_ADMIN) ||
+           !strcmp(job->principal, rq->who.principal);
+}
+
+/* The principal whose jobs a list shows: NULL (all) for admin. */
+static const char *
+list_principal(const struct request *rq)
+{
+    return (rq->who.scopes & SCOPE_ADMIN) ? NULL : rq->who.principal;
+}
+
 /* Looks the path's job up; replies 404 / 503 itself when it cannot. */
 static bool
 load_job(struct request *rq, struct store_job *job)
@@ -178,7 +221,7 @@ load_job(struct request *rq, struct store_job *job)
         reply_store_error(rq, &err);
         return false;
     }
-    if (!found || is_expired(job)) {
+    if (!found || is_expired(job) || !is_visible(rq, job)) {
         reply_problem(rq, PROBLEM_NOT_FOUND, NULL, "no job %s", rq->job_id);
         return false;
     }
@@ -217,6 +260,10 @@ cancel_job(struct request *rq)
     bool found = false, finished = false;
     struct cf_error err;
     cf_error_init(&err);
+    /* ownership first (a job's principal never changes, so the check
+     * holds for the cancel that follows) */
+    if (!load_job(rq, &job))
+        return;
     if (srv->ops->cancel_job(srv->store, rq->job_id, server_wall_ms(), &job,
                              &found, &finished, &err) != CF_OK) {
         reply_store_error(rq, &err);
@@ -344,8 +391,9 @@ list_jobs(struct request *rq)
     bool more = false;
     struct cf_error err;
     cf_error_init(&err);
-    enum cf_status st = srv->ops->list_jobs(srv->store, cursor, state, limit,
-                                            jobs, &count, &more, &err);
+    enum cf_status st =
+        srv->ops->list_jobs(srv->store, list_principal(rq), cursor, state,
+                            limit, jobs, &count, &more, &err);
     if (st == CF_EINVAL) {
         reply_problem(rq, PROBLEM_INVALID_PARAMETER, NULL,
                       "cursor is not one this daemon made (or its job was "

@@ -35,6 +35,10 @@ int routes_match(struct request *rq, const char *url);
  * gets the Allow header value. */
 bool routes_is_allowed(int route, const char *method, const char **allow);
 
+/* What the method of the route needs: AUTH_OPEN, AUTH_ANY or the scope
+ * bits of auth.h. OPTIONS and unknown routes are AUTH_OPEN. */
+unsigned routes_need(int route, const char *method);
+
 /* Whether the route takes a JSON body (POST). */
 bool routes_has_body(int route, const char *method);
 

@@ -13,11 +13,13 @@
 #ifndef CFACS_SERVER_SERVER_H
 #define CFACS_SERVER_SERVER_H
 
+#include "server/auth.h"
 #include "server/config.h"
 #include "server/log.h"
 #include "server/metrics.h"
 #include "server/pool.h"
 #include "server/store.h"
+#include "server/tls.h"
 
 #include <microhttpd.h>
 #include <pthread.h>
@@ -49,6 +51,9 @@ struct server {
     pthread_mutex_t janitor_lock; /* guards janitor_stop */
     pthread_cond_t janitor_wake;  /* signalled on stop */
     bool janitor_stop;            /* ask the janitor to exit */
+    auth *auth;                   /* token table; NULL = no authentication
+                                   * (every request is admin) */
+    tls *tls;                     /* TLS credentials; NULL = plain HTTP */
 };
 
 /* Where a request is in its life. */
@@ -69,6 +74,7 @@ struct reply {
     int retry_after;          /* Retry-After seconds, 0 = none */
     bool replayed;            /* Idempotent-Replayed: true */
     const char *allow;        /* Allow header (405), NULL = none */
+    char www_auth[160];       /* WWW-Authenticate (401, 403), "" = none */
 };
 
 struct request;
@@ -91,6 +97,8 @@ struct request {
     bool too_large;                /* the body passed the limit */
     bool want_text;                /* Accept chose text/plain */
     char idem_key[STORE_IDEM_KEY_MAX + 1]; /* Idempotency-Key, "" none */
+    struct auth_identity who;      /* the caller (auth.h); principal ""
+                                    * with every scope without --tokens */
     enum request_phase phase;      /* see enum */
     request_work_fn work;          /* what the worker runs */
     struct pool_task task;         /* pool link */

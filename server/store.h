@@ -35,6 +35,8 @@
 #define STORE_NAME_MAX 200
 /* Most variants of one job. */
 #define STORE_MAX_VARIANTS 1000
+/* Longest principal name (bytes; auth.h's AUTH_PRINCIPAL_MAX). */
+#define STORE_PRINCIPAL_MAX 64
 /* Most jobs one list call returns. */
 #define STORE_LIST_MAX 200
 
@@ -71,6 +73,9 @@ struct store_job {
     int64_t started_ms;         /* first variant claimed; 0 = not yet */
     int64_t finished_ms;        /* last variant finished or cancel; 0 */
     int64_t expires_ms;         /* purge time after finishing; 0 */
+    char principal[STORE_PRINCIPAL_MAX + 1]; /* who submitted it; "" =
+                                  * no authentication (or a job stored
+                                  * before schema version 2) */
 };
 
 /* A new job to insert. Everything borrowed for the call. */
@@ -86,6 +91,8 @@ struct store_new_job {
     int64_t now_ms;           /* created_ms */
     long max_queued;          /* admission: refuse when the queued variants
                                * would pass this; 0 = no limit */
+    const char *principal;    /* submitter (NULL or "" = anonymous); the
+                               * idempotency key is scoped to it */
 };
 
 /* A claimed variant: what a worker needs to run it. Strings owned. */
@@ -138,7 +145,8 @@ struct store_ops {
 
     /* Inserts a job and its variants (all queued) in one durable
      * transaction (committed to disk before returning). With an
-     * idem_key already stored: same request text -> *replayed = true and
+     * idem_key already stored for the same principal (keys of different
+     * principals never meet): same request text -> *replayed = true and
      * *out is the existing job; other text -> CF_EINVAL with message
      * "idempotency key reused with another body" and *conflict = true.
      * Otherwise, when j->max_queued > 0 and the queued variants plus j's
@@ -156,10 +164,13 @@ struct store_ops {
     /* Up to limit (1..STORE_LIST_MAX) jobs, newest first (created_ms, then
      * id, descending), strictly after cursor (NULL/"" = from the newest;
      * the cursor is the id of the last job of the previous page), only
-     * those in state when state_filter >= 0. *count jobs written to out[];
+     * those in state when state_filter >= 0, and only those of principal
+     * when it is not NULL (a cursor must then be one of its jobs, else
+     * CF_EINVAL as for an unknown one). *count jobs written to out[];
      * *more true when further jobs follow. */
-    enum cf_status (*list_jobs)(struct store *st, const char *cursor,
-                                int state_filter, int limit,
+    enum cf_status (*list_jobs)(struct store *st, const char *principal,
+                                const char *cursor, int state_filter,
+                                int limit,
                                 struct store_job *out, int *count, bool *more,
                                 struct cf_error *err);
 

@@ -18,8 +18,8 @@
 #include <string.h>
 
 /* Value of PRAGMA user_version for the schema below; 0 = fresh file. */
-#define SCHEMA_VERSION 1
-#define SCHEMA_VERSION_STR "1"
+#define SCHEMA_VERSION 2
+#define SCHEMA_VERSION_STR "2"
 
 /*
  * Jobs and their variants. Every variant copies its job's created_ms, so
@@ -30,6 +30,10 @@
  * statistics, prefers them to the state prefix of variants_queue.
  * Deleting a job deletes its variants (and, being a column of the job
  * row, its idempotency key).
+ *
+ * schema_sql is version 1 as it first shipped; a fresh file gets it and
+ * then every migration in order, so new and upgraded files have the same
+ * shape.
  */
 static const char schema_sql[] =
     "CREATE TABLE IF NOT EXISTS jobs ("
@@ -71,13 +75,30 @@ static const char schema_sql[] =
     " ON variants (state, lease_expires_ms) WHERE state = 1;"
     "CREATE INDEX IF NOT EXISTS variants_owner"
     " ON variants (state, lease_owner) WHERE state = 1;"
-    "PRAGMA user_version = " SCHEMA_VERSION_STR ";";
+    "PRAGMA user_version = 1;";
+
+/*
+ * Version 2: jobs belong to a principal (the bearer token's name; '' for
+ * requests without authentication and for jobs stored before), and an
+ * idempotency key is unique per principal: the key moves from idem_key
+ * (unique across all jobs; from now on always NULL, kept because SQLite
+ * cannot drop a UNIQUE column) to idem, unique with the principal.
+ */
+static const char migrate_v2_sql[] =
+    "ALTER TABLE jobs ADD COLUMN principal TEXT NOT NULL DEFAULT '';"
+    "ALTER TABLE jobs ADD COLUMN idem TEXT;"
+    "UPDATE jobs SET idem = idem_key, idem_key = NULL"
+    " WHERE idem_key IS NOT NULL;"
+    "CREATE UNIQUE INDEX jobs_by_idem ON jobs (principal, idem)"
+    " WHERE idem IS NOT NULL;"
+    "CREATE INDEX jobs_by_principal ON jobs (principal, created_ms, id);"
+    "PRAGMA user_version = 2;";
 
 /* The columns job_read() expects, in its order. */
 #define JOB_COLS                                                               \
     "id, name, state, total, done, succeeded, failed, created_ms, "            \
-    "started_ms, finished_ms, expires_ms"
-#define JOB_NCOLS 11
+    "started_ms, finished_ms, expires_ms, principal"
+#define JOB_NCOLS 12
 
 /* State numbers as they appear in the SQL below (the enums' values). */
 _Static_assert(STORE_JOB_QUEUED == 0 && STORE_JOB_RUNNING == 1 &&
@@ -91,7 +112,8 @@ _Static_assert(STORE_VARIANT_QUEUED == 0 && STORE_VARIANT_RUNNING == 1 &&
 
 enum stmt_id {
     S_BEGIN, S_COMMIT, S_ROLLBACK, S_JOB_GET, S_JOB_BY_KEY, S_JOB_INSERT,
-    S_VARIANT_INSERT, S_CURSOR, S_LIST_ALL, S_LIST_STATE, S_CLAIM_PICK,
+    S_VARIANT_INSERT, S_CURSOR, S_LIST_ALL, S_LIST_STATE, S_CURSOR_MINE,
+    S_LIST_MINE, S_LIST_MINE_STATE, S_CLAIM_PICK,
     S_CLAIM_VARIANT, S_CLAIM_JOB, S_RENEW, S_FINISH, S_JOB_TALLY,
     S_CANCEL_VARIANTS, S_CANCEL_JOB, S_VARIANT_GET, S_REQUEUE, S_GIVEUP_PICK,
     S_RELEASE, S_PURGE, S_COUNT_JOBS, S_COUNT_VARIANTS, S_COUNT_QUEUED,
@@ -117,11 +139,11 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
     [S_ROLLBACK] = {"ROLLBACK", "rollback"},
     [S_JOB_GET] = {"SELECT " JOB_COLS " FROM jobs WHERE id = ?1", "read job"},
     [S_JOB_BY_KEY] = {"SELECT " JOB_COLS ", request FROM jobs"
-                      " WHERE idem_key = ?1",
+                      " WHERE principal = ?1 AND idem = ?2",
                       "look up idempotency key"},
-    [S_JOB_INSERT] = {"INSERT INTO jobs (id, name, idem_key, request,"
-                      " airfoil, state, total, created_ms)"
-                      " VALUES (?1, ?2, ?3, ?4, ?5, 0, ?6, ?7)",
+    [S_JOB_INSERT] = {"INSERT INTO jobs (id, name, idem, request,"
+                      " airfoil, state, total, created_ms, principal)"
+                      " VALUES (?1, ?2, ?3, ?4, ?5, 0, ?6, ?7, ?8)",
                       "insert job"},
     [S_VARIANT_INSERT] = {"INSERT INTO variants (job_id, k, job_created_ms,"
                           " state, recipe, parameters)"
@@ -136,6 +158,18 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
                       " WHERE state = ?4 AND (created_ms, id) < (?1, ?2)"
                       " ORDER BY created_ms DESC, id DESC LIMIT ?3",
                       "list jobs"},
+    [S_CURSOR_MINE] = {"SELECT created_ms FROM jobs WHERE id = ?1"
+                       " AND principal = ?2",
+                       "read cursor"},
+    [S_LIST_MINE] = {"SELECT " JOB_COLS " FROM jobs"
+                     " WHERE principal = ?4 AND (created_ms, id) < (?1, ?2)"
+                     " ORDER BY created_ms DESC, id DESC LIMIT ?3",
+                     "list jobs"},
+    [S_LIST_MINE_STATE] = {"SELECT " JOB_COLS " FROM jobs"
+                           " WHERE state = ?4 AND principal = ?5"
+                           " AND (created_ms, id) < (?1, ?2)"
+                           " ORDER BY created_ms DESC, id DESC LIMIT ?3",
+                           "list jobs"},
     [S_CLAIM_PICK] = {"SELECT v.job_id, v.k, v.attempts, v.recipe, j.airfoil"
                       " FROM variants AS v JOIN jobs AS j ON j.id = v.job_id"
                       " WHERE v.state = 0 AND j.state <> 4"
@@ -362,6 +396,7 @@ job_read(sqlite3_stmt *s, struct store_job *out)
     out->started_ms = sqlite3_column_int64(s, 8);
     out->finished_ms = sqlite3_column_int64(s, 9);
     out->expires_ms = sqlite3_column_int64(s, 10);
+    col_copy(s, 11, out->principal, sizeof out->principal);
 }
 
 /* Purge time of a job finishing at now_ms (saturating). */
@@ -451,8 +486,10 @@ open_db(struct store *st, const char *path, struct cf_error *err)
                      err);
 }
 
-/* Creates the schema in a fresh file; refuses any other version. One
- * write transaction, so two processes opening a new file do not race. */
+/* Creates the schema in a fresh file and migrates an older one to the
+ * current version; refuses a newer version. One write transaction, so two
+ * processes opening a file do not race, and a failed migration leaves
+ * the file as it was. */
 static enum cf_status
 open_schema(struct store *st, const char *path, struct cf_error *err)
 {
@@ -462,13 +499,17 @@ open_schema(struct store *st, const char *path, struct cf_error *err)
         return rc;
     rc = open_pragma(st, path, "PRAGMA user_version", version,
                      sizeof version, err);
-    if (rc == CF_OK && strcmp(version, "0") == 0)
-        rc = open_exec(st, path, schema_sql, err);
-    else if (rc == CF_OK && strcmp(version, SCHEMA_VERSION_STR) != 0)
+    bool known = !strcmp(version, "0") || !strcmp(version, "1") ||
+                 !strcmp(version, SCHEMA_VERSION_STR);
+    if (rc == CF_OK && !known)
         rc = CF_ERROR(err, CF_EIO,
                       "store %s has schema version %s; this build knows "
-                      "version %d",
+                      "versions up to %d",
                       path, version, SCHEMA_VERSION);
+    if (rc == CF_OK && strcmp(version, "0") == 0)
+        rc = open_exec(st, path, schema_sql, err);
+    if (rc == CF_OK && strcmp(version, SCHEMA_VERSION_STR) != 0)
+        rc = open_exec(st, path, migrate_v2_sql, err);
     if (rc == CF_OK)
         return open_exec(st, path, "COMMIT", err);
     (void)sqlite3_exec(st->db, "ROLLBACK", NULL, NULL, NULL);
@@ -552,6 +593,9 @@ check_new_job(const struct store_new_job *j, struct cf_error *err)
     if (j->name && strlen(j->name) > STORE_NAME_MAX)
         return CF_ERROR(err, CF_EINVAL, "job name longer than %d bytes",
                         STORE_NAME_MAX);
+    if (j->principal && strlen(j->principal) > STORE_PRINCIPAL_MAX)
+        return CF_ERROR(err, CF_EINVAL, "principal longer than %d bytes",
+                        STORE_PRINCIPAL_MAX);
     if (j->idem_key && strlen(j->idem_key) > STORE_IDEM_KEY_MAX)
         return CF_ERROR(err, CF_EINVAL, "idempotency key longer than %d bytes",
                         STORE_IDEM_KEY_MAX);
@@ -593,6 +637,7 @@ job_by_key(struct store *st, const struct store_new_job *j,
            bool *conflict, struct cf_error *err)
 {
     struct query q = q_start(st, S_JOB_BY_KEY);
+    q_text(&q, j->principal ? j->principal : "");
     q_text(&q, j->idem_key);
     enum cf_status rc = q_step(&q, found, err);
     if (*found) {
@@ -649,6 +694,7 @@ put_locked(struct store *st, const struct store_new_job *j,
     q_text(&q, j->airfoil);
     q_int(&q, j->n_variants);
     q_int(&q, j->now_ms);
+    q_text(&q, j->principal ? j->principal : "");
     rc = q_exec(&q, err);
     for (int k = 0; rc == CF_OK && k < j->n_variants; k++) {
         q = q_start(st, S_VARIANT_INSERT);
@@ -717,17 +763,23 @@ sq_get_job(struct store *st, const char *id, struct store_job *out,
 
 /* Fills one page; the query asks for limit + 1 rows to learn *more. */
 static enum cf_status
-list_locked(struct store *st, const char *cursor, int state_filter,
-            int limit, struct store_job *out, int *count, bool *more,
-            struct cf_error *err)
+list_locked(struct store *st, const char *principal, const char *cursor,
+            int state_filter, int limit, struct store_job *out, int *count,
+            bool *more, struct cf_error *err)
 {
     int64_t after_ms = INT64_MAX; /* no cursor: before every job */
     bool row = false;
-    struct query q = q_start(st, S_CURSOR);
+    struct query q = q_start(st, principal ? S_CURSOR_MINE : S_CURSOR);
     enum cf_status rc = CF_OK;
+    enum stmt_id list = principal
+                            ? (state_filter >= 0 ? S_LIST_MINE_STATE
+                                                 : S_LIST_MINE)
+                            : (state_filter >= 0 ? S_LIST_STATE : S_LIST_ALL);
 
     if (cursor && cursor[0]) {
         q_text(&q, cursor);
+        if (principal)
+            q_text(&q, principal);
         rc = q_step(&q, &row, err);
         if (row)
             after_ms = sqlite3_column_int64(q.s, 0);
@@ -735,12 +787,14 @@ list_locked(struct store *st, const char *cursor, int state_filter,
         if (rc == CF_OK && !row)
             return CF_ERROR(err, CF_EINVAL, "unknown cursor");
     }
-    q = q_start(st, state_filter >= 0 ? S_LIST_STATE : S_LIST_ALL);
+    q = q_start(st, list);
     q_int(&q, after_ms);
     q_text(&q, cursor && cursor[0] ? cursor : "");
     q_int(&q, limit + 1);
     if (state_filter >= 0)
         q_int(&q, state_filter);
+    if (principal)
+        q_text(&q, principal);
     while (rc == CF_OK) {
         rc = q_step(&q, &row, err);
         if (!row)
@@ -756,9 +810,9 @@ list_locked(struct store *st, const char *cursor, int state_filter,
 }
 
 static enum cf_status
-sq_list_jobs(struct store *st, const char *cursor, int state_filter,
-             int limit, struct store_job *out, int *count, bool *more,
-             struct cf_error *err)
+sq_list_jobs(struct store *st, const char *principal, const char *cursor,
+             int state_filter, int limit, struct store_job *out, int *count,
+             bool *more, struct cf_error *err)
 {
     enum cf_status rc;
 
@@ -774,7 +828,8 @@ sq_list_jobs(struct store *st, const char *cursor, int state_filter,
     if (state_filter >= STORE_JOB_STATE_COUNT)
         return CF_ERROR(err, CF_EINVAL, "unknown job state %d", state_filter);
     store_lock(st);
-    rc = list_locked(st, cursor, state_filter, limit, out, count, more, err);
+    rc = list_locked(st, principal, cursor, state_filter, limit, out, count,
+                     more, err);
     store_unlock(st);
     if (rc != CF_OK) {
         *count = 0;

@@ -264,7 +264,7 @@ store_job(struct request *rq, const struct jobspec *js)
         id, js->name ? js->name : "", rq->idem_key, js->canonical,
         js->airfoil, js->n_variants, (const char *const *)js->recipes,
         (const char *const *)js->parameters, server_wall_ms(),
-        srv->cfg.job_queue_max};
+        srv->cfg.job_queue_max, rq->who.principal};
     struct store_job job;
     bool replayed = false, conflict = false, full = false;
     struct cf_error err;

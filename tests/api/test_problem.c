@@ -44,6 +44,9 @@ static const struct {
     {PROBLEM_DEADLINE_EXCEEDED, "deadline-exceeded", 503},
     {PROBLEM_OUT_OF_MEMORY, "out-of-memory", 503},
     {PROBLEM_UNAVAILABLE, "unavailable", 503},
+    {PROBLEM_UNAUTHORIZED, "unauthorized", 401},
+    {PROBLEM_FORBIDDEN, "forbidden", 403},
+    {PROBLEM_MISDIRECTED, "misdirected-request", 421},
 };
 #define N_EXPECTED ((int)(sizeof expected / sizeof expected[0]))
 

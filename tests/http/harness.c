@@ -302,7 +302,7 @@ child_exec(const struct hdaemon *d, int out_fd, char **argv, pid_t parent)
     _exit(127);
 }
 
-/* Reads the "listening http://HOST:PORT" line; the port or -1. */
+/* Reads the "listening http[s]://HOST:PORT" line; the port or -1. */
 static int
 read_port(int fd)
 {
@@ -323,13 +323,18 @@ read_port(int fd)
     }
     line[n] = '\0';
     static const char pre[] = "listening http://127.0.0.1:";
-    if (strncmp(line, pre, sizeof pre - 1) != 0) {
+    static const char pre_tls[] = "listening https://127.0.0.1:";
+    size_t skip = !strncmp(line, pre, sizeof pre - 1) ? sizeof pre - 1
+                  : !strncmp(line, pre_tls, sizeof pre_tls - 1)
+                      ? sizeof pre_tls - 1
+                      : 0;
+    if (skip == 0) {
         fprintf(stderr, "harness: unexpected first line from cfacsd: %s\n",
                 line);
         return -1;
     }
     char *endp = NULL;
-    long port = strtol(line + sizeof pre - 1, &endp, 10);
+    long port = strtol(line + skip, &endp, 10);
     return *endp == '\0' && port > 0 && port < 65536 ? (int)port : -1;
 }
 
@@ -347,7 +352,7 @@ spawn(struct hdaemon *d)
     h_detail(bin, sizeof bin, "%s%s%s/cfacsd", build[0] == '/' ? "" : root,
              build[0] == '/' ? "" : "/", build);
     static char listen_flag[] = "--listen", listen_addr[] = "127.0.0.1:0",
-                db_flag[] = "--db";
+                db_flag[] = "--db", root_flag[] = "--allow-root";
     char *argv[HD_MAX_FLAGS + 8];
     int a = 0;
     argv[a++] = bin;
@@ -355,6 +360,9 @@ spawn(struct hdaemon *d)
     argv[a++] = listen_addr;
     argv[a++] = db_flag;
     argv[a++] = d->db;
+    /* CI runs the tests as root; the daemon refuses uid 0 without this */
+    if (geteuid() == 0)
+        argv[a++] = root_flag;
     for (int k = 0; k < d->n_flags; k++)
         argv[a++] = d->flags[k];
     argv[a] = NULL;

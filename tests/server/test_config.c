@@ -103,10 +103,76 @@ test_bad_values(void)
     CHECK(parse(&c, 2, missing, &err) == CF_EINVAL, "missing value");
 }
 
+/* The access-control settings: bare boolean flags, the TLS pair, the
+ * loopback test and the Host rule (the DNS-rebinding defence). */
+static void
+test_access_settings(void)
+{
+    struct config c;
+    struct cf_error err;
+    cf_error_init(&err);
+    const char *argv[] = {"cfacsd", "--tokens", "/etc/cfacs/tokens",
+                          "--insecure-no-auth", "--allow-root=off",
+                          "--allowed-hosts", "api.example, Cfacs.Test"};
+    CHECK(parse(&c, 7, argv, &err) == CF_OK, "parse: %s", err.msg);
+    CHECK(!strcmp(c.tokens, "/etc/cfacs/tokens") && c.insecure_no_auth &&
+              !c.allow_root && c.n_allowed_hosts == 2,
+          "tokens %.100s insecure %d root %d hosts %d", c.tokens,
+          c.insecure_no_auth, c.allow_root, c.n_allowed_hosts);
+    CHECK(config_is_loopback(&c), "127.0.0.1 is loopback");
+    CHECK(config_is_host_allowed(&c, "127.0.0.1:8080") &&
+              config_is_host_allowed(&c, "127.0.0.1") &&
+              config_is_host_allowed(&c, "LOCALHOST:8080") &&
+              config_is_host_allowed(&c, "api.example") &&
+              config_is_host_allowed(&c, "cfacs.test:443") &&
+              config_is_host_allowed(&c, NULL),
+          "own address, localhost, allowed names, no Host");
+    CHECK(!config_is_host_allowed(&c, "evil.example") &&
+              !config_is_host_allowed(&c, "evil.example:8080") &&
+              !config_is_host_allowed(&c, "api.example.evil.example") &&
+              !config_is_host_allowed(&c, "127.0.0.2") &&
+              !config_is_host_allowed(&c, "") &&
+              !config_is_host_allowed(&c, "[::1]:80") &&
+              !config_is_host_allowed(&c, "a@127.0.0.1"),
+          "foreign names and other addresses refused");
+    const char *v6[] = {"cfacsd", "--listen", "[::1]:0"};
+    CHECK(parse(&c, 3, v6, &err) == CF_OK && config_is_loopback(&c) &&
+              config_is_host_allowed(&c, "[::1]:9") &&
+              config_is_host_allowed(&c, "localhost") &&
+              !config_is_host_allowed(&c, "[::1"),
+          "IPv6 loopback");
+    const char *any[] = {"cfacsd", "--listen", "0.0.0.0:80"};
+    CHECK(parse(&c, 3, any, &err) == CF_OK && !config_is_loopback(&c) &&
+              config_is_host_allowed(&c, "192.0.2.7:80") &&
+              !config_is_host_allowed(&c, "localhost") &&
+              !config_is_host_allowed(&c, "rebind.example"),
+          "wildcard: any IP literal, no names");
+    const char *star[] = {"cfacsd", "--listen", "192.0.2.1:80",
+                          "--allowed-hosts", "*"};
+    CHECK(parse(&c, 5, star, &err) == CF_OK && !config_is_loopback(&c) &&
+              config_is_host_allowed(&c, "whatever.example"),
+          "* allows every name");
+    const char *half[] = {"cfacsd", "--tls-cert", "/x.pem"};
+    CHECK(parse(&c, 3, half, &err) == CF_EINVAL &&
+              strstr(err.msg, "--tls-key"),
+          "cert without key: %s", err.msg);
+    const char *badbool[] = {"cfacsd", "--allow-root=maybe"};
+    CHECK(parse(&c, 2, badbool, &err) == CF_EINVAL &&
+              strstr(err.msg, "allow-root"),
+          "bad boolean: %s", err.msg);
+    setenv("CFACSD_INSECURE_NO_AUTH", "on", 1);
+    const char *none[] = {"cfacsd"};
+    CHECK(parse(&c, 1, none, &err) == CF_OK && c.insecure_no_auth &&
+              !c.tokens[0] && !c.tls_cert[0],
+          "boolean from the environment; no tokens, no TLS by default");
+    unsetenv("CFACSD_INSECURE_NO_AUTH");
+}
+
 int
 main(void)
 {
     test_defaults_and_flags();
+    test_access_settings();
     test_environment();
     test_bad_values();
     return check_summary("test_config");

@@ -96,7 +96,8 @@ new_job(const char *id, int n, int64_t now, const char *key,
 {
     return (struct store_new_job){id,        "study",   key,
                                   request,   AIRFOIL,   n,
-                                  recipe_ptr, param_ptr, now, 0};
+                                  recipe_ptr, param_ptr, now, 0,
+                                  NULL};
 }
 
 /* Puts a job without idempotency key; CHECKs success. */
@@ -229,8 +230,8 @@ test_open_creates_schema(void)
     CHECK(c.jobs[STORE_JOB_QUEUED] == 0 && c.variants[0] == 0, "empty");
     ops->close_store(st);
 
-    CHECK(file_pragma(path, "PRAGMA user_version", NULL, 0) == 1,
-          "schema version 1");
+    CHECK(file_pragma(path, "PRAGMA user_version", NULL, 0) == 2,
+          "schema version 2");
     file_pragma(path, "PRAGMA journal_mode", mode, sizeof mode);
     CHECK(strcmp(mode, "wal") == 0, "journal mode %s", mode);
     CHECK(file_pragma(path,
@@ -487,7 +488,7 @@ list_all(struct store *st, int state, int limit, char ids[][STORE_ID_SIZE],
     *pages = 0;
     while (more && *pages < 100) {
         enum cf_status rc =
-            ops->list_jobs(st, cursor, state, limit, page, &count, &more, NULL);
+            ops->list_jobs(st, NULL, cursor, state, limit, page, &count, &more, NULL);
         CHECK(rc == CF_OK && count <= limit, "page %d", *pages);
         CHECK(!more || count == limit, "short page %d with more", *pages);
         for (int i = 0; i < count && total < max; i++)
@@ -538,20 +539,20 @@ test_list(void)
     n = list_all(st, STORE_JOB_SUCCEEDED, 5, ids, 30, &pages);
     CHECK(n == 0 && pages == 1, "no succeeded jobs");
 
-    CHECK(ops->list_jobs(st, NULL, -1, 0, page, &count, &more, NULL) ==
+    CHECK(ops->list_jobs(st, NULL, NULL, -1, 0, page, &count, &more, NULL) ==
               CF_EINVAL,
           "limit 0");
-    CHECK(ops->list_jobs(st, NULL, -1, STORE_LIST_MAX + 1, page, &count,
+    CHECK(ops->list_jobs(st, NULL, NULL, -1, STORE_LIST_MAX + 1, page, &count,
                          &more, NULL) == CF_EINVAL,
           "limit 201");
-    CHECK(ops->list_jobs(st, NULL, STORE_JOB_STATE_COUNT, 3, page, &count,
+    CHECK(ops->list_jobs(st, NULL, NULL, STORE_JOB_STATE_COUNT, 3, page, &count,
                          &more, NULL) == CF_EINVAL,
           "unknown state");
-    CHECK(ops->list_jobs(st, "j-gone", -1, 3, page, &count, &more, NULL) ==
+    CHECK(ops->list_jobs(st, NULL, "j-gone", -1, 3, page, &count, &more, NULL) ==
                   CF_EINVAL &&
               count == 0 && !more,
           "unknown cursor");
-    CHECK(ops->list_jobs(st, NULL, -1, 3, NULL, &count, &more, NULL) ==
+    CHECK(ops->list_jobs(st, NULL, NULL, -1, 3, NULL, &count, &more, NULL) ==
               CF_EINVAL,
           "NULL out");
     ops->close_store(st);
