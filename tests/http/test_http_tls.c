@@ -163,6 +163,52 @@ header_cb(char *p, size_t size, size_t n, void *user)
     return size * n;
 }
 
+/* POST body to path over https with the test CA; the status and the
+ * body's first bytes into got (size bytes). */
+struct buf {
+    char *p;     /* bytes */
+    size_t n;    /* used */
+    size_t size; /* capacity */
+};
+
+static size_t
+keep(char *p, size_t size, size_t n, void *user)
+{
+    struct buf *b = user;
+    size_t m = size * n;
+    size_t c = m < b->size - 1 - b->n ? m : b->size - 1 - b->n;
+    memcpy(b->p + b->n, p, c);
+    b->n += c;
+    b->p[b->n] = '\0';
+    return m;
+}
+
+static long
+https_post(int port, const char *path, const char *body, char *got, size_t size)
+{
+    CURL *c = curl_easy_init();
+    char url[200];
+    snprintf(url, sizeof url, "https://127.0.0.1:%d%s", port, path);
+    struct curl_slist *h =
+        curl_slist_append(NULL, "Content-Type: application/json");
+    struct buf b = {got, 0, size};
+    got[0] = '\0';
+    curl_easy_setopt(c, CURLOPT_URL, url);
+    curl_easy_setopt(c, CURLOPT_NOSIGNAL, 1L);
+    curl_easy_setopt(c, CURLOPT_TIMEOUT, 30L);
+    curl_easy_setopt(c, CURLOPT_CAINFO, ca);
+    curl_easy_setopt(c, CURLOPT_HTTPHEADER, h);
+    curl_easy_setopt(c, CURLOPT_POSTFIELDS, body);
+    curl_easy_setopt(c, CURLOPT_WRITEFUNCTION, keep);
+    curl_easy_setopt(c, CURLOPT_WRITEDATA, &b);
+    long st = 0;
+    if (curl_easy_perform(c) == CURLE_OK)
+        curl_easy_getinfo(c, CURLINFO_RESPONSE_CODE, &st);
+    curl_slist_free_all(h);
+    curl_easy_cleanup(c);
+    return st;
+}
+
 /* GET path over https with the test CA (cafile NULL: the system's); the
  * status (0: no answer), and whether HSTS came. */
 static long
@@ -224,6 +270,16 @@ scenario_https(struct hdaemon *d)
          st, curl_easy_strerror(code), hsts);
     st = https_get(d->port, "/no/such/path", ca, &hsts, &code);
     STEP(f, 0, st == 404 && hsts, "HSTS on errors too");
+    /* a smoothing run: deferred to the pool, the TLS connection suspended
+     * and resumed */
+    char *text = h_airfoil_file("sc20714.dat");
+    char *body = text ? h_body_text(text, NULL) : NULL;
+    char got[256];
+    st = body ? https_post(d->port, "/v1/smooth", body, got, sizeof got) : 0;
+    STEP(f, 0, st == 200 && strstr(got, "\"airfoil\""),
+         "POST /v1/smooth over TLS: %ld %.80s", st, got);
+    free(body);
+    free(text);
     st = https_get(d->port, "/livez", NULL, &hsts, &code);
     STEP(f, 1, st == 0 && code != CURLE_OK,
          "without the CA the certificate is not trusted: %s",
