@@ -385,7 +385,9 @@ auth_compares(auth *a)
     return atomic_load(&a->compares);
 }
 
-/* The token of "Bearer <token>" (scheme case-insensitive), or NULL. */
+/* The token of "Bearer <token>" (scheme case-insensitive), or NULL. Its
+ * length is bounded by libmicrohttpd's header memory
+ * (--connection-memory). */
 static const char *
 bearer_token(const char *h, size_t *len)
 {
@@ -401,7 +403,7 @@ bearer_token(const char *h, size_t *len)
     size_t n = strlen(h);
     while (n > 0 && h[n - 1] == ' ')
         n--;
-    if (n == 0 || n > LINE_MAX_BYTES)
+    if (n == 0)
         return NULL;
     *len = n;
     return h;

@@ -3,8 +3,9 @@
  *
  * The access handler is called first with the headers (we make the
  * request state, match the route and answer at once when the answer is
- * already known: 404, 405, 415, and 413 for a Content-Length above the
- * limit, before any body byte is read), then once per body chunk (kept up
+ * already known: 421 for a Host the daemon does not serve, 404, 405,
+ * 401/403 from the token and the route's scopes, 415, and 413 for a
+ * Content-Length above the limit, before any body byte is read), then once per body chunk (kept up
  * to the limit; a chunked body past it is discarded, then answered 413
  * when it ends, or cut off by closing the connection once it passes
  * DISCARD_FACTOR times the limit: libmicrohttpd 0.9.75 refuses to queue

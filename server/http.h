@@ -1,8 +1,9 @@
 /*
  * http.h - libmicrohttpd glue: starting and stopping the daemon, the
- * access handler (body buffering with a hard cap, early 413/415 answers,
- * suspension of requests handed to the worker pool) and the helpers that
- * fill a request's reply. Handlers never see libmicrohttpd types other
+ * access handler (Host check, authentication, body buffering with a hard
+ * cap, early 421/401/403/413/415 answers, suspension of requests handed
+ * to the worker pool), TLS when configured, and the helpers that fill a
+ * request's reply. Handlers never see libmicrohttpd types other
  * than the connection (for headers).
  */
 #ifndef CFACS_SERVER_HTTP_H

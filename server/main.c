@@ -328,6 +328,10 @@ main(int argc, char **argv)
         routes_print(stdout);
         return 0;
     }
+    if (argc == 2 && !strcmp(argv[1], "--route-scopes")) {
+        routes_print_scopes(stdout);
+        return 0;
+    }
     if (argc >= 2 && !strcmp(argv[1], "token"))
         return token_command(argc, argv);
     bool help = false;

@@ -86,6 +86,34 @@ routes_print(void *out)
     }
 }
 
+/* The need of one method as printed by routes_print_scopes. */
+static void
+need_name(unsigned need, char *buf, size_t size)
+{
+    if (need == AUTH_OPEN)
+        snprintf(buf, size, "open");
+    else if (need == AUTH_ANY)
+        snprintf(buf, size, "any");
+    else
+        auth_scope_names(need, buf, size);
+}
+
+void
+routes_print_scopes(void *out)
+{
+    static const char *const mnames[] = {"GET", "POST", "DELETE"};
+    for (int r = 0; r < ROUTE_UNKNOWN; r++) {
+        for (int m = 0; m < 3; m++) {
+            if (!(table[r].methods & (1u << m)))
+                continue;
+            char buf[96];
+            need_name(routes_need(r, mnames[m]), buf, sizeof buf);
+            fprintf((FILE *)out, "%s %s %s\n", mnames[m], table[r].path, buf);
+        }
+        fprintf((FILE *)out, "OPTIONS %s open\n", table[r].path);
+    }
+}
+
 /* Copies the path segment at *p (up to '/' or the end) into buf. */
 static bool
 take_segment(const char **p, char *buf, size_t size)

@@ -52,4 +52,9 @@ const char *const *routes_names(void);
 /* Writes "METHOD TEMPLATE\n" for every operation to out (for tests). */
 void routes_print(void *out);
 
+/* Writes "METHOD TEMPLATE NEED\n" for every operation, NEED being "open"
+ * (no token), "any" (any valid token) or the scopes, comma-separated
+ * (for the test that compares them with openapi.yaml's security). */
+void routes_print_scopes(void *out);
+
 #endif /* CFACS_SERVER_ROUTES_H */

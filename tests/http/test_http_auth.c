@@ -500,6 +500,92 @@ scenario_startup(void)
     return f;
 }
 
+/* openapi.yaml's operations with what they need, as `cfacsd
+ * --route-scopes` prints them ("METHOD PATH NEED" lines into buf): an
+ * operation without `security` is open, `bearerAuth: []` any token. */
+static void
+spec_needs(char *buf, size_t size)
+{
+    FILE *f = fopen("openapi.yaml", "r");
+    CHECK(f != NULL, "read openapi.yaml");
+    buf[0] = '\0';
+    if (!f)
+        return;
+    char l[1024], path[128] = "", method[16] = "", need[128] = "";
+    bool in_paths = false;
+    size_t used = 0;
+    for (bool more = true; more;) {
+        more = fgets(l, sizeof l, f) != NULL;
+        bool top = !more || (l[0] != ' ' && l[0] != '\n' && l[0] != '#');
+        bool new_path = in_paths && !strncmp(l, "  /", 3);
+        bool new_op = in_paths && !strncmp(l, "    ", 4) && l[4] != ' ' &&
+                      strchr(l, ':') && l[strlen(l) - 2] == ':';
+        if ((top || new_path || new_op) && method[0] && used < size) {
+            int w = snprintf(buf + used, size - used, "%s %s %s\n", method,
+                             path, need[0] ? need : "open");
+            used += w > 0 ? (size_t)w : 0;
+            method[0] = '\0';
+        }
+        if (top)
+            in_paths = more && !strncmp(l, "paths:", 6);
+        if (!more || !in_paths)
+            continue;
+        if (new_path)
+            sscanf(l + 2, "%127[^:]", path);
+        if (new_op && strcmp(l, "    parameters:\n") != 0) {
+            sscanf(l + 4, "%15[a-z]", method);
+            for (char *c = method; *c; c++)
+                *c = (char)(*c - 'a' + 'A');
+            need[0] = '\0';
+        }
+        const char *b = strstr(l, "- bearerAuth: [");
+        if (method[0] && b) {
+            size_t j = 0;
+            for (const char *c = b + 15; *c && *c != ']' && j + 1 < sizeof need;
+                 c++)
+                if (*c != ' ')
+                    need[j++] = *c;
+            need[j] = '\0';
+            if (j == 0)
+                snprintf(need, sizeof need, "any");
+        }
+    }
+    fclose(f);
+}
+
+/* R-AUTH-001: the scopes in openapi.yaml are the daemon's. */
+static unsigned
+scenario_spec(void)
+{
+    unsigned f = 0;
+    char cmd[1200], daemon[8192], spec[8192];
+    snprintf(cmd, sizeof cmd, "'%s' --route-scopes", cfacsd());
+    STEP(f, 0, run(cmd, daemon, sizeof daemon) == 0 && daemon[0],
+         "cfacsd --route-scopes");
+    spec_needs(spec, sizeof spec);
+    /* every line of one is a line of the other, both ways */
+    int lines = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        const char *a = pass ? spec : daemon, *b = pass ? daemon : spec;
+        for (const char *p = a; *p;) {
+            const char *e = strchr(p, '\n');
+            size_t n = e ? (size_t)(e - p) + 1 : strlen(p);
+            char one[256];
+            snprintf(one, sizeof one, "%.*s", (int)n, p);
+            STEP(f, 1, strstr(b, one) != NULL, "%s only in %s", one,
+                 pass ? "openapi.yaml" : "the daemon");
+            lines++;
+            p += n;
+        }
+    }
+    STEP(f, 2, lines >= 2 * 25, "%d operations compared", lines / 2);
+    STEP(f, 2,
+         strstr(daemon, "GET /livez open\n") &&
+             strstr(daemon, "DELETE /v1/jobs/{id} jobs:submit\n"),
+         "the table itself");
+    return f;
+}
+
 static void
 report(const char *name, unsigned fails)
 {
@@ -533,6 +619,7 @@ main(int argc, char **argv)
         report("log", scenario_log());
     }
     report("startup", scenario_startup());
+    report("spec", scenario_spec());
     hd_destroy(D);
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
