@@ -58,12 +58,25 @@ static const struct {
 };
 #define N_SCOPES (sizeof scope_names / sizeof scope_names[0])
 
+/* The empty asm tells the compiler diff may have changed, so it cannot
+ * reason about its value inside the loop (and, say, stop at the first
+ * difference); the loop runs all n bytes whatever they hold. */
 bool
 auth_is_equal_ct(const uint8_t *x, const uint8_t *y, size_t n)
 {
-    volatile uint8_t diff = 0;
-    for (size_t k = 0; k < n; k++)
-        diff |= (uint8_t)(x[k] ^ y[k]);
+    uint64_t diff = 0;
+    size_t k = 0;
+    for (; k + 8 <= n; k += 8) { /* 8 bytes at a time, then the rest */
+        uint64_t a, b;
+        memcpy(&a, x + k, 8);
+        memcpy(&b, y + k, 8);
+        diff |= a ^ b;
+        __asm__("" : "+r"(diff));
+    }
+    for (; k < n; k++) {
+        diff |= (uint64_t)(x[k] ^ y[k]);
+        __asm__("" : "+r"(diff));
+    }
     return diff == 0;
 }
 

@@ -78,6 +78,14 @@ test_equal_ct(void)
             b[k] ^= (uint8_t)(1u << bit);
         }
     CHECK(missed == 0, "%d one-bit differences went unseen", missed);
+    for (size_t n = 1; n < 20; n++) /* lengths off the 8-byte words */
+        for (size_t k = 0; k < n; k++) {
+            b[k] ^= 0x10;
+            if (auth_is_equal_ct(a, b, n) || !auth_is_equal_ct(a, b, k))
+                missed++;
+            b[k] ^= 0x10;
+        }
+    CHECK(missed == 0, "%d differences in short lengths went unseen", missed);
     b[AUTH_DIGEST_SIZE - 1] ^= 0x80;
     CHECK(!auth_is_equal_ct(a, b, sizeof a), "last byte decides");
     CHECK(auth_is_equal_ct(a, b, sizeof a - 1), "only n bytes compared");
