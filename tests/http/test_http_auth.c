@@ -617,6 +617,9 @@ main(int argc, char **argv)
         report("reload", scenario_reload());
         report("host", scenario_host());
         report("log", scenario_log());
+        int rc = hd_stop(D, SIGTERM, 10000);
+        CHECK(rc == 0 && hd_sanitizer_reports(D) == 0,
+              "clean exit %d, no sanitizer report", rc);
     }
     report("startup", scenario_startup());
     report("spec", scenario_spec());

@@ -403,6 +403,9 @@ main(int argc, char **argv)
             report("versions", scenario_versions(d));
             report("https", scenario_https(d));
             report("reload", scenario_reload(d));
+            int rc = hd_stop(d, SIGTERM, 10000);
+            CHECK(rc == 0 && hd_sanitizer_reports(d) == 0,
+                  "clean exit %d, no sanitizer report", rc);
         }
         hd_destroy(d);
         report("bad_start", scenario_bad_start());
