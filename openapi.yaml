@@ -52,6 +52,17 @@ info:
     lists the allowed origins; a request whose `Origin` is in the list
     gets `Access-Control-Allow-Origin: <origin>` and `Vary: Origin` on its
     response, whatever the route.
+
+
+    Access control: started with `--tokens FILE`, the daemon asks every
+    operation that lists `security` for an `Authorization: Bearer` token
+    holding the scopes named there (401 unauthorized without a valid
+    token, 403 forbidden without the scope), and jobs belong to the
+    principal that submitted them (another principal's job is 404).
+    Without `--tokens`, allowed on a loopback listen only, no token is
+    asked for. Every request's `Host` must name the daemon (421
+    misdirected-request otherwise). With `--tls-cert`, TLS 1.2 and 1.3
+    only, and `Strict-Transport-Security` on every answer.
 # Access control (docs/http-api.md, "Access control"): with --tokens, every
 # operation that lists `security` needs an `Authorization: Bearer` token
 # whose principal holds the scopes named there (an empty list: any valid
