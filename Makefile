@@ -190,7 +190,7 @@ $(BUILD)/bench-sweep: $(BUILD)/bench/bench_sweep.o $(API_LIB) $(CORE_LIB)
 RUN_ROOT_FLAG = $(if $(filter 0,$(shell id -u)),--allow-root)
 run: deps-run
 	@$(MAKE) --no-print-directory $(PARALLEL) $(BUILD)/cfacsd
-	@$(if $(RUN_ROOT_FLAG),echo "make run: running as root, so with --allow-root" >&2)
+	@$(if $(RUN_ROOT_FLAG),echo "make run: running as root: passing --allow-root to cfacsd" >&2)
 	./$(BUILD)/cfacsd --db data/cfacs.db $(RUN_ROOT_FLAG) $(ARGS)
 
 # The test suite: every unit/property test program, then the reference
