@@ -35,6 +35,10 @@ int routes_match(struct request *rq, const char *url);
  * gets the Allow header value. */
 bool routes_is_allowed(int route, const char *method, const char **allow);
 
+/* What the method of the route needs: AUTH_OPEN, AUTH_ANY or the scope
+ * bits of auth.h. OPTIONS and unknown routes are AUTH_OPEN. */
+unsigned routes_need(int route, const char *method);
+
 /* Whether the route takes a JSON body (POST). */
 bool routes_has_body(int route, const char *method);
 
@@ -47,5 +51,10 @@ const char *const *routes_names(void);
 
 /* Writes "METHOD TEMPLATE\n" for every operation to out (for tests). */
 void routes_print(void *out);
+
+/* Writes "METHOD TEMPLATE NEED\n" for every operation, NEED being "open"
+ * (no token), "any" (any valid token) or the scopes, comma-separated
+ * (for the test that compares them with openapi.yaml's security). */
+void routes_print_scopes(void *out);
 
 #endif /* CFACS_SERVER_ROUTES_H */
