@@ -627,8 +627,10 @@ solve_loaded(cf_smoother *sm, double *e, bool *feasible, struct cf_error *err)
     sm->qp_solves++;
     sm->factorizations += info.factorizations;
     if (st == CF_OK && info.outcome != CF__QP_SOLVED &&
-        info.primal_res > 1e-7 * scale) {
-        /* a warm start can lead every stage astray: once more from cold */
+        info.primal_res > 1e-7 * scale && !qp->may_be_infeasible) {
+        /* a warm start can lead every stage astray: once more from cold
+         * (not for the n0 search's least-distance QPs, where an
+         * unfinished solve only means "no evidence for this n0") */
         cf__qp_reset(qp, qp->n, qp->m);
         st = cf__qp_solve(qp, &s, &info, err);
         sm->factorizations += info.factorizations;
