@@ -83,7 +83,7 @@ CLI_BIN   := $(BUILD)/cfacs-check $(BUILD)/cfacs $(BUILD)/cfacsd
 BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw \
              $(BUILD)/bench-document $(BUILD)/bench-inproc $(BUILD)/bench-sweep
 
-.PHONY: all deps deps-run deps-test deps-dev test bench asan clean check-layers \
+.PHONY: all deps deps-run deps-test deps-dev test bench asan clean check-layers check-xreq \
         format check-format run
 .DEFAULT_GOAL := all
 
@@ -228,6 +228,10 @@ asan: deps-test
 
 check-layers:
 	@bash scripts/check-layers.sh
+
+# every x-req id of openapi.yaml is cited by at least one test
+check-xreq:
+	@bash scripts/check-xreq.sh
 
 format: deps-dev
 	clang-format -i $(CORE_SRC) $(wildcard core/*.h) $(API_SRC) $(wildcard api/*.h)

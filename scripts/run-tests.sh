@@ -46,6 +46,7 @@ for t in $(find "$build/tests" -type f -perm -u+x -name 'test_*' | sort); do
 done
 run_one cfacs-check "$build/cfacs-check" tests/data/reference/cases.json
 run_one check-openapi bash scripts/check-openapi.sh --require-coverage "$CFACS_RECORD_DIR"
+run_one check-xreq bash scripts/check-xreq.sh
 echo
 echo "total: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ] || status=1

@@ -152,6 +152,7 @@ test_segment_ends(void)
         compare_result_clear(&r);
         return;
     }
+    /* R-CMP-007: the junction windows of both segment ends */
     for (int e = 0; e < 2; e++) {
         const struct compare_blend *a = &cf->blend[e], *b = &cd->blend[e];
         CHECK(a->defined && b->defined && a->index == b->index,
@@ -409,8 +410,8 @@ test_document(void)
         const cJSON *th = cJSON_GetObjectItemCaseSensitive(m, "thickness");
         CHECK(cJSON_GetArraySize(th) == 1, "method %d: one station", k);
     }
-    /* with a station, CDISC is the constrained CDISC: rescaled, and the
-     * station's point gets its thickness back */
+    /* R-RECIPE-003: with a station, CDISC is the constrained CDISC:
+     * rescaled, and the station's point gets its thickness back */
     const struct compare_method *cd = find_method(&r, RECIPE_CDISC);
     CHECK(cd && cd->step.cdisc.rescale_thickness &&
               cd->run.cdisc[0].n_scaled == 1,

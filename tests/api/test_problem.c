@@ -171,7 +171,7 @@ test_table(void)
               expected[i].slug, cJSON_GetArraySize(doc));
         cJSON_Delete(doc);
     }
-    /* out of range: treated as internal */
+    /* R-HTTP-006: out of range: treated as internal (500) */
     CHECK(problem_status((enum problem_kind)PROBLEM_KIND_COUNT) == 500,
           "count -> 500");
     CHECK(problem_status((enum problem_kind)-3) == 500, "-3 -> 500");

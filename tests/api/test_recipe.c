@@ -129,8 +129,8 @@ static const struct bad_case bad_cases[] = {
      {{"/recipe/steps/0/delta", "must be a number"}}},
     {STEP(LE ",\"fix_le_point\":1"), 1,
      {{"/recipe/steps/0/fix_le_point", "true or false"}}},
-    /* The baselines: LE steps are CFACS only; each method takes its own
-     * fields and rejects the others'. */
+    /* R-RECIPE-001, R-RECIPE-002: the baselines: LE steps are CFACS only;
+     * each method takes its own fields and rejects the others'. */
     {STEP(LE ",\"method\":\"smoothing_spline\""), 1,
      {{"/recipe/steps/0/method", "upper and lower surfaces only"}}},
     {STEP(LE ",\"method\":\"cdisc\",\"beta\":2"), 1,

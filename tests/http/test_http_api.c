@@ -280,7 +280,9 @@ scenario_curvature(void)
 
 /* ------------------------------------------------------------ headers */
 
-/* R-HTTP-001: a valid X-Request-Id is echoed, others are replaced. */
+/* R-HTTP-001: a valid X-Request-Id is echoed, others are replaced;
+ * R-ERR-002: a problem carries the path as "instance" and the same
+ * request_id. */
 static unsigned
 scenario_request_id(void)
 {

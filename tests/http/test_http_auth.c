@@ -305,7 +305,7 @@ scenario_ownership(void)
     return f;
 }
 
-/* R-AUTH-004: idempotency keys are per principal. */
+/* R-AUTH-004, R-AUTH-005: idempotency keys are per principal. */
 static unsigned
 scenario_idempotency(void)
 {

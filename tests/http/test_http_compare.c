@@ -89,8 +89,9 @@ te_bias(const cJSON *m)
     return NAN;
 }
 
-/* R-CMP-001, R-CMP-004, R-CMP-006: the comparison document of the
- * paper's Fig. 5 situation, as api/ makes it. */
+/* R-CMP-001, R-CMP-004, R-CMP-005, R-CMP-006: the comparison document of
+ * the paper's Fig. 5 situation, as api/ makes it (each method's run
+ * equal to the in-process one, its members validated against the spec). */
 static unsigned
 scenario_document(void)
 {

@@ -253,8 +253,9 @@ scenario_chunked_cutoff(void)
     return f;
 }
 
-/* R-BODY-006, R-RUN-001, R-ERR-001, R-ERR-003: field errors (all of
- * them, with pointers) and unusable geometry. */
+/* R-BODY-006, R-RUN-001, R-ERR-001, R-ERR-003, R-SMOOTH-005: field errors
+ * (all of them, with pointers; unknown and repeated members) and
+ * unusable geometry. */
 static unsigned
 scenario_field_errors(void)
 {

@@ -91,7 +91,8 @@ post_job(const char *body, const char *key, struct posted *p)
     hc_clear(&r);
 }
 
-/* GET /v1/jobs/<id><tail> as JSON. */
+/* GET /v1/jobs/<id><tail> as JSON (R-JOB-010 with no tail: every answer
+ * is validated against the spec by tests/openapi). */
 static cJSON *
 get_json(const char *id, const char *tail, long *status)
 {

@@ -259,6 +259,8 @@ scenario_versions(struct hdaemon *d)
     return f;
 }
 
+/* R-TLS-001: the API over https with the test CA, HSTS on every answer
+ * (errors included). */
 static unsigned
 scenario_https(struct hdaemon *d)
 {
