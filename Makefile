@@ -49,7 +49,11 @@ API_OBJ  := $(API_SRC:%.c=$(BUILD)/%.o) $(API_CXX:%.cc=$(BUILD)/%.o)
 
 # server/: every file but main.c goes into libcfserver.a (tests link it).
 SERVER_SRC := $(filter-out server/main.c,$(wildcard server/*.c))
-SERVER_OBJ := $(SERVER_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/openapi_spec.o
+SERVER_OBJ := $(SERVER_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/openapi_spec.o \
+              $(BUILD)/gen/web_assets.o
+# The dashboard's built files (web/README.md: committed, so that the
+# daemon builds without npm), embedded into the daemon.
+WEB_DIST := $(sort $(wildcard web/dist/*))
 
 CORE_LIB := $(BUILD)/libcfcore.a
 API_LIB  := $(BUILD)/libcfapi.a
@@ -123,6 +127,13 @@ $(BUILD)/gen/openapi_spec.c: openapi.yaml scripts/embed.sh
 
 $(BUILD)/gen/openapi_spec.o: $(BUILD)/gen/openapi_spec.c
 	$(CC) -std=c11 $(OPT) $(SANITIZE) -c $< -o $@
+
+$(BUILD)/gen/web_assets.c: web/dist $(WEB_DIST) scripts/embed-web.sh
+	@mkdir -p $(dir $@)
+	bash scripts/embed-web.sh web/dist $@
+
+$(BUILD)/gen/web_assets.o: $(BUILD)/gen/web_assets.c server/static_files.h
+	$(CC) -std=c11 $(OPT) $(SANITIZE) -I. -c $< -o $@
 
 $(SERVER_LIB): $(SERVER_OBJ)
 	@mkdir -p $(dir $@)

@@ -310,7 +310,12 @@ send_reply(struct request *rq)
     if (r->content_type)
         MHD_add_response_header(resp, "Content-Type", r->content_type);
     MHD_add_response_header(resp, "X-Request-Id", rq->request_id);
-    MHD_add_response_header(resp, "Cache-Control", "no-store");
+    MHD_add_response_header(resp, "Cache-Control",
+                            r->cache_control ? r->cache_control : "no-store");
+    if (r->etag)
+        MHD_add_response_header(resp, "ETag", r->etag);
+    for (const char *const *h = r->headers; h && h[0] && h[1]; h += 2)
+        MHD_add_response_header(resp, h[0], h[1]);
     if (r->location[0])
         MHD_add_response_header(resp, "Location", r->location);
     if (r->retry_after > 0) {

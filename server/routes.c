@@ -12,6 +12,7 @@
 #include "server/http.h"
 #include "server/jobview.h"
 #include "server/spec.h"
+#include "server/static_files.h"
 #include "server/work.h"
 
 #include <stdio.h>
@@ -42,6 +43,8 @@ static const struct route table[ROUTE_COUNT] = {
     [ROUTE_READYZ] = {"/readyz", M_GET, "GET, OPTIONS"},
     [ROUTE_METRICS] = {"/metrics", M_GET, "GET, OPTIONS"},
     [ROUTE_COMPARE] = {"/v1/compare", M_POST, "POST, OPTIONS"},
+    [ROUTE_DASHBOARD] = {"/", M_GET, "GET, OPTIONS"},
+    [ROUTE_ASSET] = {"/assets/{name}", M_GET, "GET, OPTIONS"},
     [ROUTE_UNKNOWN] = {"other", 0, ""},
 };
 
@@ -52,6 +55,7 @@ static const char *const names[ROUTE_COUNT] = {
     "/v1/presets",   "/openapi.yaml",
     "/livez",        "/readyz",
     "/metrics",      "/v1/compare",
+    "/",             "/assets/{name}",
     "other"};
 
 const char *const *
@@ -119,6 +123,8 @@ routes_match(struct request *rq, const char *url)
     static const char jobs[] = "/v1/jobs/";
     if (!strncmp(url, jobs, sizeof jobs - 1) && url[sizeof jobs - 1])
         return match_job(rq, url + sizeof jobs - 1);
+    if (!strncmp(url, "/assets/", 8) && url[8])
+        return ROUTE_ASSET;
     return ROUTE_UNKNOWN;
 }
 
@@ -501,6 +507,8 @@ dispatch_get(struct request *rq)
         break;
     case ROUTE_READYZ: get_readyz(rq); break;
     case ROUTE_METRICS: get_metrics(rq); break;
+    case ROUTE_DASHBOARD:
+    case ROUTE_ASSET: static_files_reply(rq); break;
     default:
         reply_problem(rq, PROBLEM_INTERNAL, NULL, "unrouted GET");
     }

@@ -23,6 +23,8 @@ enum route_id {
     ROUTE_READYZ,
     ROUTE_METRICS,
     ROUTE_COMPARE,
+    ROUTE_DASHBOARD, /* GET / (static_files.c) */
+    ROUTE_ASSET,     /* GET /assets/{name} */
     ROUTE_UNKNOWN, /* no route matched (404) */
     ROUTE_COUNT
 };

@@ -69,6 +69,10 @@ struct reply {
     int retry_after;          /* Retry-After seconds, 0 = none */
     bool replayed;            /* Idempotent-Replayed: true */
     const char *allow;        /* Allow header (405), NULL = none */
+    const char *cache_control; /* Cache-Control, NULL = no-store */
+    const char *etag;         /* ETag header (static), NULL = none */
+    const char *const *headers; /* more name, value pairs (static),
+                                 * NULL-ended; NULL = none */
 };
 
 struct request;

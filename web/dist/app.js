@@ -1,0 +1,761 @@
+(()=>{var lt=class extends Error{constructor(t,n,l){super(l),this.status=t,this.problem=n}get fieldErrors(){return this.problem&&Array.isArray(this.problem.errors)?this.problem.errors:[]}};function Ei(e,t){return new Promise((n,l)=>{let o=setTimeout(n,e);t&&t.addEventListener("abort",()=>{clearTimeout(o),l(new DOMException("aborted","AbortError"))},{once:!0})})}function Ti(e){if(e==null)return 1;let t=Number(e);if(!Number.isFinite(t)){let n=Date.parse(e);t=Number.isFinite(n)?(n-Date.now())/1e3:1}return Math.min(30,Math.max(1,Math.ceil(t)))}var wl=class{constructor(t,n){this.base=(t||"").replace(/\/+$/,""),this.onWait=n||(()=>{})}async request(t,n,{body:l,accept:o,headers:i,signal:a}={}){let f={method:t,headers:{...i||{}},signal:a};l!==void 0&&(f.headers["Content-Type"]="application/json",f.body=typeof l=="string"?l:JSON.stringify(l)),o&&(f.headers.Accept=o);for(let p=0;;p++){let h;try{h=await fetch(this.base+n,f)}catch(v){throw v.name==="AbortError"?v:new lt(0,null,`no answer from the daemon: ${v.message}`)}if(h.status===503&&p<4&&h.headers.has("Retry-After")){let v=Ti(h.headers.get("Retry-After"));this.onWait(v,p+1),await Ei(v*1e3,a);continue}let y=h.headers.get("Content-Type")||"",g=/^application\/(problem\+)?json/.test(y),b=await h.text(),L=b;if(g&&b)try{L=JSON.parse(b)}catch(v){throw new lt(h.status,null,`bad JSON from the daemon: ${v.message}`)}if(h.status>=400){let v=g&&L&&typeof L=="object"?L:null,D=v?`${v.title||"Error"}${v.detail?": "+v.detail:""}`:`HTTP ${h.status}`;throw new lt(h.status,v,D)}return{status:h.status,headers:h.headers,body:L}}}presets(){return this.request("GET","/v1/presets")}curvature(t,n){return this.request("POST","/v1/curvature",{body:{airfoil:t},signal:n})}smooth(t,n,l){return this.request("POST","/v1/smooth",{body:{airfoil:t,recipe:n},signal:l})}smoothSelig(t,n){return this.request("POST","/v1/smooth",{body:{airfoil:t,recipe:n},accept:"text/plain"})}compare(t,n,l,o){return this.request("POST","/v1/compare",{body:{airfoil:t,step:n,methods:l},signal:o})}submitJob(t){let n="dash-"+Math.random().toString(36).slice(2)+Date.now().toString(36);return this.request("POST","/v1/jobs",{body:t,headers:{"Idempotency-Key":n}})}job(t){return this.request("GET",`/v1/jobs/${encodeURIComponent(t)}`)}jobResult(t){return this.request("GET",`/v1/jobs/${encodeURIComponent(t)}/result`)}variant(t,n){return this.request("GET",`/v1/jobs/${encodeURIComponent(t)}/variants/${n}`)}cancelJob(t){return this.request("DELETE",`/v1/jobs/${encodeURIComponent(t)}`)}};function C(e,t=document){return t.querySelector(e)}function I(e,t={},...n){let l=document.createElement(e);for(let[o,i]of Object.entries(t||{}))i==null||i===!1||(o.startsWith("on")&&typeof i=="function"?l.addEventListener(o.slice(2),i):o==="dataset"?Object.assign(l.dataset,i):o in l&&typeof i!="string"?l[o]=i:l.setAttribute(o,i===!0?"":String(i)));for(let o of n.flat())o!=null&&o!==!1&&l.append(o instanceof Node?o:String(o));return l}function We(e,t=4){if(e==null)return"–";if(typeof e!="number"||Number.isInteger(e))return String(e);let n=Math.abs(e);return n!==0&&(n<.001||n>=1e5)?e.toExponential(t-1):e.toPrecision(t)}function Xt(e,t,n,l){let o=e.querySelector("caption");e.replaceChildren(),o&&e.append(o),e.append(I("thead",{},I("tr",{},t.map(i=>I("th",{scope:"col"},i.header||i.label))))),e.append(I("tbody",{},n.map((i,a)=>I("tr",l?l(i,a):{},t.map((f,p)=>I(p===0?"th":"td",p===0?{scope:"row"}:{},f.render?f.render(i):We(i[f.key])))))))}function el(e,t,n){let l=URL.createObjectURL(new Blob([t],{type:n})),o=I("a",{href:l,download:e});document.body.append(o),o.click(),o.remove(),setTimeout(()=>URL.revokeObjectURL(l),1e3)}function Ct(e=document){for(let t of e.querySelectorAll(".field-error"))t.textContent="";for(let t of e.querySelectorAll('[aria-invalid="true"]'))t.removeAttribute("aria-invalid")}function Nr(e,t=n=>n){let n=[];for(let{pointer:l,message:o}of e){let i=t(l||""),a=null;for(;i!==null&&(a=document.querySelector(`[data-pointer="${CSS.escape(i)}"]`),!a);)i=i===""?null:i.slice(0,Math.max(0,i.lastIndexOf("/")));let f=a&&(a.querySelector(":scope > .field-error")||document.querySelector(`[data-error-for="${CSS.escape(i)}"]`));if(!f){n.push(`${l}: ${o}`);continue}f.textContent=f.textContent?`${f.textContent}; ${o}`:o;let p=a.matches("input, select, textarea")?[a]:a.querySelectorAll("input, select, textarea");for(let h of p)h.setAttribute("aria-invalid","true")}return n}var Fr=` RAE 2822 AIRFOIL
+1.000000 0.000000
+0.999398 0.000128
+0.997592 0.000510
+0.994588 0.001137
+0.990393 0.002001
+0.985016 0.003092
+0.978470 0.004401
+0.970772 0.005915
+0.961940 0.007622
+0.951995 0.009508
+0.940961 0.011562
+0.928864 0.013769
+0.915735 0.016113
+0.901604 0.018580
+0.886505 0.021153
+0.870476 0.023817
+0.853553 0.026554
+0.835779 0.029347
+0.817197 0.032176
+0.797850 0.035017
+0.777785 0.037847
+0.757051 0.040641
+0.735698 0.043377
+0.713778 0.046029
+0.691342 0.048575
+0.668445 0.050993
+0.645142 0.053258
+0.621490 0.055344
+0.597545 0.057218
+0.573365 0.058845
+0.549009 0.060194
+0.524534 0.061254
+0.500000 0.062029
+0.475466 0.062530
+0.450991 0.062774
+0.426635 0.062779
+0.402455 0.062562
+0.378510 0.062133
+0.354858 0.061497
+0.331555 0.060660
+0.308658 0.059629
+0.286222 0.058414
+0.264302 0.057026
+0.242949 0.055470
+0.222215 0.053753
+0.202150 0.051885
+0.182803 0.049874
+0.164221 0.047729
+0.146447 0.045457
+0.129524 0.043071
+0.113495 0.040585
+0.098396 0.038011
+0.084265 0.035360
+0.071136 0.032644
+0.059039 0.029874
+0.048005 0.027062
+0.038060 0.024219
+0.029228 0.021348
+0.021530 0.018441
+0.014984 0.015489
+0.009607 0.012480
+0.005412 0.009416
+0.002408 0.006306
+0.000602 0.003165
+0.000000 0.000000
+0.000602 -.003160
+0.002408 -.006308
+0.005412 -.009443
+0.009607 -.012559
+0.014984 -.015649
+0.021530 -.018707
+0.029228 -.021722
+0.038060 -.024685
+0.048005 -.027586
+0.059039 -.030416
+0.071136 -.033170
+0.084265 -.035843
+0.098396 -.038431
+0.113495 -.040929
+0.129524 -.043326
+0.146447 -.045610
+0.164221 -.047773
+0.182803 -.049805
+0.202150 -.051694
+0.222215 -.053427
+0.242949 -.054994
+0.264302 -.056376
+0.286222 -.057547
+0.308658 -.058459
+0.331555 -.059046
+0.354858 -.059236
+0.378510 -.058974
+0.402455 -.058224
+0.426635 -.056979
+0.450991 -.055257
+0.475466 -.053099
+0.500000 -.050563
+0.524534 -.047719
+0.549009 -.044642
+0.573365 -.041397
+0.597545 -.038043
+0.621490 -.034631
+0.645142 -.031207
+0.668445 -.027814
+0.691342 -.024495
+0.713778 -.021289
+0.735698 -.018232
+0.757051 -.015357
+0.777785 -.012690
+0.797850 -.010244
+0.817197 -.008027
+0.835779 -.006048
+0.853553 -.004314
+0.870476 -.002829
+0.886505 -.001592
+0.901604 -.000600
+0.915735 0.000157
+0.928864 0.000694
+0.940961 0.001033
+0.951995 0.001197
+0.961940 0.001212
+0.970772 0.001112
+0.978470 0.000935
+0.985016 0.000719
+0.990393 0.000497
+0.994588 0.000296
+0.997592 0.000137
+0.999398 0.000035
+1.000000 0.000000
+`;var zr=`NASA SC(2)-0714 AIRFOIL
+1.000000 -0.009500
+0.990000 -0.006300
+0.980000 -0.003200
+0.970000 -0.000200
+0.960000 0.002700
+0.950000 0.005600
+0.940000 0.008400
+0.930000 0.011100
+0.920000 0.013700
+0.910000 0.016200
+0.900000 0.018700
+0.890000 0.021100
+0.880000 0.023400
+0.870000 0.025600
+0.860000 0.027800
+0.850000 0.029900
+0.840000 0.031900
+0.830000 0.033900
+0.820000 0.035800
+0.810000 0.037600
+0.800000 0.039400
+0.790000 0.041100
+0.780000 0.042700
+0.770000 0.044300
+0.760000 0.045800
+0.750000 0.047300
+0.740000 0.048700
+0.730000 0.050000
+0.720000 0.051300
+0.710000 0.052500
+0.700000 0.053700
+0.690000 0.054800
+0.680000 0.055900
+0.670000 0.056900
+0.660000 0.057900
+0.650000 0.058800
+0.640000 0.059700
+0.630000 0.060500
+0.620000 0.061300
+0.610000 0.062100
+0.600000 0.062800
+0.590000 0.063500
+0.580000 0.064100
+0.570000 0.064700
+0.560000 0.065300
+0.550000 0.065800
+0.540000 0.066300
+0.530000 0.066800
+0.520000 0.067200
+0.510000 0.067600
+0.500000 0.068000
+0.490000 0.068300
+0.480000 0.068600
+0.470000 0.068900
+0.460000 0.069100
+0.450000 0.069300
+0.440000 0.069500
+0.430000 0.069600
+0.420000 0.069700
+0.410000 0.069800
+0.400000 0.069900
+0.390000 0.069900
+0.380000 0.069900
+0.370000 0.069900
+0.360000 0.069800
+0.350000 0.069700
+0.340000 0.069600
+0.330000 0.069400
+0.320000 0.069200
+0.310000 0.068900
+0.300000 0.068600
+0.290000 0.068300
+0.280000 0.067900
+0.270000 0.067500
+0.260000 0.067000
+0.250000 0.066500
+0.240000 0.066000
+0.230000 0.065400
+0.220000 0.064800
+0.210000 0.064100
+0.200000 0.063300
+0.190000 0.062500
+0.180000 0.061600
+0.170000 0.060700
+0.160000 0.059700
+0.150000 0.058600
+0.140000 0.057400
+0.130000 0.056200
+0.120000 0.054900
+0.110000 0.053500
+0.100000 0.051900
+0.090000 0.050200
+0.080000 0.048400
+0.070000 0.046300
+0.060000 0.044000
+0.050000 0.041400
+0.040000 0.038300
+0.030000 0.034600
+0.020000 0.029600
+0.010000 0.022400
+0.005000 0.016580
+0.002000 0.010770
+0.000000 0.000000
+0.002000 -0.010770
+0.005000 -0.016580
+0.010000 -0.022400
+0.020000 -0.029600
+0.030000 -0.034500
+0.040000 -0.038200
+0.050000 -0.041300
+0.060000 -0.043900
+0.070000 -0.046200
+0.080000 -0.048300
+0.090000 -0.050100
+0.100000 -0.051800
+0.110000 -0.053400
+0.120000 -0.054900
+0.130000 -0.056200
+0.140000 -0.057400
+0.150000 -0.058600
+0.160000 -0.059700
+0.170000 -0.060700
+0.180000 -0.061600
+0.190000 -0.062500
+0.200000 -0.063300
+0.210000 -0.064100
+0.220000 -0.064800
+0.230000 -0.065500
+0.240000 -0.066100
+0.250000 -0.066700
+0.260000 -0.067200
+0.270000 -0.067700
+0.280000 -0.068100
+0.290000 -0.068500
+0.300000 -0.068800
+0.310000 -0.069100
+0.320000 -0.069300
+0.330000 -0.069500
+0.340000 -0.069600
+0.350000 -0.069700
+0.360000 -0.069700
+0.370000 -0.069700
+0.380000 -0.069600
+0.390000 -0.069500
+0.400000 -0.069300
+0.410000 -0.069100
+0.420000 -0.068800
+0.430000 -0.068500
+0.440000 -0.068100
+0.450000 -0.067700
+0.460000 -0.067200
+0.470000 -0.066700
+0.480000 -0.066100
+0.490000 -0.065400
+0.500000 -0.064600
+0.510000 -0.063700
+0.520000 -0.062700
+0.530000 -0.061600
+0.540000 -0.060400
+0.550000 -0.059100
+0.560000 -0.057700
+0.570000 -0.056200
+0.580000 -0.054600
+0.590000 -0.052900
+0.600000 -0.051100
+0.610000 -0.049200
+0.620000 -0.047300
+0.630000 -0.045300
+0.640000 -0.043300
+0.650000 -0.041200
+0.660000 -0.039100
+0.670000 -0.037000
+0.680000 -0.034800
+0.690000 -0.032600
+0.700000 -0.030400
+0.710000 -0.028200
+0.720000 -0.026000
+0.730000 -0.023800
+0.740000 -0.021600
+0.750000 -0.019400
+0.760000 -0.017300
+0.770000 -0.015200
+0.780000 -0.013200
+0.790000 -0.011300
+0.800000 -0.009500
+0.810000 -0.007900
+0.820000 -0.006400
+0.830000 -0.005000
+0.840000 -0.003800
+0.850000 -0.002800
+0.860000 -0.002000
+0.870000 -0.001400
+0.880000 -0.001000
+0.890000 -0.000800
+0.900000 -0.000900
+0.910000 -0.001200
+0.920000 -0.001700
+0.930000 -0.002500
+0.940000 -0.003600
+0.950000 -0.005000
+0.960000 -0.006700
+0.970000 -0.008700
+0.980000 -0.011000
+0.990000 -0.013600
+1.000000 -0.016500
+`;var jr=`SC(2)-0714 Supercritical airfoil (coordinates from Raymer w/ one correction)
+These coordinates are actual model coordinates, not coordinates as designed.
+From NASA TP-2890 
+1.000  -.0104
+0.99    -.0071
+0.98    -.0039
+0.97    -.0009
+0.95    .0049
+0.92    .0131
+0.9      .0181
+0.87    .0251
+0.85    .0294
+0.82    .0353
+0.800  .0389
+0.77    .0439
+0.75    .0469
+0.72    .0509
+0.7      .0533
+0.68    .0555
+0.65    .0585
+0.62    .0610
+0.6      .0625
+0.57    .0645
+0.55    .0656
+0.53    .0666
+0.50    .0678
+0.48    .0684
+0.45    .0692
+0.43    .0695
+0.4      .0697
+0.38    .0698
+0.35    .0696
+0.33    .0692
+0.3      .0685
+0.27    .0673
+0.25    .0664
+0.22    .0646
+0.2      .0632
+0.17    .0606
+0.15    .0585
+0.12    .0548
+0.1      .0518
+0.07    .0462
+0.05    .0411
+0.04    .0381
+0.03    .0343
+0.02    .0293
+0.01    .0219
+0.005  .0158
+0.002  .0095
+0.00    .00
+0.002  -.0093
+.005    -.016
+0.01    -.0221
+0.02    -.0295
+0.03    -.0344
+0.04    -.0381
+0.05    -.0412
+0.07    -.0462
+0.1      -.0517
+0.12    -.0547
+0.15    -.0585
+0.17    -.0606
+0.20    -.0633
+0.22    -.0647
+0.25    -.0666
+0.28    -.068
+0.3      -.0687
+0.32    -.0692
+0.35    -.0696
+0.37    -.0696
+0.4      -.0692
+0.42    -.0688
+0.45    -.0676
+0.48    -.0657
+0.5      -.0644
+0.53    -.0614
+0.55    -.0588
+0.58    -.0543
+0.6      -.0509
+0.63    -.0451
+0.65    -.041
+0.68    -.0346
+0.70    -.0302
+0.73    -.0235
+0.75    -.0192
+0.77    -.0150
+0.80    -.0093
+0.83    -.0048
+0.85    -.0024
+0.87    -.0013
+0.89   -.0008
+0.92    -.0016
+0.94    -.0035
+0.95    -.0049
+0.96    -.0066
+0.97    -.0085
+0.98    -.0109
+0.99    -.0137
+1.0      -.0163
+`;var Vr=` NACA 0012 AIRFOILS
+1.0000000 0.0012600
+0.9994161 0.0013419
+0.9976658 0.0015870
+0.9947532 0.0019938
+0.9906850 0.0025595
+0.9854709 0.0032804
+0.9791229 0.0041519
+0.9716559 0.0051685
+0.9630873 0.0063238
+0.9534372 0.0076108
+0.9427280 0.0090217
+0.9309849 0.0105485
+0.9182351 0.0121823
+0.9045085 0.0139143
+0.8898372 0.0157351
+0.8742554 0.0176353
+0.8577995 0.0196051
+0.8405079 0.0216347
+0.8224211 0.0237142
+0.8035813 0.0258337
+0.7840324 0.0279828
+0.7638202 0.0301515
+0.7429917 0.0323294
+0.7215958 0.0345058
+0.6996823 0.0366700
+0.6773025 0.0388109
+0.6545085 0.0409174
+0.6313537 0.0429778
+0.6078921 0.0449802
+0.5841786 0.0469124
+0.5602683 0.0487619
+0.5362174 0.0505161
+0.5120819 0.0521620
+0.4879181 0.0536866
+0.4637826 0.0550769
+0.4397317 0.0563200
+0.4158215 0.0574033
+0.3921079 0.0583145
+0.3686463 0.0590419
+0.3454915 0.0595747
+0.3226976 0.0599028
+0.3003177 0.0600172
+0.2784042 0.0599102
+0.2570083 0.0595755
+0.2361799 0.0590081
+0.2159676 0.0582048
+0.1964187 0.0571640
+0.1775789 0.0558856
+0.1594921 0.0543715
+0.1422005 0.0526251
+0.1257446 0.0506513
+0.1101628 0.0484567
+0.0954915 0.0460489
+0.0817649 0.0434371
+0.0690152 0.0406310
+0.0572720 0.0376414
+0.0465628 0.0344792
+0.0369127 0.0311559
+0.0283441 0.0276827
+0.0208771 0.0240706
+0.0145291 0.0203300
+0.0093149 0.0164706
+0.0052468 0.0125011
+0.0023342 0.0084289
+0.0005839 0.0042603
+0.0000000 0.0000000
+0.0005839 -.0042603
+0.0023342 -.0084289
+0.0052468 -.0125011
+0.0093149 -.0164706
+0.0145291 -.0203300
+0.0208771 -.0240706
+0.0283441 -.0276827
+0.0369127 -.0311559
+0.0465628 -.0344792
+0.0572720 -.0376414
+0.0690152 -.0406310
+0.0817649 -.0434371
+0.0954915 -.0460489
+0.1101628 -.0484567
+0.1257446 -.0506513
+0.1422005 -.0526251
+0.1594921 -.0543715
+0.1775789 -.0558856
+0.1964187 -.0571640
+0.2159676 -.0582048
+0.2361799 -.0590081
+0.2570083 -.0595755
+0.2784042 -.0599102
+0.3003177 -.0600172
+0.3226976 -.0599028
+0.3454915 -.0595747
+0.3686463 -.0590419
+0.3921079 -.0583145
+0.4158215 -.0574033
+0.4397317 -.0563200
+0.4637826 -.0550769
+0.4879181 -.0536866
+0.5120819 -.0521620
+0.5362174 -.0505161
+0.5602683 -.0487619
+0.5841786 -.0469124
+0.6078921 -.0449802
+0.6313537 -.0429778
+0.6545085 -.0409174
+0.6773025 -.0388109
+0.6996823 -.0366700
+0.7215958 -.0345058
+0.7429917 -.0323294
+0.7638202 -.0301515
+0.7840324 -.0279828
+0.8035813 -.0258337
+0.8224211 -.0237142
+0.8405079 -.0216347
+0.8577995 -.0196051
+0.8742554 -.0176353
+0.8898372 -.0157351
+0.9045085 -.0139143
+0.9182351 -.0121823
+0.9309849 -.0105485
+0.9427280 -.0090217
+0.9534372 -.0076108
+0.9630873 -.0063238
+0.9716559 -.0051685
+0.9791229 -.0041519
+0.9854709 -.0032804
+0.9906850 -.0025595
+0.9947532 -.0019938
+0.9976658 -.0015870
+0.9994161 -.0013419
+1.0000000 -.0012600
+`;var Ir=`CLARK Y AIRFOIL
+       61.       61.
+
+  0.000000  0.000000
+  0.000500  0.002339
+  0.001000  0.003727
+  0.002000  0.005803
+  0.004000  0.008924
+  0.008000  0.013735
+  0.012000  0.017858
+  0.020000  0.025374
+  0.030000  0.033022
+  0.040000  0.039128
+  0.050000  0.044275
+  0.060000  0.048757
+  0.080000  0.056431
+  0.100000  0.062998
+  0.120000  0.068620
+  0.140000  0.073436
+  0.160000  0.077571
+  0.180000  0.081069
+  0.200000  0.083920
+  0.220000  0.086143
+  0.240000  0.087831
+  0.260000  0.089084
+  0.280000  0.090002
+  0.300000  0.090680
+  0.320000  0.091186
+  0.340000  0.091508
+  0.360000  0.091627
+  0.380000  0.091521
+  0.400000  0.091171
+  0.420000  0.090566
+  0.440000  0.089718
+  0.460000  0.088643
+  0.480000  0.087357
+  0.500000  0.085877
+  0.520000  0.084214
+  0.540000  0.082371
+  0.560000  0.080348
+  0.580000  0.078145
+  0.600000  0.075763
+  0.620000  0.073206
+  0.640000  0.070482
+  0.660000  0.067605
+  0.680000  0.064584
+  0.700000  0.061433
+  0.720000  0.058160
+  0.740000  0.054767
+  0.760000  0.051257
+  0.780000  0.047628
+  0.800000  0.043884
+  0.820000  0.040024
+  0.840000  0.036054
+  0.860000  0.031974
+  0.880000  0.027789
+  0.900000  0.023502
+  0.920000  0.019116
+  0.940000  0.014624
+  0.960000  0.010023
+  0.970000  0.007687
+  0.980000  0.005333
+  0.990000  0.002969
+  1.000000  0.000599
+
+  0.000000  0.000000
+  0.000500 -0.004670
+  0.001000 -0.005942
+  0.002000 -0.007811
+  0.004000 -0.010513
+  0.008000 -0.014286
+  0.012000 -0.016973
+  0.020000 -0.020272
+  0.030000 -0.022606
+  0.040000 -0.024521
+  0.050000 -0.026045
+  0.060000 -0.027128
+  0.080000 -0.028459
+  0.100000 -0.029379
+  0.120000 -0.029963
+  0.140000 -0.030240
+  0.160000 -0.030255
+  0.180000 -0.030049
+  0.200000 -0.029666
+  0.220000 -0.029145
+  0.240000 -0.028518
+  0.260000 -0.027816
+  0.280000 -0.027070
+  0.300000 -0.026308
+  0.320000 -0.025556
+  0.340000 -0.024818
+  0.360000 -0.024087
+  0.380000 -0.023361
+  0.400000 -0.022634
+  0.420000 -0.021904
+  0.440000 -0.021171
+  0.460000 -0.020435
+  0.480000 -0.019699
+  0.500000 -0.018962
+  0.520000 -0.018226
+  0.540000 -0.017491
+  0.560000 -0.016757
+  0.580000 -0.016023
+  0.600000 -0.015289
+  0.620000 -0.014555
+  0.640000 -0.013821
+  0.660000 -0.013086
+  0.680000 -0.012351
+  0.700000 -0.011617
+  0.720000 -0.010882
+  0.740000 -0.010148
+  0.760000 -0.009413
+  0.780000 -0.008679
+  0.800000 -0.007944
+  0.820000 -0.007210
+  0.840000 -0.006475
+  0.860000 -0.005741
+  0.880000 -0.005006
+  0.900000 -0.004272
+  0.920000 -0.003537
+  0.940000 -0.002803
+  0.960000 -0.002068
+  0.970000 -0.001701
+  0.980000 -0.001334
+  0.990000 -0.000967
+  1.000000 -0.000599
+`;var Wr=`NACA 63-412 AIRFOIL
+       26.       26.
+
+  0.000000  0.000000
+  0.003360  0.010710
+  0.005670  0.013200
+  0.010410  0.017190
+  0.022570  0.024600
+  0.047270  0.035440
+  0.072180  0.043790
+  0.097180  0.050630
+  0.147350  0.061380
+  0.197650  0.069290
+  0.248000  0.074990
+  0.298400  0.078720
+  0.348820  0.080590
+  0.399240  0.080620
+  0.449640  0.078940
+  0.500000  0.075670
+  0.550310  0.071250
+  0.600570  0.065620
+  0.650760  0.058990
+  0.700870  0.051530
+  0.750890  0.043440
+  0.800840  0.034920
+  0.850700  0.026180
+  0.900490  0.017390
+  0.950230  0.008810
+  1.000000  0.000000
+
+  0.000000  0.000000
+  0.006640 -0.008710
+  0.009330 -0.010400
+  0.014590 -0.012910
+  0.027430 -0.017160
+  0.052730 -0.022800
+  0.077820 -0.026850
+  0.102820 -0.029950
+  0.152650 -0.034460
+  0.202350 -0.037450
+  0.252000 -0.039190
+  0.301600 -0.039840
+  0.351118 -0.039390
+  0.400760 -0.037780
+  0.450350 -0.035140
+  0.500000 -0.031640
+  0.549690 -0.027450
+  0.599430 -0.022780
+  0.649240 -0.017990
+  0.699130 -0.012650
+  0.749110 -0.007640
+  0.799160 -0.003080
+  0.849300  0.000740
+  0.899510  0.003290
+  0.949770  0.003300
+  1.000000  0.000000
+`;var Sl=[{name:"rae2822.dat",label:"RAE 2822, 129 points, Selig",text:Fr},{name:"sc20714.dat",label:"NASA SC(2)-0714, 205 points, noisy",text:zr},{name:"nasasc2-0714.dat",label:"NASA SC(2)-0714 model, 97 points, noisy",text:jr},{name:"n0012.dat",label:"NACA 0012, 131 points",text:Vr},{name:"clarky_lednicer.dat",label:"Clark Y, 122 points, Lednicer",text:Ir},{name:"naca63412_lednicer.dat",label:"NACA 63-412, 52 points, Lednicer",text:Wr}];function vl(e){if(!Number.isFinite(e))throw new RangeError(`not a finite number: ${e}`);if(e===0)return Object.is(e,-0)?"-0":"0";let t=e<0?"-":"",[n,l]=Math.abs(e).toExponential().split("e"),o=n.replace(".",""),i=Number(l);if(i>=-5&&i<=15)return i<0?t+"0."+"0".repeat(-i-1)+o:o.length<=i+1?t+o+"0".repeat(i+1-o.length):t+o.slice(0,i+1)+"."+o.slice(i+1);let a=Math.abs(i)<10?"0"+Math.abs(i):String(Math.abs(i)),f=o.length>1?o[0]+"."+o.slice(1):o;return`${t}${f}e${i<0?"-":"+"}${a}`}function Hr(e,t){let n=e.airfoil,l=[];t&&l.push(t+`
+`),l.push(`${n.upper.length}. ${n.lower.length}.
+
+`);for(let[o,i]of n.upper)l.push(`${vl(o)} ${vl(i)}
+`);l.push(`
+`);for(let[o,i]of n.lower)l.push(`${vl(o)} ${vl(i)}
+`);return l.join("")}function kl(e){return e==null?"-":typeof e=="number"?Number.isInteger(e)?String(e):e.toPrecision(4):String(e).replace(/\|/g,"\\|")}function Gr(e,t){let n=e.summary,l=[`# CFACS smoothing report: ${e.airfoil.name||"(unnamed airfoil)"}`,"","Recipe:","","```json",JSON.stringify(t,null,2),"```","","## Steps","","| # | surface | method | outcome | epsilon target | epsilon achieved | theta | n0 | max change | roughness before | roughness after | extrema before | extrema after |","|---|---|---|---|---|---|---|---|---|---|---|---|---|"];(e.steps||[]).forEach((o,i)=>{l.push("| "+[i,o.surface,o.method,o.outcome,o.epsilon_target,o.epsilon_achieved,o.theta,o.n0,o.max_abs_change,o.roughness_before,o.roughness_after,o.curvature_extrema_before,o.curvature_extrema_after].map(kl).join(" | ")+" |")}),l.push("","## Geometry","","| | before | after |","|---|---|---|");for(let o of["max_thickness","max_thickness_x","max_camber","max_camber_x","le_radius","te_thickness","te_angle_deg","area"])l.push(`| ${o} | ${kl(n.before[o])} | ${kl(n.after[o])} |`);if(l.push("",`Largest point displacement: ${kl(n.max_abs_change)} (chords).`,""),e.warnings.length){l.push("## Warnings","");for(let o of e.warnings)l.push(`- ${o}`);l.push("")}return l.join(`
+`)}var Di="uplot",Oi="u-hz",$i="u-vt",Ni="u-title",Fi="u-wrap",zi="u-under",ji="u-over",Vi="u-axis",ot="u-off",Ii="u-select",Wi="u-cursor-x",Hi="u-cursor-y",Gi="u-cursor-pt",Ui="u-legend",qi="u-live",Bi="u-inline",Yi="u-series",Ki="u-marker",Ur="u-label",Ji="u-value",ll="width",nl="height";var qr="bottom",Pt="left",mn="right",Rn="#000",Br=Rn+"0",gn="mousemove",Yr="mousedown",bn="mouseup",Kr="mouseenter",Jr="mouseleave",Zr="dblclick",Zi="resize",Qi="scroll",Qr="change",Ll="dppxchange",Dn="--",zt=typeof window<"u",vn=zt?document:null,Dt=zt?window:null,Xi=zt?navigator:null,ae,_l;function kn(){let e=devicePixelRatio;ae!=e&&(ae=e,_l&&En(Qr,_l,kn),_l=matchMedia(`(min-resolution: ${ae-.001}dppx) and (max-resolution: ${ae+.001}dppx)`),st(Qr,_l,kn),Dt.dispatchEvent(new CustomEvent(Ll)))}function n0(e,t){if(t!=null){let n=e.classList;!n.contains(t)&&n.add(t)}}function _n(e,t){let n=e.classList;n.contains(t)&&n.remove(t)}function xe(e,t,n){e.style[t]=n+"px"}function w0(e,t,n,l){let o=vn.createElement(e);return t!=null&&n0(o,t),n?.insertBefore(o,l),o}function d0(e,t){return w0("div",e,t)}var Xr=new WeakMap;function C0(e,t,n,l,o){let i="translate("+t+"px,"+n+"px)",a=Xr.get(e);i!=a&&(e.style.transform=i,Xr.set(e,i),t<0||n<0||t>l||n>o?n0(e,ot):_n(e,ot))}var eo=new WeakMap;function to(e,t,n){let l=t+n,o=eo.get(e);l!=o&&(eo.set(e,l),e.style.background=t,e.style.borderColor=n)}var lo=new WeakMap;function no(e,t,n,l){let o=t+""+n,i=lo.get(e);o!=i&&(lo.set(e,o),e.style.height=n+"px",e.style.width=t+"px",e.style.marginLeft=l?-t/2+"px":0,e.style.marginTop=l?-n/2+"px":0)}var On={passive:!0},ea={...On,capture:!0};function st(e,t,n,l){t.addEventListener(e,n,l?ea:On)}function En(e,t,n,l){t.removeEventListener(e,n,On)}zt&&kn();function S0(e,t,n,l){let o;n=n||0,l=l||t.length-1;let i=l<=2147483647;for(;l-n>1;)o=i?n+l>>1:r0((n+l)/2),t[o]<e?n=o:l=o;return e-t[n]<=t[l]-e?n:l}function Ro(e){return(n,l,o)=>{let i=-1,a=-1;for(let f=l;f<=o;f++)if(e(n[f])){i=f;break}for(let f=o;f>=l;f--)if(e(n[f])){a=f;break}return[i,a]}}var Do=e=>e!=null,Oo=e=>e!=null&&e>0,Pl=Ro(Do),ta=Ro(Oo);function la(e,t,n,l=0,o=!1){let i=o?ta:Pl,a=o?Oo:Do;[t,n]=i(e,t,n);let f=e[t],p=e[t];if(t>-1)if(l==1)f=e[t],p=e[n];else if(l==-1)f=e[n],p=e[t];else for(let h=t;h<=n;h++){let y=e[h];a(y)&&(y<f?f=y:y>p&&(p=y))}return[f??de,p??-de]}function Rl(e,t,n,l){let o=so(e),i=so(t);e==t&&(o==-1?(e*=n,t/=n):(e/=n,t*=n));let a=n==10?$0:$o,f=o==1?r0:h0,p=i==1?h0:r0,h=f(a(Pe(e))),y=p(a(Pe(t))),g=Ot(n,h),b=Ot(n,y);return n==10&&(h<0&&(g=he(g,-h)),y<0&&(b=he(b,-y))),l||n==2?(e=g*o,t=b*i):(e=jo(e,g),t=Dl(t,b)),[e,t]}function $n(e,t,n,l){let o=Rl(e,t,n,l);return e==0&&(o[0]=0),t==0&&(o[1]=0),o}var Nn=.1,ro={mode:3,pad:Nn},ol={pad:0,soft:null,mode:0},na={min:ol,max:ol};function Ml(e,t,n,l){return Ol(n)?oo(e,t,n):(ol.pad=n,ol.soft=l?0:null,ol.mode=l?3:0,oo(e,t,na))}function se(e,t){return e??t}function ra(e,t,n){for(t=se(t,0),n=se(n,e.length-1);t<=n;){if(e[t]!=null)return!0;t++}return!1}function oo(e,t,n){let l=n.min,o=n.max,i=se(l.pad,0),a=se(o.pad,0),f=se(l.hard,-de),p=se(o.hard,de),h=se(l.soft,de),y=se(o.soft,-de),g=se(l.mode,0),b=se(o.mode,0),L=t-e,v=$0(L),D=Ye(Pe(e),Pe(t)),W=$0(D),G=Pe(W-v);(L<1e-24||G>10)&&(L=0,(e==0||t==0)&&(L=1e-24,g==2&&h!=de&&(i=0),b==2&&y!=-de&&(a=0)));let k=L||D||1e3,V=$0(k),_=Ot(10,r0(V)),Z=k*(L==0?e==0?.1:1:i),R=he(jo(e-Z,_/10),24),Q=e>=h&&(g==1||g==3&&R<=h||g==2&&R>=h)?h:de,Y=Ye(f,R<Q&&e>=Q?Q:v0(Q,R)),te=k*(L==0?t==0?.1:1:a),B=he(Dl(t+te,_/10),24),E=t<=y&&(b==1||b==3&&B>=y||b==2&&B<=y)?y:-de,J=v0(p,B>E&&t<=E?E:Ye(E,B));return Y==J&&Y==0&&(J=100),[Y,J]}var oa=new Intl.NumberFormat(zt?Xi.language:"en-US"),Fn=e=>oa.format(e),o0=Math,Al=o0.PI,Pe=o0.abs,r0=o0.floor,Ce=o0.round,h0=o0.ceil,v0=o0.min,Ye=o0.max,Ot=o0.pow,so=o0.sign,$0=o0.log10,$o=o0.log2,sa=(e,t=1)=>o0.sinh(e)*t,yn=(e,t=1)=>o0.asinh(e/t),de=1/0;function io(e){return($0((e^e>>31)-(e>>31))|0)+1}function Tn(e,t,n){return v0(Ye(e,t),n)}function No(e){return typeof e=="function"}function le(e){return No(e)?e:()=>e}var ia=()=>{},Fo=e=>e,zo=(e,t)=>t,aa=e=>null,ao=e=>!0,co=(e,t)=>e==t,ca=/\.\d*?(?=9{6,}|0{6,})/gm,it=e=>{if(Io(e)||G0.has(e))return e;let t=`${e}`,n=t.match(ca);if(n==null)return e;let l=n[0].length-1;if(t.indexOf("e-")!=-1){let[o,i]=t.split("e");return+`${it(o)}e${i}`}return he(e,l)};function nt(e,t){return it(he(it(e/t))*t)}function Dl(e,t){return it(h0(it(e/t))*t)}function jo(e,t){return it(r0(it(e/t))*t)}function he(e,t=0){if(Io(e))return e;let n=10**t,l=e*n*(1+Number.EPSILON);return Ce(l)/n}var G0=new Map;function Vo(e){return((""+e).split(".")[1]||"").length}function il(e,t,n,l){let o=[],i=l.map(Vo);for(let a=t;a<n;a++){let f=Pe(a),p=he(Ot(e,a),f);for(let h=0;h<l.length;h++){let y=e==10?+`${l[h]}e${a}`:l[h]*p,g=(a>=0?0:f)+(a>=i[h]?0:i[h]),b=e==10?y:he(y,g);o.push(b),G0.set(b,g)}}return o}var sl={},zn=[],$t=[null,null],H0=Array.isArray,Io=Number.isInteger,ua=e=>e===void 0;function uo(e){return typeof e=="string"}function Ol(e){let t=!1;if(e!=null){let n=e.constructor;t=n==null||n==Object}return t}function fa(e){return e!=null&&typeof e=="object"}var pa=Object.getPrototypeOf(Uint8Array),Wo="__proto__";function Nt(e,t=Ol){let n;if(H0(e)){let l=e.find(o=>o!=null);if(H0(l)||t(l)){n=Array(e.length);for(let o=0;o<e.length;o++)n[o]=Nt(e[o],t)}else n=e.slice()}else if(e instanceof pa)n=e.slice();else if(t(e)){n={};for(let l in e)l!=Wo&&(n[l]=Nt(e[l],t))}else n=e;return n}function Ae(e){let t=arguments;for(let n=1;n<t.length;n++){let l=t[n];for(let o in l)o!=Wo&&(Ol(e[o])?Ae(e[o],Nt(l[o])):e[o]=Nt(l[o]))}return e}var da=0,ha=1,ma=2;function ga(e,t,n){for(let l=0,o,i=-1;l<t.length;l++){let a=t[l];if(a>i){for(o=a-1;o>=0&&e[o]==null;)e[o--]=null;for(o=a+1;o<n&&e[o]==null;)e[i=o++]=null}}}function ba(e,t){if(wa(e)){let a=e[0].slice();for(let f=1;f<e.length;f++)a.push(...e[f].slice(1));return Sa(a[0])||(a=xa(a)),a}let n=new Set;for(let a=0;a<e.length;a++){let p=e[a][0],h=p.length;for(let y=0;y<h;y++)n.add(p[y])}let l=[Array.from(n).sort((a,f)=>a-f)],o=l[0].length,i=new Map;for(let a=0;a<o;a++)i.set(l[0][a],a);for(let a=0;a<e.length;a++){let f=e[a],p=f[0];for(let h=1;h<f.length;h++){let y=f[h],g=Array(o).fill(void 0),b=t?t[a][h]:ha,L=[];for(let v=0;v<y.length;v++){let D=y[v],W=i.get(p[v]);D===null?b!=da&&(g[W]=D,b==ma&&L.push(W)):g[W]=D}ga(g,L,o),l.push(g)}}return l}var ya=typeof queueMicrotask>"u"?e=>Promise.resolve().then(e):queueMicrotask;function xa(e){let t=e[0],n=t.length,l=Array(n);for(let i=0;i<l.length;i++)l[i]=i;l.sort((i,a)=>t[i]-t[a]);let o=[];for(let i=0;i<e.length;i++){let a=e[i],f=Array(n);for(let p=0;p<n;p++)f[p]=a[l[p]];o.push(f)}return o}function wa(e){let t=e[0][0],n=t.length;for(let l=1;l<e.length;l++){let o=e[l][0];if(o.length!=n)return!1;if(o!=t){for(let i=0;i<n;i++)if(o[i]!=t[i])return!1}}return!0}function Sa(e,t=100){let n=e.length;if(n<=1)return!0;let l=0,o=n-1;for(;l<=o&&e[l]==null;)l++;for(;o>=l&&e[o]==null;)o--;if(o<=l)return!0;let i=Ye(1,r0((o-l+1)/t));for(let a=e[l],f=l+i;f<=o;f+=i){let p=e[f];if(p!=null){if(p<=a)return!1;a=p}}return!0}var Ho=["January","February","March","April","May","June","July","August","September","October","November","December"],Go=["Sunday","Monday","Tuesday","Wednesday","Thursday","Friday","Saturday"];function Uo(e){return e.slice(0,3)}var va=Go.map(Uo),ka=Ho.map(Uo),_a={MMMM:Ho,MMM:ka,WWWW:Go,WWW:va};function tl(e){return(e<10?"0":"")+e}function Ea(e){return(e<10?"00":e<100?"0":"")+e}var Ta={YYYY:e=>e.getFullYear(),YY:e=>(e.getFullYear()+"").slice(2),MMMM:(e,t)=>t.MMMM[e.getMonth()],MMM:(e,t)=>t.MMM[e.getMonth()],MM:e=>tl(e.getMonth()+1),M:e=>e.getMonth()+1,DD:e=>tl(e.getDate()),D:e=>e.getDate(),WWWW:(e,t)=>t.WWWW[e.getDay()],WWW:(e,t)=>t.WWW[e.getDay()],HH:e=>tl(e.getHours()),H:e=>e.getHours(),h:e=>{let t=e.getHours();return t==0?12:t>12?t-12:t},AA:e=>e.getHours()>=12?"PM":"AM",aa:e=>e.getHours()>=12?"pm":"am",a:e=>e.getHours()>=12?"p":"a",mm:e=>tl(e.getMinutes()),m:e=>e.getMinutes(),ss:e=>tl(e.getSeconds()),s:e=>e.getSeconds(),fff:e=>Ea(e.getMilliseconds())};function jn(e,t){t=t||_a;let n=[],l=/\{([a-z]+)\}|[^{]+/gi,o;for(;o=l.exec(e);)n.push(o[0][0]=="{"?Ta[o[1]]:o[0]);return i=>{let a="";for(let f=0;f<n.length;f++)a+=typeof n[f]=="string"?n[f]:n[f](i,t);return a}}var Aa=new Intl.DateTimeFormat().resolvedOptions().timeZone;function La(e,t){let n;return t=="UTC"||t=="Etc/UTC"?n=new Date(+e+e.getTimezoneOffset()*6e4):t==Aa?n=e:(n=new Date(e.toLocaleString("en-US",{timeZone:t})),n.setMilliseconds(e.getMilliseconds())),n}var qo=e=>e%1==0,Cl=[1,2,2.5,5],Ma=il(10,-32,0,Cl),Bo=il(10,0,32,Cl),Ca=Bo.filter(qo),rt=Ma.concat(Bo),Vn=`
+`,Yo="{YYYY}",fo=Vn+Yo,Ko="{M}/{D}",rl=Vn+Ko,El=rl+"/{YY}",Jo="{aa}",Pa="{h}:{mm}",Rt=Pa+Jo,po=Vn+Rt,ho=":{ss}",ue=null;function Zo(e){let t=e*1e3,n=t*60,l=n*60,o=l*24,i=o*30,a=o*365,p=(e==1?il(10,0,3,Cl).filter(qo):il(10,-3,0,Cl)).concat([t,t*5,t*10,t*15,t*30,n,n*5,n*10,n*15,n*30,l,l*2,l*3,l*4,l*6,l*8,l*12,o,o*2,o*3,o*4,o*5,o*6,o*7,o*8,o*9,o*10,o*15,i,i*2,i*3,i*4,i*6,a,a*2,a*5,a*10,a*25,a*50,a*100]),h=[[a,Yo,ue,ue,ue,ue,ue,ue,1],[o*28,"{MMM}",fo,ue,ue,ue,ue,ue,1],[o,Ko,fo,ue,ue,ue,ue,ue,1],[l,"{h}"+Jo,El,ue,rl,ue,ue,ue,1],[n,Rt,El,ue,rl,ue,ue,ue,1],[t,ho,El+" "+Rt,ue,rl+" "+Rt,ue,po,ue,1],[e,ho+".{fff}",El+" "+Rt,ue,rl+" "+Rt,ue,po,ue,1]];function y(g){return(b,L,v,D,W,G)=>{let k=[],V=W>=a,_=W>=i&&W<a,Z=g(v),R=he(Z*e,3),Q=xn(Z.getFullYear(),V?0:Z.getMonth(),_||V?1:Z.getDate()),Y=he(Q*e,3);if(_||V){let te=_?W/i:0,B=V?W/a:0,E=R==Y?R:he(xn(Q.getFullYear()+B,Q.getMonth()+te,1)*e,3),J=new Date(Ce(E/e)),$=J.getFullYear(),U=J.getMonth();for(let j=0;E<=D;j++){let ne=xn($+B*j,U+te*j,1),z=ne-g(he(ne*e,3));E=he((+ne+z)*e,3),E<=D&&k.push(E)}}else{let te=W>=o?o:W,B=r0(v)-r0(R),E=Y+B+Dl(R-Y,te);k.push(E);let J=g(E),$=J.getHours()+J.getMinutes()/n+J.getSeconds()/l,U=W/l,j=b.axes[L]._space,ne=G/j;for(;E=he(E+W,e==1?0:3),!(E>D);)if(U>1){let z=r0(he($+U,6))%24,re=g(E).getHours()-z;re>1&&(re=-1),E-=re*l,$=($+U)%24;let fe=k[k.length-1];he((E-fe)/W,3)*ne>=.7&&k.push(E)}else k.push(E)}return k}}return[p,h,y]}var[Ra,Da,Oa]=Zo(1),[$a,Na,Fa]=Zo(.001);il(2,-53,53,[1]);function mo(e,t){return e.map(n=>n.map((l,o)=>o==0||o==8||l==null?l:t(o==1||n[8]==0?l:n[1]+l)))}function go(e,t){return(n,l,o,i,a)=>{let f=t.find(v=>a>=v[0])||t[t.length-1],p,h,y,g,b,L;return l.map(v=>{let D=e(v),W=D.getFullYear(),G=D.getMonth(),k=D.getDate(),V=D.getHours(),_=D.getMinutes(),Z=D.getSeconds(),R=W!=p&&f[2]||G!=h&&f[3]||k!=y&&f[4]||V!=g&&f[5]||_!=b&&f[6]||Z!=L&&f[7]||f[1];return p=W,h=G,y=k,g=V,b=_,L=Z,R(D)})}}function za(e,t){let n=jn(t);return(l,o,i,a,f)=>o.map(p=>n(e(p)))}function xn(e,t,n){return new Date(e,t,n)}function bo(e,t){return t(e)}var ja="{YYYY}-{MM}-{DD} {h}:{mm}{aa}";function yo(e,t){return(n,l,o,i)=>i==null?Dn:t(e(l))}function Va(e,t){let n=e.series[t];return n.width?n.stroke(e,t):n.points.width?n.points.stroke(e,t):null}function Ia(e,t){return e.series[t].fill(e,t)}var Wa={show:!0,live:!0,isolate:!1,mount:ia,markers:{show:!0,width:2,stroke:Va,fill:Ia,dash:"solid"},idx:null,idxs:null,values:[]};function Ha(e,t){let n=e.cursor.points,l=d0(),o=n.size(e,t);xe(l,ll,o),xe(l,nl,o);let i=o/-2;xe(l,"marginLeft",i),xe(l,"marginTop",i);let a=n.width(e,t,o);return a&&xe(l,"borderWidth",a),l}function Ga(e,t){let n=e.series[t].points;return n._fill||n._stroke}function Ua(e,t){let n=e.series[t].points;return n._stroke||n._fill}function qa(e,t){return e.series[t].points.size}var wn=[0,0];function Ba(e,t,n){return wn[0]=t,wn[1]=n,wn}function Tl(e,t,n,l=!0){return o=>{o.button==0&&(!l||o.target==t)&&n(o)}}function Sn(e,t,n,l=!0){return o=>{(!l||o.target==t)&&n(o)}}var Ya={show:!0,x:!0,y:!0,lock:!1,move:Ba,points:{one:!1,show:Ha,size:qa,width:0,stroke:Ua,fill:Ga},bind:{mousedown:Tl,mouseup:Tl,click:Tl,dblclick:Tl,mousemove:Sn,mouseleave:Sn,mouseenter:Sn},drag:{setScale:!0,x:!0,y:!1,dist:0,uni:null,click:(e,t)=>{t.stopPropagation(),t.stopImmediatePropagation()},_x:!1,_y:!1},focus:{dist:(e,t,n,l,o)=>l-o,prox:-1,bias:0},hover:{skip:[void 0],prox:null,bias:0},left:-10,top:-10,idx:null,dataIdx:null,idxs:null,event:null},Qo={show:!0,stroke:"rgba(0,0,0,0.07)",width:2},In=Ae({},Qo,{filter:zo}),Xo=Ae({},In,{size:10}),es=Ae({},Qo,{show:!1}),Wn='12px system-ui, -apple-system, "Segoe UI", Roboto, "Helvetica Neue", Arial, "Noto Sans", sans-serif, "Apple Color Emoji", "Segoe UI Emoji", "Segoe UI Symbol", "Noto Color Emoji"',ts="bold "+Wn,ls=1.5,xo={show:!0,scale:"x",stroke:Rn,space:50,gap:5,alignTo:1,size:50,labelGap:0,labelSize:30,labelFont:ts,side:2,grid:In,ticks:Xo,border:es,font:Wn,lineGap:ls,rotate:0},Ka="Value",Ja="Time",wo={show:!0,scale:"x",auto:!1,sorted:1,min:de,max:-de,idxs:[]};function Za(e,t,n,l,o){return t.map(i=>i==null?"":Fn(i))}function Qa(e,t,n,l,o,i,a){let f=[],p=G0.get(o)||0;n=a?n:he(Dl(n,o),p);for(let h=n;h<=l;h=he(h+o,p))f.push(Object.is(h,-0)?0:h);return f}function An(e,t,n,l,o,i,a){let f=[],p=e.scales[e.axes[t].scale].log,h=p==10?$0:$o,y=r0(h(n));o=Ot(p,y),p==10&&(o=rt[S0(o,rt)]);let g=n,b=o*p;p==10&&(b=rt[S0(b,rt)]);do f.push(g),g=g+o,p==10&&!G0.has(g)&&(g=he(g,G0.get(o))),g>=b&&(o=g,b=o*p,p==10&&(b=rt[S0(b,rt)]));while(g<=l);return f}function Xa(e,t,n,l,o,i,a){let p=e.scales[e.axes[t].scale].asinh,h=l>p?An(e,t,Ye(p,n),l,o):[p],y=l>=0&&n<=0?[0]:[];return(n<-p?An(e,t,Ye(p,-l),-n,o):[p]).reverse().map(b=>-b).concat(y,h)}var ns=/./,ec=/[12357]/,tc=/[125]/,So=/1/,Ln=(e,t,n,l)=>e.map((o,i)=>t==4&&o==0||i%l==0&&n.test(o.toExponential()[o<0?1:0])?o:null);function lc(e,t,n,l,o){let i=e.axes[n],a=i.scale,f=e.scales[a],p=e.valToPos,h=i._space,y=p(10,a),g=p(9,a)-y>=h?ns:p(7,a)-y>=h?ec:p(5,a)-y>=h?tc:So;if(g==So){let b=Pe(p(1,a)-y);if(b<h)return Ln(t.slice().reverse(),f.distr,g,h0(h/b)).reverse()}return Ln(t,f.distr,g,1)}function nc(e,t,n,l,o){let i=e.axes[n],a=i.scale,f=i._space,p=e.valToPos,h=Pe(p(1,a)-p(2,a));return h<f?Ln(t.slice().reverse(),3,ns,h0(f/h)).reverse():t}function rc(e,t,n,l){return l==null?Dn:t==null?"":Fn(t)}var vo={show:!0,scale:"y",stroke:Rn,space:30,gap:5,alignTo:1,size:50,labelGap:0,labelSize:30,labelFont:ts,side:3,grid:In,ticks:Xo,border:es,font:Wn,lineGap:ls,rotate:0};function oc(e,t){let n=3+(e||1)*2;return he(n*t,3)}function sc(e,t){let{scale:n,idxs:l}=e.series[0],o=e._data[0],i=e.valToPos(o[l[0]],n,!0),a=e.valToPos(o[l[1]],n,!0),f=Pe(a-i),p=e.series[t],h=f/(p.points.space*ae);return l[1]-l[0]<=h}var ko={scale:null,auto:!0,sorted:0,min:de,max:-de},rs=(e,t,n,l,o)=>o,_o={show:!0,auto:!0,sorted:0,gaps:rs,alpha:1,facets:[Ae({},ko,{scale:"x"}),Ae({},ko,{scale:"y"})]},Eo={scale:"y",auto:!0,sorted:0,show:!0,spanGaps:!1,gaps:rs,alpha:1,points:{show:sc,filter:null},values:null,min:de,max:-de,idxs:[],path:null,clip:null};function ic(e,t,n,l,o){return n/10}var os={time:!0,auto:!0,distr:1,log:10,asinh:1,min:null,max:null,dir:1,ori:0},ac=Ae({},os,{time:!1,ori:1}),To={};function ss(e,t){let n=To[e];return n||(n={key:e,plots:[],sub(l){n.plots.push(l)},unsub(l){n.plots=n.plots.filter(o=>o!=l)},pub(l,o,i,a,f,p,h){for(let y=0;y<n.plots.length;y++)n.plots[y]!=o&&n.plots[y].pub(l,o,i,a,f,p,h)}},e!=null&&(To[e]=n)),n}var Ft=1,Mn=2;function at(e,t,n){let l=e.mode,o=e.series[t],i=l==2?e._data[t]:e._data,a=e.scales,f=e.bbox,p=i[0],h=l==2?i[1]:i[t],y=l==2?a[o.facets[0].scale]:a[e.series[0].scale],g=l==2?a[o.facets[1].scale]:a[o.scale],b=f.left,L=f.top,v=f.width,D=f.height,W=e.valToPosH,G=e.valToPosV;return y.ori==0?n(o,p,h,y,g,W,G,b,L,v,D,Nl,jt,zl,as,us):n(o,p,h,y,g,G,W,L,b,D,v,Fl,Vt,Un,cs,fs)}function Hn(e,t){let n=0,l=0,o=se(e.bands,zn);for(let i=0;i<o.length;i++){let a=o[i];a.series[0]==t?n=a.dir:a.series[1]==t&&(a.dir==1?l|=1:l|=2)}return[n,l==1?-1:l==2?1:l==3?2:0]}function cc(e,t,n,l,o){let i=e.mode,a=e.series[t],f=i==2?a.facets[1].scale:a.scale,p=e.scales[f];return o==-1?p.min:o==1?p.max:p.distr==3?p.dir==1?p.min:p.max:0}function N0(e,t,n,l,o,i){return at(e,t,(a,f,p,h,y,g,b,L,v,D,W)=>{let G=a.pxRound,k=h.dir*(h.ori==0?1:-1),V=h.ori==0?jt:Vt,_,Z;k==1?(_=n,Z=l):(_=l,Z=n);let R=G(g(f[_],h,D,L)),Q=G(b(p[_],y,W,v)),Y=G(g(f[Z],h,D,L)),te=G(b(i==1?y.max:y.min,y,W,v)),B=new Path2D(o);return V(B,Y,te),V(B,R,te),V(B,R,Q),B})}function $l(e,t,n,l,o,i){let a=null;if(e.length>0){a=new Path2D;let f=t==0?zl:Un,p=n;for(let g=0;g<e.length;g++){let b=e[g];if(b[1]>b[0]){let L=b[0]-p;L>0&&f(a,p,l,L,l+i),p=b[1]}}let h=n+o-p,y=10;h>0&&f(a,p,l-y/2,h,l+i+y)}return a}function uc(e,t,n){let l=e[e.length-1];l&&l[0]==t?l[1]=n:e.push([t,n])}function Gn(e,t,n,l,o,i,a){let f=[],p=e.length;for(let h=o==1?n:l;h>=n&&h<=l;h+=o)if(t[h]===null){let g=h,b=h;if(o==1)for(;++h<=l&&t[h]===null;)b=h;else for(;--h>=n&&t[h]===null;)b=h;let L=i(e[g]),v=b==g?L:i(e[b]),D=g-o;L=a<=0&&D>=0&&D<p?i(e[D]):L;let G=b+o;v=a>=0&&G>=0&&G<p?i(e[G]):v,v>=L&&f.push([L,v])}return f}function Ao(e){return e==0?Fo:e==1?Ce:t=>nt(t,e)}function is(e){let t=e==0?Nl:Fl,n=e==0?(o,i,a,f,p,h)=>{o.arcTo(i,a,f,p,h)}:(o,i,a,f,p,h)=>{o.arcTo(a,i,p,f,h)},l=e==0?(o,i,a,f,p)=>{o.rect(i,a,f,p)}:(o,i,a,f,p)=>{o.rect(a,i,p,f)};return(o,i,a,f,p,h=0,y=0)=>{h==0&&y==0?l(o,i,a,f,p):(h=v0(h,f/2,p/2),y=v0(y,f/2,p/2),t(o,i+h,a),n(o,i+f,a,i+f,a+p,h),n(o,i+f,a+p,i,a+p,y),n(o,i,a+p,i,a,y),n(o,i,a,i+f,a,h),o.closePath())}}var Nl=(e,t,n)=>{e.moveTo(t,n)},Fl=(e,t,n)=>{e.moveTo(n,t)},jt=(e,t,n)=>{e.lineTo(t,n)},Vt=(e,t,n)=>{e.lineTo(n,t)},zl=is(0),Un=is(1),as=(e,t,n,l,o,i)=>{e.arc(t,n,l,o,i)},cs=(e,t,n,l,o,i)=>{e.arc(n,t,l,o,i)},us=(e,t,n,l,o,i,a)=>{e.bezierCurveTo(t,n,l,o,i,a)},fs=(e,t,n,l,o,i,a)=>{e.bezierCurveTo(n,t,o,l,a,i)};function ps(e){return(t,n,l,o,i)=>at(t,n,(a,f,p,h,y,g,b,L,v,D,W)=>{let{pxRound:G,points:k}=a,V,_;h.ori==0?(V=Nl,_=as):(V=Fl,_=cs);let Z=he(k.width*ae,3),R=(k.size-k.width)/2*ae,Q=he(R*2,3),Y=new Path2D,te=new Path2D,{left:B,top:E,width:J,height:$}=t.bbox;zl(te,B-Q,E-Q,J+Q*2,$+Q*2);let U=j=>{if(p[j]!=null){let ne=G(g(f[j],h,D,L)),z=G(b(p[j],y,W,v));V(Y,ne+R,z),_(Y,ne,z,R,0,Al*2)}};if(i)i.forEach(U);else for(let j=l;j<=o;j++)U(j);return{stroke:Z>0?Y:null,fill:Y,clip:te,flags:Ft|Mn}})}function ds(e){return(t,n,l,o,i,a)=>{l!=o&&(i!=l&&a!=l&&e(t,n,l),i!=o&&a!=o&&e(t,n,o),e(t,n,a))}}var fc=ds(jt),pc=ds(Vt);function hs(e){let t=se(e?.alignGaps,0);return(n,l,o,i)=>at(n,l,(a,f,p,h,y,g,b,L,v,D,W)=>{[o,i]=Pl(p,o,i);let G=a.pxRound,k=$=>G(g($,h,D,L)),V=$=>G(b($,y,W,v)),_,Z;h.ori==0?(_=jt,Z=fc):(_=Vt,Z=pc);let R=h.dir*(h.ori==0?1:-1),Q={stroke:new Path2D,fill:null,clip:null,band:null,gaps:null,flags:Ft},Y=Q.stroke,te=!1;if(i-o>=D*4){let $=N=>n.posToVal(N,h.key,!0),U=null,j=null,ne,z,Ke,we=k(f[R==1?o:i]),re=k(f[o]),fe=k(f[i]),X=$(R==1?re+1:fe-1);for(let N=R==1?o:i;N>=o&&N<=i;N+=R){let Le=f[N],Se=(R==1?Le<X:Le>X)?we:k(Le),ce=p[N];Se==we?ce!=null?(z=ce,U==null?(_(Y,Se,V(z)),ne=U=j=z):z<U?U=z:z>j&&(j=z)):ce===null&&(te=!0):(U!=null&&Z(Y,we,V(U),V(j),V(ne),V(z)),ce!=null?(z=ce,_(Y,Se,V(z)),U=j=ne=z):(U=j=null,ce===null&&(te=!0)),we=Se,X=$(we+R))}U!=null&&U!=j&&Ke!=we&&Z(Y,we,V(U),V(j),V(ne),V(z))}else for(let $=R==1?o:i;$>=o&&$<=i;$+=R){let U=p[$];U===null?te=!0:U!=null&&_(Y,k(f[$]),V(U))}let[E,J]=Hn(n,l);if(a.fill!=null||E!=0){let $=Q.fill=new Path2D(Y),U=a.fillTo(n,l,a.min,a.max,E),j=V(U),ne=k(f[o]),z=k(f[i]);R==-1&&([z,ne]=[ne,z]),_($,z,j),_($,ne,j)}if(!a.spanGaps){let $=[];te&&$.push(...Gn(f,p,o,i,R,k,t)),Q.gaps=$=a.gaps(n,l,o,i,$),Q.clip=$l($,h.ori,L,v,D,W)}return J!=0&&(Q.band=J==2?[N0(n,l,o,i,Y,-1),N0(n,l,o,i,Y,1)]:N0(n,l,o,i,Y,J)),Q})}function dc(e){let t=se(e.align,1),n=se(e.ascDesc,!1),l=se(e.alignGaps,0),o=se(e.extend,!1);return(i,a,f,p)=>at(i,a,(h,y,g,b,L,v,D,W,G,k,V)=>{[f,p]=Pl(g,f,p);let _=h.pxRound,{left:Z,width:R}=i.bbox,Q=re=>_(v(re,b,k,W)),Y=re=>_(D(re,L,V,G)),te=b.ori==0?jt:Vt,B={stroke:new Path2D,fill:null,clip:null,band:null,gaps:null,flags:Ft},E=B.stroke,J=b.dir*(b.ori==0?1:-1),$=Y(g[J==1?f:p]),U=Q(y[J==1?f:p]),j=U,ne=U;o&&t==-1&&(ne=Z,te(E,ne,$)),te(E,U,$);for(let re=J==1?f:p;re>=f&&re<=p;re+=J){let fe=g[re];if(fe==null)continue;let X=Q(y[re]),N=Y(fe);t==1?te(E,X,$):te(E,j,N),te(E,X,N),$=N,j=X}let z=j;o&&t==1&&(z=Z+R,te(E,z,$));let[Ke,we]=Hn(i,a);if(h.fill!=null||Ke!=0){let re=B.fill=new Path2D(E),fe=h.fillTo(i,a,h.min,h.max,Ke),X=Y(fe);te(re,z,X),te(re,ne,X)}if(!h.spanGaps){let re=[];re.push(...Gn(y,g,f,p,J,Q,l));let fe=h.width*ae/2,X=n||t==1?fe:-fe,N=n||t==-1?-fe:fe;re.forEach(Le=>{Le[0]+=X,Le[1]+=N}),B.gaps=re=h.gaps(i,a,f,p,re),B.clip=$l(re,b.ori,W,G,k,V)}return we!=0&&(B.band=we==2?[N0(i,a,f,p,E,-1),N0(i,a,f,p,E,1)]:N0(i,a,f,p,E,we)),B})}function Lo(e,t,n,l,o,i,a=de){if(e.length>1){let f=null;for(let p=0,h=1/0;p<e.length;p++)if(t[p]!==void 0){if(f!=null){let y=Pe(e[p]-e[f]);y<h&&(h=y,a=Pe(n(e[p],l,o,i)-n(e[f],l,o,i)))}f=p}}return a}function hc(e){e=e||sl;let t=se(e.size,[.6,de,1]),n=e.align||0,l=e.gap||0,o=e.radius;o=o==null?[0,0]:typeof o=="number"?[o,0]:o;let i=le(o),a=1-t[0],f=se(t[1],de),p=se(t[2],1),h=se(e.disp,sl),y=se(e.each,L=>{}),{fill:g,stroke:b}=h;return(L,v,D,W)=>at(L,v,(G,k,V,_,Z,R,Q,Y,te,B,E)=>{let J=G.pxRound,$=n,U=l*ae,j=f*ae,ne=p*ae,z,Ke;_.ori==0?[z,Ke]=i(L,v):[Ke,z]=i(L,v);let we=_.dir*(_.ori==0?1:-1),re=_.ori==0?zl:Un,fe=_.ori==0?y:(M,me,Me,ht,Y0,_0,K0)=>{y(M,me,Me,Y0,ht,K0,_0)},X=se(L.bands,zn).find(M=>M.series[0]==v),N=X!=null?X.dir:0,Le=G.fillTo(L,v,G.min,G.max,N),He=J(Q(Le,Z,E,te)),Se,ce,m0,Qe=B,ke=J(G.width*ae),k0=!1,R0=null,i0=null,F0=null,ft=null;g!=null&&(ke==0||b!=null)&&(k0=!0,R0=g.values(L,v,D,W),i0=new Map,new Set(R0).forEach(M=>{M!=null&&i0.set(M,new Path2D)}),ke>0&&(F0=b.values(L,v,D,W),ft=new Map,new Set(F0).forEach(M=>{M!=null&&ft.set(M,new Path2D)})));let{x0:pt,size:Ut}=h;if(pt!=null&&Ut!=null){$=1,k=pt.values(L,v,D,W),pt.unit==2&&(k=k.map(Me=>L.posToVal(Y+Me*B,_.key,!0)));let M=Ut.values(L,v,D,W);Ut.unit==2?ce=M[0]*B:ce=R(M[0],_,B,Y)-R(0,_,B,Y),Qe=Lo(k,V,R,_,B,Y,Qe),m0=Qe-ce+U}else Qe=Lo(k,V,R,_,B,Y,Qe),m0=Qe*a+U,ce=Qe-m0;m0<1&&(m0=0),ke>=ce/2&&(ke=0),m0<5&&(J=Fo);let ul=m0>0,q0=Qe-m0-(ul?ke:0);ce=J(Tn(q0,ne,j)),Se=($==0?ce/2:$==we?0:ce)-$*we*(($==0?U/2:0)+(ul?ke/2:0));let Ge={stroke:null,fill:null,clip:null,band:null,gaps:null,flags:0},dt=k0?null:new Path2D,D0=null;if(X!=null)D0=L.data[X.series[1]];else{let{y0:M,y1:me}=h;M!=null&&me!=null&&(V=me.values(L,v,D,W),D0=M.values(L,v,D,W))}let B0=z*ce,K=Ke*ce;for(let M=we==1?D:W;M>=D&&M<=W;M+=we){let me=V[M];if(me==null)continue;if(D0!=null){let Je=D0[M]??0;if(me-Je==0)continue;He=Q(Je,Z,E,te)}let Me=_.distr!=2||h!=null?k[M]:M,ht=R(Me,_,B,Y),Y0=Q(se(me,Le),Z,E,te),_0=J(ht-Se),K0=J(Ye(Y0,He)),Xe=J(v0(Y0,He)),a0=K0-Xe;if(me!=null){let Je=me<0?K:B0,g0=me<0?B0:K;k0?(ke>0&&F0[M]!=null&&re(ft.get(F0[M]),_0,Xe+r0(ke/2),ce,Ye(0,a0-ke),Je,g0),R0[M]!=null&&re(i0.get(R0[M]),_0,Xe+r0(ke/2),ce,Ye(0,a0-ke),Je,g0)):re(dt,_0,Xe+r0(ke/2),ce,Ye(0,a0-ke),Je,g0),fe(L,v,M,_0-ke/2,Xe,ce+ke,a0)}}return ke>0?Ge.stroke=k0?ft:dt:k0||(Ge._fill=G.width==0?G._fill:G._stroke??G._fill,Ge.width=0),Ge.fill=k0?i0:dt,Ge})}function mc(e,t){let n=se(t?.alignGaps,0);return(l,o,i,a)=>at(l,o,(f,p,h,y,g,b,L,v,D,W,G)=>{[i,a]=Pl(h,i,a);let k=f.pxRound,V=z=>k(b(z,y,W,v)),_=z=>k(L(z,g,G,D)),Z,R,Q;y.ori==0?(Z=Nl,Q=jt,R=us):(Z=Fl,Q=Vt,R=fs);let Y=y.dir*(y.ori==0?1:-1),te=V(p[Y==1?i:a]),B=te,E=[],J=[];for(let z=Y==1?i:a;z>=i&&z<=a;z+=Y)if(h[z]!=null){let we=p[z],re=V(we);E.push(B=re),J.push(_(h[z]))}let $={stroke:e(E,J,Z,Q,R,k),fill:null,clip:null,band:null,gaps:null,flags:Ft},U=$.stroke,[j,ne]=Hn(l,o);if(f.fill!=null||j!=0){let z=$.fill=new Path2D(U),Ke=f.fillTo(l,o,f.min,f.max,j),we=_(Ke);Q(z,B,we),Q(z,te,we)}if(!f.spanGaps){let z=[];z.push(...Gn(p,h,i,a,Y,V,n)),$.gaps=z=f.gaps(l,o,i,a,z),$.clip=$l(z,y.ori,v,D,W,G)}return ne!=0&&($.band=ne==2?[N0(l,o,i,a,U,-1),N0(l,o,i,a,U,1)]:N0(l,o,i,a,U,ne)),$})}function gc(e){return mc(bc,e)}function bc(e,t,n,l,o,i){let a=e.length;if(a<2)return null;let f=new Path2D;if(n(f,e[0],t[0]),a==2)l(f,e[1],t[1]);else{let p=Array(a),h=Array(a-1),y=Array(a-1),g=Array(a-1);for(let b=0;b<a-1;b++)y[b]=t[b+1]-t[b],g[b]=e[b+1]-e[b],h[b]=y[b]/g[b];p[0]=h[0];for(let b=1;b<a-1;b++)h[b]===0||h[b-1]===0||h[b-1]>0!=h[b]>0?p[b]=0:(p[b]=3*(g[b-1]+g[b])/((2*g[b]+g[b-1])/h[b-1]+(g[b]+2*g[b-1])/h[b]),isFinite(p[b])||(p[b]=0));p[a-1]=h[a-2];for(let b=0;b<a-1;b++)o(f,e[b]+g[b]/3,t[b]+p[b]*g[b]/3,e[b+1]-g[b]/3,t[b+1]-p[b+1]*g[b]/3,e[b+1],t[b+1])}return f}var Cn=new Set;function Mo(){for(let e of Cn)e.syncRect(!0)}zt&&(st(Zi,Dt,Mo),st(Qi,Dt,Mo,!0),st(Ll,Dt,()=>{Re.pxRatio=ae}));var yc=hs(),xc=ps();function Co(e,t,n,l){return(l?[e[0],e[1]].concat(e.slice(2)):[e[0]].concat(e.slice(1))).map((i,a)=>Pn(i,a,t,n))}function wc(e,t){return e.map((n,l)=>l==0?{}:Ae({},t,n))}function Pn(e,t,n,l){return Ae({},t==0?n:l,e)}function ms(e,t,n){return t==null?$t:[t,n]}var Sc=ms;function vc(e,t,n){return t==null?$t:Ml(t,n,Nn,!0)}function gs(e,t,n,l){return t==null?$t:Rl(t,n,e.scales[l].log,!1)}var kc=gs;function bs(e,t,n,l){return t==null?$t:$n(t,n,e.scales[l].log,!1)}var _c=bs;function Ec(e,t,n,l,o){let i=Ye(io(e),io(t)),a=t-e,f=S0(o/l*a,n);do{let p=n[f],h=l*p/a;if(h>=o&&i+(p<5?G0.get(p):0)<=17)return[p,h]}while(++f<n.length);return[0,0]}function Po(e){let t,n;return e=e.replace(/(\d+)px/,(l,o)=>(t=Ce((n=+o)*ae))+"px"),[e,t,n]}function Tc(e){e.show&&[e.font,e.labelFont].forEach(t=>{let n=he(t[2]*ae,1);t[0]=t[0].replace(/[0-9.]+px/,n+"px"),t[1]=n})}function Re(e,t,n){let l={mode:se(e.mode,1)},o=l.mode;function i(r,s,c,u){let d=s.valToPct(r);return u+c*(s.dir==-1?1-d:d)}function a(r,s,c,u){let d=s.valToPct(r);return u+c*(s.dir==-1?d:1-d)}function f(r,s,c,u){return s.ori==0?i(r,s,c,u):a(r,s,c,u)}l.valToPosH=i,l.valToPosV=a;let p=!1;l.status=0;let h=l.root=d0(Di);if(e.id!=null&&(h.id=e.id),n0(h,e.class),e.title){let r=d0(Ni,h);r.textContent=e.title}let y=w0("canvas"),g=l.ctx=y.getContext("2d"),b=d0(Fi,h);st("click",b,r=>{r.target===v&&(ge!=Et||ve!=Tt)&&Ve.click(l,r)},!0);let L=l.under=d0(zi,b);b.appendChild(y);let v=l.over=d0(ji,b);e=Nt(e);let D=+se(e.pxAlign,1),W=Ao(D);(e.plugins||[]).forEach(r=>{r.opts&&(e=r.opts(l,e)||e)});let G=e.ms||.001,k=l.series=o==1?Co(e.series||[],wo,Eo,!1):wc(e.series||[null],_o),V=l.axes=Co(e.axes||[],xo,vo,!0),_=l.scales={},Z=l.bands=e.bands||[];Z.forEach(r=>{r.fill=le(r.fill||null),r.dir=se(r.dir,-1)});let R=o==2?k[1].facets[0].scale:k[0].scale,Q={axes:ui,series:oi},Y=(e.drawOrder||["axes","series"]).map(r=>Q[r]);function te(r){let s=r.distr==3?c=>$0(c>0?c:r.clamp(l,c,r.min,r.max,r.key)):r.distr==4?c=>yn(c,r.asinh):r.distr==100?c=>r.fwd(c):c=>c;return c=>{let u=s(c),{_min:d,_max:m}=r,x=m-d;return(u-d)/x}}function B(r){let s=_[r];if(s==null){let c=(e.scales||sl)[r]||sl;if(c.from!=null){B(c.from);let u=Ae({},_[c.from],c,{key:r});u.valToPct=te(u),_[r]=u}else{s=_[r]=Ae({},r==R?os:ac,c),s.key=r;let u=s.time,d=s.range,m=H0(d);if((r!=R||o==2&&!u)&&(m&&(d[0]==null||d[1]==null)&&(d={min:d[0]==null?ro:{mode:1,hard:d[0],soft:d[0]},max:d[1]==null?ro:{mode:1,hard:d[1],soft:d[1]}},m=!1),!m&&Ol(d))){let x=d;d=(w,S,T)=>S==null?$t:Ml(S,T,x)}s.range=le(d||(u?Sc:r==R?s.distr==3?kc:s.distr==4?_c:ms:s.distr==3?gs:s.distr==4?bs:vc)),s.auto=le(m?!1:s.auto),s.clamp=le(s.clamp||ic),s._min=s._max=null,s.valToPct=te(s)}}}B("x"),B("y"),o==1&&k.forEach(r=>{B(r.scale)}),V.forEach(r=>{B(r.scale)});for(let r in e.scales)B(r);let E=_[R],J=E.distr,$,U;E.ori==0?(n0(h,Oi),$=i,U=a):(n0(h,$i),$=a,U=i);let j={};for(let r in _){let s=_[r];(s.min!=null||s.max!=null)&&(j[r]={min:s.min,max:s.max},s.min=s.max=null)}let ne=e.tzDate||(r=>new Date(Ce(r/G))),z=e.fmtDate||jn,Ke=G==1?Oa(ne):Fa(ne),we=go(ne,mo(G==1?Da:Na,z)),re=yo(ne,bo(ja,z)),fe=[],X=l.legend=Ae({},Wa,e.legend),N=l.cursor=Ae({},Ya,{drag:{y:o==2}},e.cursor),Le=X.show,He=N.show,Se=X.markers;X.idxs=fe,Se.width=le(Se.width),Se.dash=le(Se.dash),Se.stroke=le(Se.stroke),Se.fill=le(Se.fill);let ce,m0,Qe,ke=[],k0=[],R0,i0=!1,F0={};if(X.live){let r=k[1]?k[1].values:null;i0=r!=null,R0=i0?r(l,1,0):{_:0};for(let s in R0)F0[s]=Dn}if(Le)if(ce=w0("table",Ui,h),Qe=w0("tbody",null,ce),X.mount(l,ce),i0){m0=w0("thead",null,ce,Qe);let r=w0("tr",null,m0);w0("th",null,r);for(var ft in R0)w0("th",Ur,r).textContent=ft}else n0(ce,Bi),X.live&&n0(ce,qi);let pt={show:!0},Ut={show:!1};function ul(r,s){if(s==0&&(i0||!X.live||o==2))return $t;let c=[],u=w0("tr",Yi,Qe,Qe.childNodes[s]);n0(u,r.class),r.show||n0(u,ot);let d=w0("th",null,u);if(Se.show){let w=d0(Ki,d);if(s>0){let S=Se.width(l,s);S&&(w.style.border=S+"px "+Se.dash(l,s)+" "+Se.stroke(l,s)),w.style.background=Se.fill(l,s)}}let m=d0(Ur,d);r.label instanceof HTMLElement?m.appendChild(r.label):m.textContent=r.label,s>0&&(Se.show||(m.style.color=r.width>0?Se.stroke(l,s):Se.fill(l,s)),Ge("click",d,w=>{if(N._lock)return;Z0(w);let S=k.indexOf(r);if((w.ctrlKey||w.metaKey)!=X.isolate){let T=k.some((A,P)=>P>0&&P!=S&&A.show);k.forEach((A,P)=>{P>0&&T0(P,T?P==S?pt:Ut:pt,!0,Te.setSeries)})}else T0(S,{show:!r.show},!0,Te.setSeries)},!1),gt&&Ge(Kr,d,w=>{N._lock||(Z0(w),T0(k.indexOf(r),Lt,!0,Te.setSeries))},!1));for(var x in R0){let w=w0("td",Ji,u);w.textContent="--",c.push(w)}return[u,c]}let q0=new Map;function Ge(r,s,c,u=!0){let d=q0.get(s)||{},m=N.bind[r](l,s,c,u);m&&(st(r,s,d[r]=m),q0.set(s,d))}function dt(r,s,c){let u=q0.get(s)||{};for(let d in u)(r==null||d==r)&&(En(d,s,u[d]),delete u[d]);r==null&&q0.delete(s)}let D0=0,B0=0,K=0,M=0,me=0,Me=0,ht=me,Y0=Me,_0=K,K0=M,Xe=0,a0=0,Je=0,g0=0;l.bbox={};let Ul=!1,fl=!1,mt=!1,J0=!1,pl=!1,c0=!1;function ql(r,s,c){(c||r!=l.width||s!=l.height)&&sr(r,s),St(!1),mt=!0,fl=!0,vt()}function sr(r,s){l.width=D0=K=r,l.height=B0=M=s,me=Me=0,Qs(),Xs();let c=l.bbox;Xe=c.left=nt(me*ae,.5),a0=c.top=nt(Me*ae,.5),Je=c.width=nt(K*ae,.5),g0=c.height=nt(M*ae,.5)}let Ks=3;function Js(){let r=!1,s=0;for(;!r;){s++;let c=ai(s),u=ci(s);r=s==Ks||c&&u,r||(sr(l.width,l.height),fl=!0)}}function Zs({width:r,height:s}){ql(r,s)}l.setSize=Zs;function Qs(){let r=!1,s=!1,c=!1,u=!1;V.forEach((d,m)=>{if(d.show&&d._show){let{side:x,_size:w}=d,S=x%2,T=d.label!=null?d.labelSize:0,A=w+T;A>0&&(S?(K-=A,x==3?(me+=A,u=!0):c=!0):(M-=A,x==0?(Me+=A,r=!0):s=!0))}}),Q0[0]=r,Q0[1]=c,Q0[2]=s,Q0[3]=u,K-=z0[1]+z0[3],me+=z0[3],M-=z0[2]+z0[0],Me+=z0[0]}function Xs(){let r=me+K,s=Me+M,c=me,u=Me;function d(m,x){switch(m){case 1:return r+=x,r-x;case 2:return s+=x,s-x;case 3:return c-=x,c+x;case 0:return u-=x,u+x}}V.forEach((m,x)=>{if(m.show&&m._show){let w=m.side;m._pos=d(w,m._size),m.label!=null&&(m._lpos=d(w,m.labelSize))}})}if(N.dataIdx==null){let r=N.hover,s=r.skip=new Set(r.skip??[]);s.add(void 0);let c=r.prox=le(r.prox),u=r.bias??=0;N.dataIdx=(d,m,x,w)=>{if(m==0)return x;let S=x,T=c(d,m,x,w)??de,A=T>=0&&T<de,P=E.ori==0?K:M,q=N.left,ie=t[0],oe=t[m];if(s.has(oe[x])){S=null;let ee=null,H=null,F;if(u==0||u==-1)for(F=x;ee==null&&F-- >0;)s.has(oe[F])||(ee=F);if(u==0||u==1)for(F=x;H==null&&F++<oe.length;)s.has(oe[F])||(H=F);if(ee!=null||H!=null)if(A){let ye=ee==null?-1/0:$(ie[ee],E,P,0),_e=H==null?1/0:$(ie[H],E,P,0),ze=q-ye,pe=_e-q;ze<=pe?ze<=T&&(S=ee):pe<=T&&(S=H)}else S=H==null?ee:ee==null?H:x-ee<=H-x?ee:H}else A&&Pe(q-$(ie[x],E,P,0))>T&&(S=null);return S}}let Z0=r=>{N.event=r};N.idxs=fe,N._lock=!1;let Ie=N.points;Ie.show=le(Ie.show),Ie.size=le(Ie.size),Ie.stroke=le(Ie.stroke),Ie.width=le(Ie.width),Ie.fill=le(Ie.fill);let E0=l.focus=Ae({},e.focus||{alpha:.3},N.focus),gt=E0.prox>=0,bt=gt&&Ie.one,u0=[],yt=[],xt=[];function ir(r,s){let c=Ie.show(l,s);if(c instanceof HTMLElement)return n0(c,Gi),n0(c,r.class),C0(c,-10,-10,K,M),v.insertBefore(c,u0[s]),c}function ar(r,s){if(o==1||s>0){let c=o==1&&_[r.scale].time,u=r.value;r.value=c?uo(u)?yo(ne,bo(u,z)):u||re:u||rc,r.label=r.label||(c?Ja:Ka)}if(bt||s>0){r.width=r.width==null?1:r.width,r.paths=r.paths||yc||aa,r.fillTo=le(r.fillTo||cc),r.pxAlign=+se(r.pxAlign,D),r.pxRound=Ao(r.pxAlign),r.stroke=le(r.stroke||null),r.fill=le(r.fill||null),r._stroke=r._fill=r._paths=r._focus=null;let c=oc(Ye(1,r.width),1),u=r.points=Ae({},{size:c,width:Ye(1,c*.2),stroke:r.stroke,space:c*2,paths:xc,_stroke:null,_fill:null},r.points);u.show=le(u.show),u.filter=le(u.filter),u.fill=le(u.fill),u.stroke=le(u.stroke),u.paths=le(u.paths),u.pxAlign=r.pxAlign}if(Le){let c=ul(r,s);ke.splice(s,0,c[0]),k0.splice(s,0,c[1]),X.values.push(null)}if(He){fe.splice(s,0,null);let c=null;bt?s==0&&(c=ir(r,s)):s>0&&(c=ir(r,s)),u0.splice(s,0,c),yt.splice(s,0,0),xt.splice(s,0,0)}Fe("addSeries",s)}function ei(r,s){s=s??k.length,r=o==1?Pn(r,s,wo,Eo):Pn(r,s,{},_o),k.splice(s,0,r),ar(k[s],s)}l.addSeries=ei;function ti(r){if(k.splice(r,1),Le){X.values.splice(r,1),k0.splice(r,1);let s=ke.splice(r,1)[0];dt(null,s.firstChild),s.remove()}He&&(fe.splice(r,1),u0.splice(r,1)[0].remove(),yt.splice(r,1),xt.splice(r,1)),Fe("delSeries",r)}l.delSeries=ti;let Q0=[!1,!1,!1,!1];function li(r,s){if(r._show=r.show,r.show){let c=r.side%2,u=_[r.scale];u==null&&(r.scale=c?k[1].scale:R,u=_[r.scale]);let d=u.time;r.size=le(r.size),r.space=le(r.space),r.rotate=le(r.rotate),H0(r.incrs)&&r.incrs.forEach(x=>{!G0.has(x)&&G0.set(x,Vo(x))}),r.incrs=le(r.incrs||(u.distr==2?Ca:d?G==1?Ra:$a:rt)),r.splits=le(r.splits||(d&&u.distr==1?Ke:u.distr==3?An:u.distr==4?Xa:Qa)),r.stroke=le(r.stroke),r.grid.stroke=le(r.grid.stroke),r.ticks.stroke=le(r.ticks.stroke),r.border.stroke=le(r.border.stroke);let m=r.values;r.values=H0(m)&&!H0(m[0])?le(m):d?H0(m)?go(ne,mo(m,z)):uo(m)?za(ne,m):m||we:m||Za,r.filter=le(r.filter||(u.distr>=3&&u.log==10?lc:u.distr==3&&u.log==2?nc:zo)),r.font=Po(r.font),r.labelFont=Po(r.labelFont),r._size=r.size(l,null,s,0),r._space=r._rotate=r._incrs=r._found=r._splits=r._values=null,r._size>0&&(Q0[s]=!0,r._el=d0(Vi,b))}}function qt(r,s,c,u){let[d,m,x,w]=c,S=s%2,T=0;return S==0&&(w||m)&&(T=s==0&&!d||s==2&&!x?Ce(xo.size/3):0),S==1&&(d||x)&&(T=s==1&&!m||s==3&&!w?Ce(vo.size/2):0),T}let cr=l.padding=(e.padding||[qt,qt,qt,qt]).map(r=>le(se(r,qt))),z0=l._padding=cr.map((r,s)=>r(l,s,Q0,0)),je,De=null,Oe=null,dl=o==1?k[0].idxs:null,b0=null,Bt=!1;function ur(r,s){if(t=r??[],l.data=l._data=t,o==2){je=0;for(let c=1;c<k.length;c++)je+=t[c][0].length}else{t.length==0&&(l.data=l._data=t=[[]]),b0=t[0],je=b0.length;let c=t;if(J==2){c=t.slice();let u=c[0]=Array(je);for(let d=0;d<je;d++)u[d]=d}l._data=t=c}if(St(!0),Fe("setData"),J==2&&(mt=!0),s!==!1){let c=E;c.auto(l,Bt)?Bl():V0(R,c.min,c.max),J0=J0||N.left>=0,c0=!0,vt()}}l.setData=ur;function Bl(){Bt=!0;let r,s;o==1&&(je>0?(De=dl[0]=0,Oe=dl[1]=je-1,r=t[0][De],s=t[0][Oe],J==2?(r=De,s=Oe):r==s&&(J==3?[r,s]=Rl(r,r,E.log,!1):J==4?[r,s]=$n(r,r,E.log,!1):E.time?s=r+Ce(86400/G):[r,s]=Ml(r,s,Nn,!0))):(De=dl[0]=r=null,Oe=dl[1]=s=null)),V0(R,r,s)}let hl,wt,Yl,Kl,Jl,Zl,Ql,Xl,en,Ze;function fr(r,s,c,u,d,m){r??=Br,c??=zn,u??="butt",d??=Br,m??="round",r!=hl&&(g.strokeStyle=hl=r),d!=wt&&(g.fillStyle=wt=d),s!=Yl&&(g.lineWidth=Yl=s),m!=Jl&&(g.lineJoin=Jl=m),u!=Zl&&(g.lineCap=Zl=u),c!=Kl&&g.setLineDash(Kl=c)}function pr(r,s,c,u){s!=wt&&(g.fillStyle=wt=s),r!=Ql&&(g.font=Ql=r),c!=Xl&&(g.textAlign=Xl=c),u!=en&&(g.textBaseline=en=u)}function tn(r,s,c,u,d=0){if(u.length>0&&r.auto(l,Bt)&&(s==null||s.min==null)){let m=se(De,0),x=se(Oe,u.length-1),w=c.min==null?la(u,m,x,d,r.distr==3):[c.min,c.max];r.min=v0(r.min,c.min=w[0]),r.max=Ye(r.max,c.max=w[1])}}let dr={min:null,max:null};function ni(){for(let u in _){let d=_[u];j[u]==null&&(d.min==null||j[R]!=null&&d.auto(l,Bt))&&(j[u]=dr)}for(let u in _){let d=_[u];j[u]==null&&d.from!=null&&j[d.from]!=null&&(j[u]=dr)}j[R]!=null&&St(!0);let r={};for(let u in j){let d=j[u];if(d!=null){let m=r[u]=Nt(_[u],fa);if(d.min!=null)Ae(m,d);else if(u!=R||o==2)if(je==0&&m.from==null){let x=m.range(l,null,null,u);m.min=x[0],m.max=x[1]}else m.min=de,m.max=-de}}if(je>0){k.forEach((u,d)=>{if(o==1){let m=u.scale,x=j[m];if(x==null)return;let w=r[m];if(d==0){let S=w.range(l,w.min,w.max,m);w.min=S[0],w.max=S[1],De=S0(w.min,t[0]),Oe=S0(w.max,t[0]),Oe-De>1&&(t[0][De]<w.min&&De++,t[0][Oe]>w.max&&Oe--),u.min=b0[De],u.max=b0[Oe]}else u.show&&u.auto&&tn(w,x,u,t[d],u.sorted);u.idxs[0]=De,u.idxs[1]=Oe}else if(d>0&&u.show&&u.auto){let[m,x]=u.facets,w=m.scale,S=x.scale,[T,A]=t[d],P=r[w],q=r[S];P!=null&&tn(P,j[w],m,T,m.sorted),q!=null&&tn(q,j[S],x,A,x.sorted),u.min=x.min,u.max=x.max}});for(let u in r){let d=r[u],m=j[u];if(d.from==null&&(m==null||m.min==null)){let x=d.range(l,d.min==de?null:d.min,d.max==-de?null:d.max,u);d.min=x[0],d.max=x[1]}}}for(let u in r){let d=r[u];if(d.from!=null){let m=r[d.from];if(m.min==null)d.min=d.max=null;else{let x=d.range(l,m.min,m.max,u);d.min=x[0],d.max=x[1]}}}let s={},c=!1;for(let u in r){let d=r[u],m=_[u];if(m.min!=d.min||m.max!=d.max){m.min=d.min,m.max=d.max;let x=m.distr;m._min=x==3?$0(m.min):x==4?yn(m.min,m.asinh):x==100?m.fwd(m.min):m.min,m._max=x==3?$0(m.max):x==4?yn(m.max,m.asinh):x==100?m.fwd(m.max):m.max,s[u]=c=!0}}if(c){k.forEach((u,d)=>{o==2?d>0&&s.y&&(u._paths=null):s[u.scale]&&(u._paths=null)});for(let u in s)mt=!0,Fe("setScale",u);He&&N.left>=0&&(J0=c0=!0)}for(let u in j)j[u]=null}function ri(r){let s=Tn(De-1,0,je-1),c=Tn(Oe+1,0,je-1);for(;r[s]==null&&s>0;)s--;for(;r[c]==null&&c<je-1;)c++;return[s,c]}function oi(){if(je>0){let r=k.some(s=>s._focus)&&Ze!=E0.alpha;r&&(g.globalAlpha=Ze=E0.alpha),k.forEach((s,c)=>{if(c>0&&s.show&&(hr(c,!1),hr(c,!0),s._paths==null)){let u=Ze;Ze!=s.alpha&&(g.globalAlpha=Ze=s.alpha);let d=o==2?[0,t[c][0].length-1]:ri(t[c]);s._paths=s.paths(l,c,d[0],d[1]),Ze!=u&&(g.globalAlpha=Ze=u)}}),k.forEach((s,c)=>{if(c>0&&s.show){let u=Ze;Ze!=s.alpha&&(g.globalAlpha=Ze=s.alpha),s._paths!=null&&mr(c,!1);{let d=s._paths!=null?s._paths.gaps:null,m=s.points.show(l,c,De,Oe,d),x=s.points.filter(l,c,m,d);(m||x)&&(s.points._paths=s.points.paths(l,c,De,Oe,x),mr(c,!0))}Ze!=u&&(g.globalAlpha=Ze=u),Fe("drawSeries",c)}}),r&&(g.globalAlpha=Ze=1)}}function hr(r,s){let c=s?k[r].points:k[r];c._stroke=c.stroke(l,r),c._fill=c.fill(l,r)}function mr(r,s){let c=s?k[r].points:k[r],{stroke:u,fill:d,clip:m,flags:x,_stroke:w=c._stroke,_fill:S=c._fill,_width:T=c.width}=c._paths;T=he(T*ae,3);let A=null,P=T%2/2;s&&S==null&&(S=T>0?"#fff":w);let q=c.pxAlign==1&&P>0;if(q&&g.translate(P,P),!s){let ie=Xe-T/2,oe=a0-T/2,ee=Je+T,H=g0+T;A=new Path2D,A.rect(ie,oe,ee,H)}s?ln(w,T,c.dash,c.cap,S,u,d,x,m):si(r,w,T,c.dash,c.cap,S,u,d,x,A,m),q&&g.translate(-P,-P)}function si(r,s,c,u,d,m,x,w,S,T,A){let P=!1;S!=0&&Z.forEach((q,ie)=>{if(q.series[0]==r){let oe=k[q.series[1]],ee=t[q.series[1]],H=(oe._paths||sl).band;H0(H)&&(H=q.dir==1?H[0]:H[1]);let F,ye=null;oe.show&&H&&ra(ee,De,Oe)?(ye=q.fill(l,ie)||m,F=oe._paths.clip):H=null,ln(s,c,u,d,ye,x,w,S,T,A,F,H),P=!0}}),P||ln(s,c,u,d,m,x,w,S,T,A)}let gr=Ft|Mn;function ln(r,s,c,u,d,m,x,w,S,T,A,P){fr(r,s,c,u,d),(S||T||P)&&(g.save(),S&&g.clip(S),T&&g.clip(T)),P?(w&gr)==gr?(g.clip(P),A&&g.clip(A),gl(d,x),ml(r,m,s)):w&Mn?(gl(d,x),g.clip(P),ml(r,m,s)):w&Ft&&(g.save(),g.clip(P),A&&g.clip(A),gl(d,x),g.restore(),ml(r,m,s)):(gl(d,x),ml(r,m,s)),(S||T||P)&&g.restore()}function ml(r,s,c){c>0&&(s instanceof Map?s.forEach((u,d)=>{g.strokeStyle=hl=d,g.stroke(u)}):s!=null&&r&&g.stroke(s))}function gl(r,s){s instanceof Map?s.forEach((c,u)=>{g.fillStyle=wt=u,g.fill(c)}):s!=null&&r&&g.fill(s)}function ii(r,s,c,u){let d=V[r],m;if(u<=0)m=[0,0];else{let x=d._space=d.space(l,r,s,c,u),w=d._incrs=d.incrs(l,r,s,c,u,x);m=Ec(s,c,w,u,x)}return d._found=m}function nn(r,s,c,u,d,m,x,w,S,T){let A=x%2/2;D==1&&g.translate(A,A),fr(w,x,S,T,w),g.beginPath();let P,q,ie,oe,ee=d+(u==0||u==3?-m:m);c==0?(q=d,oe=ee):(P=d,ie=ee);for(let H=0;H<r.length;H++)s[H]!=null&&(c==0?P=ie=r[H]:q=oe=r[H],g.moveTo(P,q),g.lineTo(ie,oe));g.stroke(),D==1&&g.translate(-A,-A)}function ai(r){let s=!0;return V.forEach((c,u)=>{if(!c.show)return;let d=_[c.scale];if(d.min==null){c._show&&(s=!1,c._show=!1,St(!1));return}else c._show||(s=!1,c._show=!0,St(!1));let m=c.side,x=m%2,{min:w,max:S}=d,[T,A]=ii(u,w,S,x==0?K:M);if(A==0)return;let P=d.distr==2,q=c._splits=c.splits(l,u,w,S,T,A,P),ie=d.distr==2?q.map(F=>b0[F]):q,oe=d.distr==2?b0[q[1]]-b0[q[0]]:T,ee=c._values=c.values(l,c.filter(l,ie,u,A,oe),u,A,oe);c._rotate=m==2?c.rotate(l,ee,u,A):0;let H=c._size;c._size=h0(c.size(l,ee,u,r)),H!=null&&c._size!=H&&(s=!1)}),s}function ci(r){let s=!0;return cr.forEach((c,u)=>{let d=c(l,u,Q0,r);d!=z0[u]&&(s=!1),z0[u]=d}),s}function ui(){for(let r=0;r<V.length;r++){let s=V[r];if(!s.show||!s._show)continue;let c=s.side,u=c%2,d,m,x=s.stroke(l,r),w=c==0||c==3?-1:1,[S,T]=s._found;if(s.label!=null){let qe=s.labelGap*w,l0=Ce((s._lpos+qe)*ae);pr(s.labelFont[0],x,"center",c==2?"top":qr),g.save(),u==1?(d=m=0,g.translate(l0,Ce(a0+g0/2)),g.rotate((c==3?-Al:Al)/2)):(d=Ce(Xe+Je/2),m=l0);let tt=No(s.label)?s.label(l,r,S,T):s.label;g.fillText(tt,d,m),g.restore()}if(T==0)continue;let A=_[s.scale],P=u==0?Je:g0,q=u==0?Xe:a0,ie=s._splits,oe=A.distr==2?ie.map(qe=>b0[qe]):ie,ee=A.distr==2?b0[ie[1]]-b0[ie[0]]:S,H=s.ticks,F=s.border,ye=H.show?H.size:0,_e=Ce(ye*ae),ze=Ce((s.alignTo==2?s._size-ye-s.gap:s.gap)*ae),pe=s._rotate*-Al/180,Ee=W(s._pos*ae),e0=(_e+ze)*w,Ue=Ee+e0;m=u==0?Ue:0,d=u==1?Ue:0;let f0=s.font[0],y0=s.align==1?Pt:s.align==2?mn:pe>0?Pt:pe<0?mn:u==0?"center":c==3?mn:Pt,L0=pe||u==1?"middle":c==2?"top":qr;pr(f0,x,y0,L0);let t0=s.font[1]*s.lineGap,p0=ie.map(qe=>W(f(qe,A,P,q))),x0=s._values;for(let qe=0;qe<x0.length;qe++){let l0=x0[qe];if(l0!=null){u==0?d=p0[qe]:m=p0[qe],l0=""+l0;let tt=l0.indexOf(`
+`)==-1?[l0]:l0.split(/\n/gm);for(let Be=0;Be<tt.length;Be++){let $r=tt[Be];pe?(g.save(),g.translate(d,m+Be*t0),g.rotate(pe),g.fillText($r,0,0),g.restore()):g.fillText($r,d,m+Be*t0)}}}H.show&&nn(p0,H.filter(l,oe,r,T,ee),u,c,Ee,_e,he(H.width*ae,3),H.stroke(l,r),H.dash,H.cap);let M0=s.grid;M0.show&&nn(p0,M0.filter(l,oe,r,T,ee),u,u==0?2:1,u==0?a0:Xe,u==0?g0:Je,he(M0.width*ae,3),M0.stroke(l,r),M0.dash,M0.cap),F.show&&nn([Ee],[1],u==0?1:0,u==0?1:2,u==1?a0:Xe,u==1?g0:Je,he(F.width*ae,3),F.stroke(l,r),F.dash,F.cap)}Fe("drawAxes")}function St(r){k.forEach((s,c)=>{c>0&&(s._paths=null,r&&(o==1?(s.min=null,s.max=null):s.facets.forEach(u=>{u.min=null,u.max=null})))})}let bl=!1,rn=!1,Yt=[];function fi(){rn=!1;for(let r=0;r<Yt.length;r++)Fe(...Yt[r]);Yt.length=0}function vt(){bl||(ya(br),bl=!0)}function pi(r,s=!1){bl=!0,rn=s,r(l),br(),s&&Yt.length>0&&queueMicrotask(fi)}l.batch=pi;function br(){if(Ul&&(ni(),Ul=!1),mt&&(Js(),mt=!1),fl){if(xe(L,Pt,me),xe(L,"top",Me),xe(L,ll,K),xe(L,nl,M),xe(v,Pt,me),xe(v,"top",Me),xe(v,ll,K),xe(v,nl,M),xe(b,ll,D0),xe(b,nl,B0),y.width=Ce(D0*ae),y.height=Ce(B0*ae),V.forEach(({_el:r,_show:s,_size:c,_pos:u,side:d})=>{if(r!=null)if(s){let m=d===3||d===0?c:0,x=d%2==1;xe(r,x?"left":"top",u-m),xe(r,x?"width":"height",c),xe(r,x?"top":"left",x?Me:me),xe(r,x?"height":"width",x?M:K),_n(r,ot)}else n0(r,ot)}),hl=wt=Yl=Jl=Zl=Ql=Xl=en=Kl=null,Ze=1,Zt(!0),me!=ht||Me!=Y0||K!=_0||M!=K0){St(!1);let r=K/_0,s=M/K0;if(He&&!J0&&N.left>=0){N.left*=r,N.top*=s,kt&&C0(kt,Ce(N.left),0,K,M),_t&&C0(_t,0,Ce(N.top),K,M);for(let c=0;c<u0.length;c++){let u=u0[c];u!=null&&(yt[c]*=r,xt[c]*=s,C0(u,h0(yt[c]),h0(xt[c]),K,M))}}if(be.show&&!pl&&be.left>=0&&be.width>0){be.left*=r,be.width*=r,be.top*=s,be.height*=s;for(let c in fn)xe(At,c,be[c])}ht=me,Y0=Me,_0=K,K0=M}Fe("setSize"),fl=!1}D0>0&&B0>0&&(g.clearRect(0,0,y.width,y.height),Fe("drawClear"),Y.forEach(r=>r()),Fe("draw")),be.show&&pl&&(yl(be),pl=!1),He&&J0&&(et(null,!0,!1),J0=!1),X.show&&X.live&&c0&&(cn(),c0=!1),p||(p=!0,l.status=1,Fe("ready")),Bt=!1,bl=!1}l.redraw=(r,s)=>{mt=s||!1,r!==!1?V0(R,E.min,E.max):vt()};function on(r,s){let c=_[r];if(c.from==null){if(je==0){let u=c.range(l,s.min,s.max,r);s.min=u[0],s.max=u[1]}if(s.min>s.max){let u=s.min;s.min=s.max,s.max=u}if(je>1&&s.min!=null&&s.max!=null&&s.max-s.min<1e-16)return;r==R&&c.distr==2&&je>0&&(s.min=S0(s.min,t[0]),s.max=S0(s.max,t[0]),s.min==s.max&&s.max++),j[r]=s,Ul=!0,vt()}}l.setScale=on;let sn,an,kt,_t,yr,xr,Et,Tt,wr,Sr,ge,ve,j0=!1,Ve=N.drag,$e=Ve.x,Ne=Ve.y;He&&(N.x&&(sn=d0(Wi,v)),N.y&&(an=d0(Hi,v)),E.ori==0?(kt=sn,_t=an):(kt=an,_t=sn),ge=N.left,ve=N.top);let be=l.select=Ae({show:!0,over:!0,left:0,width:0,top:0,height:0},e.select),At=be.show?d0(Ii,be.over?v:L):null;function yl(r,s){if(be.show){for(let c in r)be[c]=r[c],c in fn&&xe(At,c,r[c]);s!==!1&&Fe("setSelect")}}l.setSelect=yl;function di(r){if(k[r].show)Le&&_n(ke[r],ot);else if(Le&&n0(ke[r],ot),He){let c=bt?u0[0]:u0[r];c!=null&&C0(c,-10,-10,K,M)}}function V0(r,s,c){on(r,{min:s,max:c})}function T0(r,s,c,u){s.focus!=null&&yi(r),s.show!=null&&k.forEach((d,m)=>{m>0&&(r==m||r==null)&&(d.show=s.show,di(m),o==2?(V0(d.facets[0].scale,null,null),V0(d.facets[1].scale,null,null)):V0(d.scale,null,null),vt())}),c!==!1&&Fe("setSeries",r,s),u&&Qt("setSeries",l,r,s)}l.setSeries=T0;function hi(r,s){Ae(Z[r],s)}function mi(r,s){r.fill=le(r.fill||null),r.dir=se(r.dir,-1),s=s??Z.length,Z.splice(s,0,r)}function gi(r){r==null?Z.length=0:Z.splice(r,1)}l.addBand=mi,l.setBand=hi,l.delBand=gi;function bi(r,s){k[r].alpha=s,He&&u0[r]!=null&&(u0[r].style.opacity=s),Le&&ke[r]&&(ke[r].style.opacity=s)}let O0,I0,X0,Lt={focus:!0};function yi(r){if(r!=X0){let s=r==null,c=E0.alpha!=1;k.forEach((u,d)=>{if(o==1||d>0){let m=s||d==0||d==r;u._focus=s?null:m,c&&bi(d,m?1:E0.alpha)}}),X0=r,c&&vt()}}Le&&gt&&Ge(Jr,ce,r=>{N._lock||(Z0(r),X0!=null&&T0(null,Lt,!0,Te.setSeries))});function A0(r,s,c){let u=_[s];c&&(r=r/ae-(u.ori==1?Me:me));let d=K;u.ori==1&&(d=M,r=d-r),u.dir==-1&&(r=d-r);let m=u._min,x=u._max,w=r/d,S=m+(x-m)*w,T=u.distr;return T==3?Ot(10,S):T==4?sa(S,u.asinh):T==100?u.bwd(S):S}function xi(r,s){let c=A0(r,R,s);return S0(c,t[0],De,Oe)}l.valToIdx=r=>S0(r,t[0]),l.posToIdx=xi,l.posToVal=A0,l.valToPos=(r,s,c)=>_[s].ori==0?i(r,_[s],c?Je:K,c?Xe:0):a(r,_[s],c?g0:M,c?a0:0),l.setCursor=(r,s,c)=>{ge=r.left,ve=r.top,et(null,s,c)};function vr(r,s){xe(At,Pt,be.left=r),xe(At,ll,be.width=s)}function kr(r,s){xe(At,"top",be.top=r),xe(At,nl,be.height=s)}let Kt=E.ori==0?vr:kr,Jt=E.ori==1?vr:kr;function wi(){if(Le&&X.live)for(let r=o==2?1:0;r<k.length;r++){if(r==0&&i0)continue;let s=X.values[r],c=0;for(let u in s)k0[r][c++].firstChild.nodeValue=s[u]}}function cn(r,s){if(r!=null&&(r.idxs?r.idxs.forEach((c,u)=>{fe[u]=c}):ua(r.idx)||fe.fill(r.idx),X.idx=fe[0]),Le&&X.live){for(let c=0;c<k.length;c++)(c>0||o==1&&!i0)&&Si(c,fe[c]);wi()}c0=!1,s!==!1&&Fe("setLegend")}l.setLegend=cn;function Si(r,s){let c=k[r],u=r==0&&J==2?b0:t[r],d;i0?d=c.values(l,r,s)??F0:(d=c.value(l,s==null?null:u[s],r,s),d=d==null?F0:{_:d}),X.values[r]=d}function et(r,s,c){wr=ge,Sr=ve,[ge,ve]=N.move(l,ge,ve),N.left=ge,N.top=ve,He&&(kt&&C0(kt,Ce(ge),0,K,M),_t&&C0(_t,0,Ce(ve),K,M));let u,d=De>Oe;O0=de,I0=null;let m=E.ori==0?K:M,x=E.ori==1?K:M;if(ge<0||je==0||d){u=N.idx=null;for(let w=0;w<k.length;w++){let S=u0[w];S!=null&&C0(S,-10,-10,K,M)}gt&&T0(null,Lt,!0,r==null&&Te.setSeries),X.live&&(fe.fill(u),c0=!0)}else{let w,S,T;o==1&&(w=E.ori==0?ge:ve,S=A0(w,R),u=N.idx=S0(S,t[0],De,Oe),T=$(t[0][u],E,m,0));let A=-10,P=-10,q=0,ie=0,oe=!0,ee="",H="";for(let F=o==2?1:0;F<k.length;F++){let ye=k[F],_e=fe[F],ze=_e==null?null:o==1?t[F][_e]:t[F][1][_e],pe=N.dataIdx(l,F,u,S),Ee=pe==null?null:o==1?t[F][pe]:t[F][1][pe];if(c0=c0||Ee!=ze||pe!=_e,fe[F]=pe,F>0&&ye.show){let e0=pe==null?-10:pe==u?T:$(o==1?t[0][pe]:t[F][0][pe],E,m,0),Ue=Ee==null?-10:U(Ee,o==1?_[ye.scale]:_[ye.facets[1].scale],x,0);if(gt&&Ee!=null){let f0=E.ori==1?ge:ve,y0=Pe(E0.dist(l,F,pe,Ue,f0));if(y0<O0){let L0=E0.bias;if(L0!=0){let t0=A0(f0,ye.scale),p0=Ee>=0?1:-1,x0=t0>=0?1:-1;x0==p0&&(x0==1?L0==1?Ee>=t0:Ee<=t0:L0==1?Ee<=t0:Ee>=t0)&&(O0=y0,I0=F)}else O0=y0,I0=F}}if(c0||bt){let f0,y0;E.ori==0?(f0=e0,y0=Ue):(f0=Ue,y0=e0);let L0,t0,p0,x0,M0,qe,l0=!0,tt=Ie.bbox;if(tt!=null){l0=!1;let Be=tt(l,F);p0=Be.left,x0=Be.top,L0=Be.width,t0=Be.height}else p0=f0,x0=y0,L0=t0=Ie.size(l,F);if(qe=Ie.fill(l,F),M0=Ie.stroke(l,F),bt)F==I0&&O0<=E0.prox&&(A=p0,P=x0,q=L0,ie=t0,oe=l0,ee=qe,H=M0);else{let Be=u0[F];Be!=null&&(yt[F]=p0,xt[F]=x0,no(Be,L0,t0,l0),to(Be,qe,M0),C0(Be,h0(p0),h0(x0),K,M))}}}}if(bt){let F=E0.prox,ye=X0==null?O0<=F:O0>F||I0!=X0;if(c0||ye){let _e=u0[0];_e!=null&&(yt[0]=A,xt[0]=P,no(_e,q,ie,oe),to(_e,ee,H),C0(_e,h0(A),h0(P),K,M))}}}if(be.show&&j0)if(r!=null){let[w,S]=Te.scales,[T,A]=Te.match,[P,q]=r.cursor.sync.scales,ie=r.cursor.drag;if($e=ie._x,Ne=ie._y,$e||Ne){let{left:oe,top:ee,width:H,height:F}=r.select,ye=r.scales[P].ori,_e=r.posToVal,ze,pe,Ee,e0,Ue,f0=w!=null&&T(w,P),y0=S!=null&&A(S,q);f0&&$e?(ye==0?(ze=oe,pe=H):(ze=ee,pe=F),Ee=_[w],e0=$(_e(ze,P),Ee,m,0),Ue=$(_e(ze+pe,P),Ee,m,0),Kt(v0(e0,Ue),Pe(Ue-e0))):Kt(0,m),y0&&Ne?(ye==1?(ze=oe,pe=H):(ze=ee,pe=F),Ee=_[S],e0=U(_e(ze,q),Ee,x,0),Ue=U(_e(ze+pe,q),Ee,x,0),Jt(v0(e0,Ue),Pe(Ue-e0))):Jt(0,x)}else pn()}else{let w=Pe(wr-yr),S=Pe(Sr-xr);if(E.ori==1){let q=w;w=S,S=q}$e=Ve.x&&w>=Ve.dist,Ne=Ve.y&&S>=Ve.dist;let T=Ve.uni;T!=null?$e&&Ne&&($e=w>=T,Ne=S>=T,!$e&&!Ne&&(S>w?Ne=!0:$e=!0)):Ve.x&&Ve.y&&($e||Ne)&&($e=Ne=!0);let A,P;$e&&(E.ori==0?(A=Et,P=ge):(A=Tt,P=ve),Kt(v0(A,P),Pe(P-A)),Ne||Jt(0,x)),Ne&&(E.ori==1?(A=Et,P=ge):(A=Tt,P=ve),Jt(v0(A,P),Pe(P-A)),$e||Kt(0,m)),!$e&&!Ne&&(Kt(0,0),Jt(0,0))}if(Ve._x=$e,Ve._y=Ne,r==null){if(c){if(Or!=null){let[w,S]=Te.scales;Te.values[0]=w!=null?A0(E.ori==0?ge:ve,w):null,Te.values[1]=S!=null?A0(E.ori==1?ge:ve,S):null}Qt(gn,l,ge,ve,K,M,u)}if(gt){let w=c&&Te.setSeries,S=E0.prox;X0==null?O0<=S&&T0(I0,Lt,!0,w):O0>S?T0(null,Lt,!0,w):I0!=X0&&T0(I0,Lt,!0,w)}}c0&&(X.idx=u,cn()),s!==!1&&Fe("setCursor")}let W0=null;Object.defineProperty(l,"rect",{get(){return W0==null&&Zt(!1),W0}});function Zt(r=!1){r?W0=null:(W0=v.getBoundingClientRect(),Fe("syncRect",W0))}function _r(r,s,c,u,d,m,x){N._lock||j0&&r!=null&&r.movementX==0&&r.movementY==0||(un(r,s,c,u,d,m,x,!1,r!=null),r!=null?et(null,!0,!0):et(s,!0,!1))}function un(r,s,c,u,d,m,x,w,S){if(W0==null&&Zt(!1),Z0(r),r!=null)c=r.clientX-W0.left,u=r.clientY-W0.top;else{if(c<0||u<0){ge=-10,ve=-10;return}let[T,A]=Te.scales,P=s.cursor.sync,[q,ie]=P.values,[oe,ee]=P.scales,[H,F]=Te.match,ye=s.axes[0].side%2==1,_e=E.ori==0?K:M,ze=E.ori==1?K:M,pe=ye?m:d,Ee=ye?d:m,e0=ye?u:c,Ue=ye?c:u;if(oe!=null?c=H(T,oe)?f(q,_[T],_e,0):-10:c=_e*(e0/pe),ee!=null?u=F(A,ee)?f(ie,_[A],ze,0):-10:u=ze*(Ue/Ee),E.ori==1){let f0=c;c=u,u=f0}}S&&(s==null||s.cursor.event.type==gn)&&((c<=1||c>=K-1)&&(c=nt(c,K)),(u<=1||u>=M-1)&&(u=nt(u,M))),w?(yr=c,xr=u,[Et,Tt]=N.move(l,c,u)):(ge=c,ve=u)}let fn={width:0,height:0,left:0,top:0};function pn(){yl(fn,!1)}let Er,Tr,Ar,Lr;function Mr(r,s,c,u,d,m,x){j0=!0,$e=Ne=Ve._x=Ve._y=!1,un(r,s,c,u,d,m,x,!0,!1),r!=null&&(Ge(bn,vn,Cr,!1),Qt(Yr,l,Et,Tt,K,M,null));let{left:w,top:S,width:T,height:A}=be;Er=w,Tr=S,Ar=T,Lr=A}function Cr(r,s,c,u,d,m,x){j0=Ve._x=Ve._y=!1,un(r,s,c,u,d,m,x,!1,!0);let{left:w,top:S,width:T,height:A}=be,P=T>0||A>0,q=Er!=w||Tr!=S||Ar!=T||Lr!=A;if(P&&q&&yl(be),Ve.setScale&&P&&q){let ie=w,oe=T,ee=S,H=A;if(E.ori==1&&(ie=S,oe=A,ee=w,H=T),$e&&V0(R,A0(ie,R),A0(ie+oe,R)),Ne)for(let F in _){let ye=_[F];F!=R&&ye.from==null&&ye.min!=de&&V0(F,A0(ee+H,F),A0(ee,F))}pn()}else N.lock&&(N._lock=!N._lock,et(s,!0,r!=null));r!=null&&(dt(bn,vn),Qt(bn,l,ge,ve,K,M,null))}function vi(r,s,c,u,d,m,x){if(N._lock)return;Z0(r);let w=j0;if(j0){let S=!0,T=!0,A=10,P,q;E.ori==0?(P=$e,q=Ne):(P=Ne,q=$e),P&&q&&(S=ge<=A||ge>=K-A,T=ve<=A||ve>=M-A),P&&S&&(ge=ge<Et?0:K),q&&T&&(ve=ve<Tt?0:M),et(null,!0,!0),j0=!1}ge=-10,ve=-10,fe.fill(null),et(null,!0,!0),w&&(j0=w)}function Pr(r,s,c,u,d,m,x){N._lock||(Z0(r),Bl(),pn(),r!=null&&Qt(Zr,l,ge,ve,K,M,null))}function Rr(){V.forEach(Tc),ql(l.width,l.height,!0)}st(Ll,Dt,Rr);let Mt={};Mt.mousedown=Mr,Mt.mousemove=_r,Mt.mouseup=Cr,Mt.dblclick=Pr,Mt.setSeries=(r,s,c,u)=>{let d=Te.match[2];c=d(l,s,c),c!=-1&&T0(c,u,!0,!1)},He&&(Ge(Yr,v,Mr),Ge(gn,v,_r),Ge(Kr,v,r=>{Z0(r),Zt(!1)}),Ge(Jr,v,vi),Ge(Zr,v,Pr),Cn.add(l),l.syncRect=Zt);let xl=l.hooks=e.hooks||{};function Fe(r,s,c){rn?Yt.push([r,s,c]):r in xl&&xl[r].forEach(u=>{u.call(null,l,s,c)})}(e.plugins||[]).forEach(r=>{for(let s in r.hooks)xl[s]=(xl[s]||[]).concat(r.hooks[s])});let Dr=(r,s,c)=>c,Te=Ae({key:null,setSeries:!1,filters:{pub:ao,sub:ao},scales:[R,k[1]?k[1].scale:null],match:[co,co,Dr],values:[null,null]},N.sync);Te.match.length==2&&Te.match.push(Dr),N.sync=Te;let Or=Te.key,dn=ss(Or);function Qt(r,s,c,u,d,m,x){Te.filters.pub(r,s,c,u,d,m,x)&&dn.pub(r,s,c,u,d,m,x)}dn.sub(l);function ki(r,s,c,u,d,m,x){Te.filters.sub(r,s,c,u,d,m,x)&&Mt[r](null,s,c,u,d,m,x)}l.pub=ki;function _i(){dn.unsub(l),Cn.delete(l),q0.clear(),En(Ll,Dt,Rr),h.remove(),ce?.remove(),Fe("destroy")}l.destroy=_i;function hn(){Fe("init",e,t),ur(t||e.data,!1),j[R]?on(R,j[R]):Bl(),pl=be.show&&(be.width>0||be.height>0),J0=c0=!0,ql(e.width,e.height)}return k.forEach(ar),V.forEach(li),n?n instanceof HTMLElement?(n.appendChild(h),hn()):n(l,hn):hn(),l}Re.assign=Ae;Re.fmtNum=Fn;Re.rangeNum=Ml;Re.rangeLog=Rl;Re.rangeAsinh=$n;Re.orient=at;Re.pxRatio=ae;Re.join=ba;Re.fmtDate=jn,Re.tzDate=La;Re.sync=ss;{Re.addGap=uc,Re.clipGaps=$l;let e=Re.paths={points:ps};e.linear=hs,e.stepped=dc,e.bars=hc,e.spline=gc}var s0=["#0072B2","#D55E00","#009E73","#CC79A7","#E69F00","#56B4E9","#000000","#F0E442"],qn={full:[0,1],le:[0,.05],midchord:[.05,.8],te:[.8,1]},P0=new Map,ys=new Set,xs=qn.full,Bn=!1;function Yn(e,t){return t.map(n=>{if(n==null)return"";let l=Math.abs(n);return l!==0&&(l<.001||l>=1e4)?n.toExponential(1):String(Number(n.toPrecision(4)))})}function Kn(e){return Math.max(300,Math.floor(e.clientWidth||600)-8)}function ws(e,t){xs=[e,t],Bn=!0;try{for(let n of ys){let l=P0.get(n);l&&l.setScale("x",{min:e,max:t})}}finally{Bn=!1}}function Ss(e){let t=qn[e]||qn.full;ws(t[0],t[1])}function Ac(e){let t=e.map(n=>[Float64Array.from(n.x),n.y.map(l=>l===null||!Number.isFinite(l)?null:l)]);return t.length?Re.join(t):[[]]}function Lc(e,t){let n={label:e.label,stroke:e.color||s0[t%s0.length],width:e.width||1.5,spanGaps:!0,dash:e.dash||void 0,points:{show:!!e.points,size:5}};return e.points==="only"&&(n.paths=()=>null,n.points={show:!0,size:7,fill:n.stroke}),n}function U0(e,t,n,l={}){let o=P0.get(e);o&&(o.destroy(),P0.delete(e)),t.replaceChildren();let i=l.link!==!1,a={setScale:[(p,h)=>{if(h!=="x"||Bn||!i)return;let{min:y,max:g}=p.scales.x;y!=null&&g!=null&&ws(y,g)}]};l.onSelect&&(a.setSelect=[p=>{if(p.select.width<2)return;let h=p.posToVal(p.select.left,"x"),y=p.posToVal(p.select.left+p.select.width,"x");p.setSelect({left:0,top:0,width:0,height:0},!1),l.onSelect(Math.max(0,h),Math.min(1,y))}]);let f=new Re({title:l.title,width:Kn(t),height:l.height||260,cursor:{sync:{key:"chord"},drag:{x:!0,y:!1,setScale:!l.onSelect}},scales:{x:{time:!1,range:(p,h,y)=>i?xs:[h,y]},y:l.symlog?{distr:4,asinh:1}:{}},axes:[{label:"x / chord"},{label:l.ylabel||"",size:70,values:Yn}],legend:{live:!0},series:[{label:"x"},...n.map(Lc)],hooks:a},Ac(n),t);return P0.set(e,f),i&&ys.add(e),f}function vs(e,t,n,l={}){let o=P0.get(e);o&&(o.destroy(),P0.delete(e)),t.replaceChildren();let i=n.map((p,h)=>h).filter(p=>Number.isFinite(n[p].x)&&Number.isFinite(n[p].y)).sort((p,h)=>n[p].x-n[h].x),a=[i.map(p=>n[p].x),i.map(p=>n[p].y)],f=new Re({title:l.title,width:Kn(t),height:l.height||260,cursor:{drag:{x:!1,y:!1},points:{size:10}},scales:{x:{time:!1}},axes:[{label:l.xlabel||"",values:Yn},{label:l.ylabel||"",size:70,values:Yn}],series:[{label:l.xlabel||"x"},{label:l.ylabel||"y",stroke:s0[0],paths:()=>null,points:{show:!0,size:8,fill:s0[0]}}]},a,t);return l.onPick&&f.over.addEventListener("click",()=>{let p=f.cursor.idx;p!=null&&p>=0&&p<i.length&&l.onPick(i[p])}),P0.set(e,f),f}function Jn(){for(let e of P0.values()){let t=e.root.parentElement;t&&e.setSize({width:Kn(t),height:e.height})}}function ks(e){let t=P0.get(e);if(!t)return null;let n=[];for(let l=1;l<t.series.length;l++){let o=[],i=[];t.data[l].forEach((a,f)=>{a!=null&&(o.push(t.data[0][f]),i.push(a))}),n.push({label:t.series[l].label,x:o,y:i})}return n}function _s(e){let t=P0.get(e);return t?[t.scales.x.min,t.scales.x.max]:null}var Zn=["upper","lower","le"],Es=["cfacs","smoothing_spline","cdisc"];function It(e="upper"){return e==="le"?{surface:"le",epsilon:.001}:{surface:e,epsilon:e==="upper"?.001:.01,segment:[0,1]}}var Mc={le:["surface","epsilon","fix_le_point","beta","delta"],cfacs:["surface","method","epsilon","segment","thickness","knot_reduction","alpha_bar","tau0","tau"],smoothing_spline:["surface","method","epsilon","segment","thickness","alpha_bar"],cdisc:["surface","method","epsilon","segment","thickness","alpha_bar","lambda","sweeps","param","rescale_thickness"]};function jl(e){return e.surface==="le"?"le":e.method||"cfacs"}function Cc(e){let t={};for(let n of Mc[jl(e)])e[n]!==void 0&&(t[n]=e[n]);if(t.method==="cfacs"&&delete t.method,t.thickness){let n={...t.thickness},l=jl(e);l!=="cfacs"&&delete n.mode,l!=="smoothing_spline"&&delete n.hold,t.thickness=n}return t}function Vl(e){return{steps:e.map(Cc)}}function Ts(e){let t=new URLSearchParams((e.hash||"").replace(/^#/,"")),n=new URLSearchParams(e.search||""),l=a=>t.get(a)??n.get(a),o=null,i=l("recipe");if(i)try{let a=JSON.parse(i);a&&Array.isArray(a.steps)&&a.steps.length&&a.steps.every(f=>f&&typeof f=="object"&&Zn.includes(f.surface))&&(o=a.steps)}catch{o=null}return{steps:o,example:l("example")}}function As(e,t){let n=new URLSearchParams;return n.set("recipe",JSON.stringify(Vl(e))),t&&n.set("example",t),"#"+n.toString()}function al(e){return e.split(/[\s,;]+/).filter(t=>t!=="").map(Number)}var Ls=s0[0],Ms=s0[1];function Cs(e){return{x:e.map(t=>t[0]),y:e.map(t=>t[1])}}function Ps(e,t,n,l){let o=e.curvature[t],i=n==="analytic"?`analytic_${l}`:l;return{x:o.x,y:o[i]}}function Rs(e,t,n){let l=[],o=[];for(let[a,f]of[["upper",Ls],["lower",Ms]])l.push({label:`${a} before`,color:f,dash:[6,4],...Ps(e,a,n.kind,"before")}),o.push({label:`${a} before`,color:f,dash:[6,4],...Cs(e.airfoil[a])}),t&&(l.push({label:`${a} after`,color:f,width:2,...Ps(t,a,n.kind,"after")}),o.push({label:`${a} after`,color:f,width:2,...Cs(t.airfoil[a])}));U0("curvature",C("#plot-curvature"),l,{title:"Curvature",ylabel:"curvature",symlog:n.symlog,onSelect:n.onSelect}),U0("geometry",C("#plot-geometry"),o,{title:"Geometry",ylabel:"y / chord",height:220});let i=[];if(t)for(let[a,f]of[["upper",Ls],["lower",Ms]]){let p=t.airfoil[a],h=e.airfoil[a];p.length===h.length&&i.push({label:`${a} Δy`,color:f,width:2,x:p.map(y=>y[0]),y:p.map((y,g)=>y[1]-h[g][1])})}U0("change",C("#plot-change"),i,{title:"Change (smoothed − input)",ylabel:"Δy / chord",height:200})}function Pc(e){return!e.thickness||!e.thickness.length?"–":e.thickness.map(t=>`x=${We(t.x,3)}: ${We(t.before)} → ${We(t.after)}`).join("; ")}var Rc=[{key:"k",label:"#",render:e=>String(e.k+1)},{key:"surface",label:"surface",render:e=>e.surface},{key:"method",label:"method",render:e=>e.method},{key:"outcome",label:"outcome",render:e=>I("span",{class:e.reached?"ok":"bad"},e.outcome)},{key:"epsilon_target",label:"ε target"},{key:"epsilon_achieved",label:"ε achieved"},{key:"theta",label:"θ"},{key:"n0",label:"n0"},{key:"max_abs_change",label:"max change"},{key:"roughness_before",label:"roughness before"},{key:"roughness_after",label:"roughness after"},{key:"curvature_extrema_before",label:"extrema before"},{key:"curvature_extrema_after",label:"extrema after"},{key:"thickness",label:"thickness at stations",render:Pc},{key:"warnings",label:"warnings",render:e=>(e.warnings||[]).join(" ")||"–"}],Dc=[["max_thickness","max thickness"],["max_thickness_x","at x"],["max_camber","max camber"],["max_camber_x","at x"],["le_radius","LE radius"],["te_thickness","TE thickness"],["te_angle_deg","TE angle (deg)"],["area","area"]];function Ds(e){Xt(C("#diagnostics"),Rc,(e.steps||[]).map((t,n)=>({...t,k:n}))),Xt(C("#summary"),[{key:"label",label:"quantity",render:t=>t.label},{key:"before",label:"before"},{key:"after",label:"after"},{key:"change",label:"change"}],Dc.map(([t,n])=>{let l=e.summary.before[t],o=e.summary.after[t];return{label:n,before:l,after:o,change:typeof o=="number"&&typeof l=="number"?o-l:null}})),C("#warnings").replaceChildren(...e.warnings.map(t=>I("li",{},t)))}function Os(e){let t={surface:e.surface,epsilon:e.epsilon};return e.segment&&(t.segment=e.segment),e.thickness&&(t.thickness={...e.thickness.at?{at:e.thickness.at}:{},...e.thickness.max?{max:!0}:{}}),e.knot_reduction!==void 0&&(t.knot_reduction=e.knot_reduction),t}function Qn(e,t){let n=(e.curvature_bias||[]).find(l=>l.region===t);return n?n.mean_change:null}function Xn(e,t){let n=[{label:"before",color:s0[6],dash:[6,4],x:e.airfoil.x,y:e.airfoil.curvature}];e.methods.forEach((l,o)=>{n.push({label:l.method,color:s0[[0,1,2][o]??3],width:2,x:e.airfoil.x,y:l.curvature})}),U0("compare",C("#plot-compare"),n,{title:`Curvature of the ${e.airfoil.surface} surface, ε = ${e.step.epsilon}`,ylabel:"curvature",symlog:t.symlog}),Xt(C("#compare-table"),[{key:"method",label:"method",render:l=>l.method},{key:"outcome",label:"outcome",render:l=>I("span",{class:l.step.reached?"ok":"bad"},l.step.outcome)},{key:"eps",label:"ε achieved",render:l=>We(l.step.epsilon_achieved)},{key:"chg",label:"max change",render:l=>We(l.geometry.max_abs_change)},{key:"le",label:"bias LE",render:l=>We(Qn(l,"le"))},{key:"mid",label:"bias midchord",render:l=>We(Qn(l,"midchord"))},{key:"te",label:"bias TE",render:l=>We(Qn(l,"te"))},{key:"ext",label:"extrema before → after",render:l=>`${l.curvature_extrema.surface_before} → ${l.curvature_extrema.surface_after}`},{key:"blend",label:"blending at segment ends",render:l=>(l.blending||[]).map(o=>Object.entries(o).map(([i,a])=>`${i} ${We(a)}`).join(" ")).join("; ")||"–"},{key:"thk",label:"max thickness change",render:l=>We(l.max_thickness.change)},{key:"ms",label:"time (ms)",render:l=>We(l.elapsed_ms,3)}],e.methods)}var Oc=250;function Ns(e,t,n,l){let o={[`/steps/${e}/epsilon`]:al(t)},i=n.split(";").map(a=>al(a)).filter(a=>a.length);return i.length&&l.surface!=="le"&&(o[`/steps/${e}/segment`]=i),o}function Fs(e,t){return e.steps?e.steps[t]:null}function $s(e){let t=n=>Fs(n,e)||{};return[{key:"variant",label:"variant",value:n=>n.variant},{key:"epsilon",label:"ε",value:n=>n.parameters[`/steps/${e}/epsilon`]},{key:"segment",label:"segment",value:n=>{let l=n.parameters[`/steps/${e}/segment`];return l?l.join("–"):null}},{key:"state",label:"state",value:n=>n.state},{key:"outcome",label:"outcome",value:n=>t(n).outcome},{key:"max_change",label:"max change",value:n=>n.max_change},{key:"eps_ach",label:"ε achieved",value:n=>t(n).epsilon_achieved},{key:"rough_before",label:"roughness before",value:n=>t(n).roughness_before},{key:"rough_after",label:"roughness after",value:n=>t(n).roughness_after},{key:"reduction",label:"roughness reduction",value:n=>zs(t(n))}]}function zs(e){return e&&e.roughness_after>0?e.roughness_before/e.roughness_after:null}function $c(e,t){return e===t?0:e==null?1:t==null?-1:typeof e=="number"&&typeof t=="number"?e-t:String(e).localeCompare(String(t))}var Il=class{constructor(t,n){this.api=t,this.hooks=n,this.job=null,this.rows=[],this.stepIndex=0,this.sort={key:"variant",dir:1},this.overlay=new Map,this.timer=null}async launch(t,n){this.stop(),this.stepIndex=n,this.rows=[],this.overlay.clear(),this.surface=t.recipe.steps[n].surface;let l=await this.api.submitJob(t);this.job=l.body,C("#study-cancel").disabled=!1,this.render(),this.poll()}stop(){this.timer&&clearTimeout(this.timer),this.timer=null}async poll(){if(!this.job)return;let t=this.job.id;try{let l=await this.api.jobResult(t);if(!this.job||this.job.id!==t)return;this.job=l.body.job,this.rows=l.body.rows,this.render()}catch(l){this.hooks.error(l)}let n=this.job&&this.job.state;n==="queued"||n==="running"?this.timer=setTimeout(()=>this.poll(),Oc):C("#study-cancel").disabled=!0}async cancel(){if(this.job){try{let t=await this.api.cancelJob(this.job.id);this.job=t.body}catch(t){t.status!==409&&this.hooks.error(t)}this.render()}}async toggleOverlay(t){if(this.overlay.has(t)){this.overlay.delete(t),this.drawOverlay();return}let n=this.rows.find(l=>l.variant===t);if(!(!n||n.state!=="succeeded"))try{let o=(await this.api.variant(this.job.id,t)).body.curvature[this.surface];this.overlay.set(t,{x:o.x,y:o.analytic_after}),this.drawOverlay()}catch(l){this.hooks.error(l)}}drawOverlay(){let t=this.hooks.input();if(!t)return;let n=t.curvature[this.surface],l=[{label:`${this.surface} input`,color:s0[6],dash:[6,4],x:n.x,y:n.analytic_before}],o=0;for(let[i,a]of this.overlay)l.push({label:`variant ${i}`,color:s0[o++%6],width:2,...a});U0("variants",C("#plot-variants"),l,{title:"Variants’ curvature",ylabel:"curvature",symlog:!0});for(let i of document.querySelectorAll("#variants tbody tr"))i.setAttribute("aria-selected",String(this.overlay.has(Number(i.dataset.variant))))}sorted(){let t=$s(this.stepIndex).find(n=>n.key===this.sort.key);return[...this.rows].sort((n,l)=>this.sort.dir*$c(t.value(n),t.value(l))||n.variant-l.variant)}render(){let t=this.job;if(!t)return;let n=t.progress,l=C("#study-progress");l.max=n.total||1,l.value=n.done,C("#study-state").textContent=`job ${t.id}: ${t.state}, ${n.done} of ${n.total} variants done (${n.succeeded} succeeded, ${n.failed} failed)`,this.renderTable();let o=this.rows.map(i=>({x:i.max_change,y:zs(Fs(i,this.stepIndex)),variant:i.variant}));vs("scatter",C("#plot-scatter"),o,{title:"Variants",xlabel:"max geometry change",ylabel:"roughness reduction",onPick:i=>this.toggleOverlay(o[i].variant)})}renderTable(){let t=$s(this.stepIndex),n=C("#variants"),l=n.querySelector("caption"),o=I("tr",{},t.map(a=>{let f=this.sort.key===a.key;return I("th",{scope:"col","aria-sort":f?this.sort.dir>0?"ascending":"descending":"none"},I("button",{type:"button",class:"sort",dataset:{key:a.key},onclick:()=>{this.sort={key:a.key,dir:f?-this.sort.dir:1},this.renderTable()}},a.label,f?this.sort.dir>0?" ▲":" ▼":""))})),i=I("tbody",{},this.sorted().map(a=>I("tr",{dataset:{variant:String(a.variant)},tabindex:"0","aria-selected":String(this.overlay.has(a.variant)),onclick:()=>this.toggleOverlay(a.variant),onkeydown:f=>{(f.key==="Enter"||f.key===" ")&&(f.preventDefault(),this.toggleOverlay(a.variant))}},t.map(f=>{let p=f.value(a);return I("td",{dataset:{key:f.key,...typeof p=="number"?{value:String(p)}:{}}},typeof p=="number"?We(p):p??"–")}))));n.replaceChildren(...l?[l]:[],I("thead",{},o),i)}};var Ws=0;function Wt(e,t,n,l){let o=n.id||(n.id=`f${++Ws}`);return I("div",{class:"field",dataset:{pointer:e}},I("label",{for:o},t),n,l||null,I("span",{class:"field-error",role:"alert",id:o+"-err"}))}function Nc(e,t,n){let l=I("input",{type:"number",step:"any",min:"0",max:"100",value:String(e.epsilon??""),"aria-label":"epsilon value",size:8}),o=I("input",{type:"range",min:String(-5),max:String(0),step:"0.05","aria-label":"epsilon, log scale",value:String(Math.log10(e.epsilon>0?e.epsilon:.001))});o.addEventListener("input",()=>{let a=Number(Math.pow(10,Number(o.value)).toPrecision(3));l.value=String(a),e.epsilon=a,n()}),l.addEventListener("input",()=>{let a=l.value===""?void 0:Number(l.value);e.epsilon=a,a>0&&(o.value=String(Math.min(0,Math.max(-5,Math.log10(a))))),n()});let i=Wt(`${t}/epsilon`,"epsilon (% chord)",o,l);return i.classList.add("eps"),i}function Fc(e,t,n){let l=e.segment||[0,1],o=(p,h)=>{let y=I("input",{type:"number",step:"any",min:"0",max:"1",size:6,value:String(l[p]),"aria-label":h,dataset:{seg:String(p)}});return y.addEventListener("input",()=>{e.segment=[...e.segment||[0,1]],e.segment[p]=Number(y.value),n()}),y},i=o(0,"segment start x"),a=I("span",{},i," to ",o(1,"segment end x")),f=Wt(`${t}/segment`,"segment",a);return f.querySelector("label").htmlFor=i.id||(i.id=`f${++Ws}`),f}function zc(e,t,n){let l=e.thickness||{},o=I("input",{type:"text",size:12,value:(l.at||[]).join(", "),placeholder:"e.g. 0.3, 0.6"}),i=I("input",{type:"checkbox",checked:!!l.max,"aria-label":"also at maximum thickness"}),a=()=>{let f=al(o.value),p={};f.length&&(p.at=f),i.checked&&(p.max=!0),e.thickness&&e.thickness.mode&&(p.mode=e.thickness.mode),e.thickness=Object.keys(p).length?p:void 0,n()};return o.addEventListener("change",a),i.addEventListener("change",a),Wt(`${t}/thickness`,"thickness stations x",o,I("label",{},i," max"))}function jc(e,t,n){let l=e.knot_reduction??"auto",o=I("select",{},["auto","off","fixed"].map(f=>I("option",{value:f,selected:(typeof l=="number"?"fixed":l)===f},f))),i=I("input",{type:"number",min:"1",step:"1",size:5,"aria-label":"n0",value:typeof l=="number"?String(l):"",hidden:typeof l!="number"}),a=()=>{i.hidden=o.value!=="fixed",o.value==="fixed"?e.knot_reduction=i.value===""?void 0:Number(i.value):e.knot_reduction=o.value==="auto"?void 0:"off",n()};return o.addEventListener("change",a),i.addEventListener("input",a),Wt(`${t}/knot_reduction`,"knot reduction",o,i)}function Is(e,t,n,l,o,i,a){let f=I("select",{},o.map(p=>I("option",{value:p,selected:(e[t]??o[0])===p},p)));return f.addEventListener("change",()=>{e[t]=f.value,a?a():i()}),Wt(`${n}/${t}`,l,f)}function er(e,t,n){let l=()=>{er(e,t,n),n.onChange()};e.replaceChildren(),t.forEach((o,i)=>{let a=`/recipe/steps/${i}`,f=()=>n.onChange(),p=jl(o),y=[Is(o,"surface",a,"surface",Zn,f,()=>{let v=It(o.surface);for(let D of Object.keys(o))delete o[D];Object.assign(o,v),l()})];if(p!=="le"&&y.push(Is(o,"method",a,"method",Es,f,l)),y.push(Nc(o,a,f)),p!=="le")y.push(Fc(o,a,f),zc(o,a,f)),p==="cfacs"&&y.push(jc(o,a,f));else{let v=I("input",{type:"checkbox",checked:!!o.fix_le_point});v.addEventListener("change",()=>{o.fix_le_point=v.checked||void 0,f()}),y.push(Wt(`${a}/fix_le_point`,"keep the LE point",v))}let g=v=>{let D=i+v;D<0||D>=t.length||([t[i],t[D]]=[t[D],t[i]],n.selected()===i&&n.onSelect(D,!1),l())},b=n.selected()===i,L=I("div",{class:"row step-tools"},I("button",{type:"button","aria-pressed":String(b),onclick:()=>{n.onSelect(i,!0)}},b?"Selected":"Select"),I("button",{type:"button",disabled:i===0,"aria-label":`Move step ${i+1} up`,onclick:()=>g(-1)},"↑"),I("button",{type:"button",disabled:i===t.length-1,"aria-label":`Move step ${i+1} down`,onclick:()=>g(1)},"↓"),I("button",{type:"button",disabled:t.length===1,"aria-label":`Remove step ${i+1}`,onclick:()=>{t.splice(i,1),n.selected()>=t.length&&n.onSelect(t.length-1,!1),l()}},"Remove"));e.append(I("li",{class:b?"step selected":"step",dataset:{pointer:a}},I("fieldset",{},I("legend",{},`Step ${i+1}`),L,y),I("span",{class:"field-error",role:"alert"})))})}function Hs(e,t,n,l,o){let i=t[n];if(!i||i.surface==="le")return!1;i.segment=[Number(l.toFixed(4)),Number(o.toFixed(4))];let a=e.children[n];for(let f of a.querySelectorAll("input[data-seg]"))f.value=String(i.segment[Number(f.dataset.seg)]);return!0}var Vc=250,Ic=new URLSearchParams(location.search),ct=new wl(Ic.get("api")||"",(e,t)=>lr(`The daemon is busy; trying again in ${e} s (attempt ${t}).`)),O={airfoil:null,example:null,steps:[It("upper")],selected:0,input:null,result:null,resultRecipe:null,presets:[],seq:0,compare:null},ut=window.cfacs={state:O,plotSeries:ks,plotRange:_s,renders:0,runs:0,firstResultMs:null,study:null};function lr(e){C("#status").textContent=e}function tr(e){C("#run-status").textContent=e}function Gt(e,t,n){if(!(e instanceof lt))throw e;let l=Nr(e.fieldErrors,n),o=C(t);o.textContent=[e.message,...l].join(" ")}function Ht(e){ut.renders++,document.dispatchEvent(new CustomEvent("cfacs:rendered",{detail:{kind:e}}))}function rr(){O.input&&Rs(O.input,O.result,{kind:C("#kappa-kind").value,symlog:C("#symlog").checked,onSelect:C("#drag-segment").checked?(e,t)=>{Hs(C("#steps"),O.steps,O.selected,e,t)&&cl()}:null})}function cl(){history.replaceState(null,"",location.pathname+location.search+As(O.steps,O.example)),C("#auto-run").checked&&Wc()}var nr=null;function Wc(){clearTimeout(nr),nr=setTimeout(or,Vc)}async function or(){if(clearTimeout(nr),!O.airfoil)return;let e=++O.seq,t=Vl(O.steps);tr(O.result?"Running… (the last result stays on screen)":"Running…");let n=performance.now();try{let l=await ct.smooth(O.airfoil,t);if(e!==O.seq)return;Ct(C("aside")),C("#run-error").textContent="",O.result=l.body,O.resultRecipe=t,ut.runs++,rr(),Ds(l.body);for(let i of document.querySelectorAll('[id^="dl-"]'))i.disabled=!1;let o=performance.now()-n;tr(`Result of ${t.steps.length} step(s) in ${o.toFixed(0)} ms.`),ut.firstResultMs===null&&(ut.firstResultMs=performance.now()),Ht("result")}catch(l){if(e!==O.seq)return;Ct(C("aside")),Gt(l,"#run-error"),tr(O.result?"The last run failed; the plots show the result before it.":"The run failed."),Ht("error")}}async function qs(e,t,n){Ct(C("aside")),C("#run-error").textContent="";try{let l=await ct.curvature(e);O.airfoil=e,O.example=n||null,O.input=l.body,O.result=null,O.compare=null;let o=l.body.airfoil.upper.length+l.body.airfoil.lower.length-1;C("#airfoil-name").textContent=`${l.body.airfoil.name||t||"(no name)"}: ${o} points`+(l.body.warnings.length?` (${l.body.warnings.join(" ")})`:""),rr(),Ht("input"),cl(),await or()}catch(l){Gt(l,'[data-error-for="/airfoil"]',o=>o.startsWith("/airfoil")?"/airfoil":o),Ht("error")}}function Bs(e,t,n){return qs({text:e,format:n||"auto"},t)}function Ys(e){let t=Sl.find(n=>n.name===e);return t?(C("#example").value=e,qs({text:t.text},e,e)):null}async function Gs(e){if(e.size>16*1024*1024){C('[data-error-for="/airfoil"]').textContent=`${e.name} is larger than 16 MiB.`;return}await Bs(await e.text(),e.name,C("#format").value)}function Gl(){er(C("#steps"),O.steps,{onChange:cl,selected:()=>O.selected,onSelect:(e,t)=>{O.selected=e,t&&Gl()}})}function Hc(e){if(e==="(one step)")O.steps=[It("upper")];else{let t=O.presets.find(n=>n.name===e);if(!t)return;O.steps=t.steps.map(n=>JSON.parse(JSON.stringify(n)))}O.selected=0,Gl(),cl()}function Hl(){return(O.result&&O.result.airfoil.name||O.example||"airfoil").replace(/\.dat$/i,"").replace(/[^A-Za-z0-9._-]+/g,"_")+"_smoothed"}async function Us(e){try{let t=await ct.smoothSelig(O.airfoil,O.resultRecipe);if(!e){el(`${Hl()}.dat`,t.body,"text/plain");return}let n=O.result.airfoil.name?t.body.slice(0,t.body.indexOf(`
+`)):null;el(`${Hl()}_lednicer.dat`,Hr(O.result,n),"text/plain")}catch(t){Gt(t,"#run-error")}}function Wl(e){for(let t of document.querySelectorAll('[role="tab"]')){let n=t===e;t.setAttribute("aria-selected",String(n)),t.tabIndex=n?0:-1,C("#"+t.getAttribute("aria-controls")).hidden=!n}e.focus(),Jn()}function Gc(){let e=[...document.querySelectorAll('[role="tab"]')];e.forEach((t,n)=>{t.addEventListener("click",()=>Wl(t)),t.addEventListener("keydown",l=>{let o={ArrowRight:1,ArrowLeft:-1}[l.key];o?Wl(e[(n+o+e.length)%e.length]):l.key==="Home"?Wl(e[0]):l.key==="End"&&Wl(e[e.length-1])})})}async function Uc(){let e=O.steps[O.selected];if(C("#compare-error").textContent="",C('[data-error-for="/methods"]').textContent="",Ct(C("aside")),!O.airfoil)return;if(!e||e.surface==="le"){C("#compare-error").textContent="Select an upper or lower step to compare.";return}let t=[...document.querySelectorAll('input[name="cmp-method"]:checked')].map(n=>n.value);try{let n=await ct.compare(O.airfoil,Os(e),t);O.compare=n.body,Xn(n.body,{symlog:C("#symlog").checked}),Ht("compare")}catch(n){Gt(n,"#compare-error",l=>l.startsWith("/step/")?`/recipe/steps/${O.selected}/${l.slice(6)}`:l),Ht("error")}}async function qc(){if(C("#study-error").textContent="",Ct(C("aside")),!O.airfoil)return;let e=O.selected,t={airfoil:O.airfoil,recipe:Vl(O.steps),sweep:Ns(e,C("#study-eps").value,C("#study-seg").value,O.steps[e]),name:`dashboard study of ${O.example||"an airfoil"}`};try{await ut.study.launch(t,e)}catch(n){Gt(n,"#study-error",l=>l.startsWith("/sweep")?"/sweep":l)}}function Bc(){for(let e of Sl)C("#example").append(I("option",{value:e.name},`${e.name} (${e.label})`));C("#example").addEventListener("change",e=>Ys(e.target.value)),C("#file").addEventListener("change",e=>e.target.files[0]&&Gs(e.target.files[0])),C("#use-paste").addEventListener("click",()=>Bs(C("#paste").value,"pasted",C("#format").value)),document.addEventListener("dragover",e=>e.preventDefault()),document.addEventListener("drop",e=>{e.preventDefault();let t=e.dataTransfer&&e.dataTransfer.files[0];t&&Gs(t)}),C("#add-step").addEventListener("click",()=>{let e=O.steps[O.steps.length-1];O.steps.push(It(e&&e.surface==="upper"?"lower":"upper")),O.selected=O.steps.length-1,Gl(),cl()}),C("#run").addEventListener("click",or),C("#apply-preset").addEventListener("click",()=>Hc(C("#preset").value));for(let e of document.querySelectorAll("[data-region]"))e.addEventListener("click",()=>Ss(e.dataset.region));for(let e of["#symlog","#kappa-kind","#drag-segment"])C(e).addEventListener("change",()=>{rr(),O.compare&&Xn(O.compare,{symlog:C("#symlog").checked})});C("#dl-selig").addEventListener("click",()=>Us(!1)),C("#dl-lednicer").addEventListener("click",()=>Us(!0)),C("#dl-json").addEventListener("click",()=>el(`${Hl()}.json`,JSON.stringify(O.result),"application/json")),C("#dl-report").addEventListener("click",()=>el(`${Hl()}_report.md`,Gr(O.result,O.resultRecipe),"text/markdown")),C("#compare-run").addEventListener("click",Uc),C("#study-run").addEventListener("click",qc),C("#study-cancel").addEventListener("click",()=>ut.study.cancel()),window.addEventListener("resize",Jn),Gc()}async function Yc(){Bc(),ut.study=new Il(ct,{input:()=>O.input,error:n=>Gt(n,"#study-error")});let e=Ts(location);e.steps&&(O.steps=e.steps),Gl();try{let n=await ct.presets();O.presets=n.body.presets,lr(`Connected to ${ct.base||location.origin}.`)}catch(n){lr(`The daemon does not answer: ${n.message}`)}C("#preset").replaceChildren(I("option",{value:"(one step)"},"one upper step"),...O.presets.map(n=>I("option",{value:n.name},`${n.name}: ${n.description}`)));let t=e.example&&Sl.some(n=>n.name===e.example)?e.example:null;t&&await Ys(t)}Yc();})();
