@@ -47,7 +47,9 @@ info:
 
     All bodies are UTF-8 JSON unless said otherwise. Times are RFC 3339 UTC
     strings with milliseconds (`2026-12-13T15:20:31.042Z`). Every response
-    carries `X-Request-Id` and `Cache-Control: no-store`. CORS: the
+    carries `X-Request-Id` and `Cache-Control: no-store`, except the
+    dashboard's files (`/` and `/assets/{name}`), which carry
+    `Cache-Control: no-cache` and an `ETag`. CORS: the
     daemon's `--cors-origins a,b` (default none; `*` allows any origin)
     lists the allowed origins; a request whose `Origin` is in the list
     gets `Access-Control-Allow-Origin: <origin>` and `Vary: Origin` on its
@@ -65,6 +67,10 @@ tags:
     description: Durable jobs of one or many variants.
   - name: service
     description: Presets, this description, health and metrics.
+  - name: dashboard
+    description: >-
+      The single-page dashboard (web/README.md) and its files, built into
+      the daemon; the page uses only the operations above.
 x-unrouted-responses:
   description: >-
     The answers to requests that no operation below matches, by case, as a
@@ -751,6 +757,109 @@ paths:
       responses:
         '204':
           $ref: '#/components/responses/Preflight'
+
+  /:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      operationId: getDashboard
+      tags: [dashboard]
+      summary: The dashboard page
+      description: >-
+        The dashboard's HTML page (web/dist/index.html, embedded in the
+        daemon at build time). It loads its script and style from
+        /assets/ and nothing from other hosts.
+      x-req: R-WEB-001
+      parameters:
+        - $ref: '#/components/parameters/IfNoneMatch'
+      responses:
+        '200':
+          description: The page.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control-Static'
+            ETag:
+              $ref: '#/components/headers/ETag'
+          content:
+            text/html:
+              schema:
+                type: string
+                minLength: 1
+        '304':
+          $ref: '#/components/responses/NotModified'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightDashboard
+      tags: [dashboard]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
+  /assets/{name}:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+      - name: name
+        in: path
+        required: true
+        description: >-
+          A file name of the dashboard's build (app.js, app.css, ...).
+          Names are looked up in the daemon's embedded table only; any
+          other name, including one with "/" or "..", is 404.
+        schema:
+          type: string
+          pattern: '^[A-Za-z0-9._-]{1,64}$'
+    get:
+      operationId: getDashboardAsset
+      tags: [dashboard]
+      summary: A file of the dashboard
+      description: >-
+        One of the dashboard's files, with the Content-Type of its
+        extension (text/javascript, text/css, text/html; charset utf-8);
+        /assets/index.html is the page of GET /.
+      x-req: R-WEB-002
+      parameters:
+        - $ref: '#/components/parameters/IfNoneMatch'
+      responses:
+        '200':
+          description: The file.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control-Static'
+            ETag:
+              $ref: '#/components/headers/ETag'
+          content:
+            text/javascript:
+              schema:
+                type: string
+                minLength: 1
+            text/css:
+              schema:
+                type: string
+                minLength: 1
+            text/html:
+              schema:
+                type: string
+                minLength: 1
+        '304':
+          $ref: '#/components/responses/NotModified'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '503':
+          $ref: '#/components/responses/ServiceUnavailable'
+    options:
+      operationId: preflightDashboardAsset
+      tags: [dashboard]
+      summary: CORS preflight
+      responses:
+        '204':
+          $ref: '#/components/responses/Preflight'
+
 components:
   schemas:
     Point:
@@ -2671,6 +2780,15 @@ components:
         by a generated id.
       schema:
         type: string
+    IfNoneMatch:
+      name: If-None-Match
+      in: header
+      required: false
+      description: >-
+        ETags of copies the client holds (or "*"); when one is the file's,
+        the answer is 304 without a body.
+      schema:
+        type: string
     IdempotencyKey:
       name: Idempotency-Key
       in: header
@@ -2755,12 +2873,31 @@ components:
         type: string
         pattern: '^[A-Za-z0-9._-]{1,64}$'
     Cache-Control:
-      description: '`no-store`, on every response.'
+      description: '`no-store`, on every response but the dashboard''s files.'
       x-req: R-HTTP-002
       required: true
       schema:
         type: string
         const: no-store
+    Cache-Control-Static:
+      description: >-
+        `no-cache`: a client may keep the file but asks again each time
+        (If-None-Match with the ETag), so a new daemon's files are seen at
+        once.
+      x-req: R-WEB-003
+      required: true
+      schema:
+        type: string
+        const: no-cache
+    ETag:
+      description: >-
+        Strong validator of the file: the first 24 hex digits of its
+        SHA-256, quoted.
+      x-req: R-WEB-004
+      required: true
+      schema:
+        type: string
+        pattern: '^"[0-9a-f]{24}"$'
     Location:
       description: The job's path, "/v1/jobs/ID" (its links.self).
       required: true
@@ -2820,6 +2957,18 @@ components:
         const: 600
 
   responses:
+    NotModified:
+      description: >-
+        If-None-Match named the file's ETag (or was "*"): no body; the
+        client's copy is current.
+      x-req: R-WEB-005
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control-Static'
+        ETag:
+          $ref: '#/components/headers/ETag'
     Preflight:
       description: >-
         A CORS preflight: OPTIONS on any path listed here answers 204 with

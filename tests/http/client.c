@@ -210,12 +210,25 @@ static atomic_int missing_common;
 static pthread_mutex_t missing_lock = PTHREAD_MUTEX_INITIALIZER;
 static char missing_last[256];
 
+/* The Cache-Control a response must carry: no-store, but no-cache for a
+ * file of the dashboard (200 or 304 on / and /assets/{name}). */
+static const char *
+expected_cache_control(const struct hreq *rq, const struct hresp *r)
+{
+    const char *route = oa_route(rq->path);
+    bool file = route && (!strcmp(route, "/") ||
+                          !strcmp(route, "/assets/{name}"));
+    return file && (r->status == 200 || r->status == 304) ? "no-cache"
+                                                          : "no-store";
+}
+
 static void
 check_common(const struct hreq *rq, const struct hresp *r)
 {
     const char *id = hc_header(r, "x-request-id");
     const char *cc = hc_header(r, "cache-control");
-    if (r->status <= 0 || (id && *id && cc && !strcmp(cc, "no-store")))
+    if (r->status <= 0 ||
+        (id && *id && cc && !strcmp(cc, expected_cache_control(rq, r))))
         return;
     atomic_fetch_add(&missing_common, 1);
     pthread_mutex_lock(&missing_lock);

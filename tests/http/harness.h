@@ -157,8 +157,9 @@ struct hresp {
 int hc_do(const struct hdaemon *d, const struct hreq *rq, struct hresp *out);
 
 /* Responses so far without X-Request-Id or with a Cache-Control other
- * than no-store (R-HTTP-001, R-HTTP-002: every response has both); the
- * last one is described in last (size bytes). */
+ * than no-store (R-HTTP-001, R-HTTP-002: every response has both; the
+ * dashboard's files, 200 and 304 on / and /assets/{name}, have no-cache
+ * instead, R-WEB-003); the last one is described in last (size bytes). */
 int hc_missing_common_headers(char *last, size_t size);
 
 /* Shortcuts. */
