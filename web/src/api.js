@@ -53,7 +53,8 @@ export function retryAfterSeconds(value) {
 
 export class Api {
     // base: "" for the page's origin, else an absolute URL. onWait(seconds,
-    // attempt) is called before each polite retry.
+    // attempt) is called before each polite retry, and with seconds 0 once
+    // a retried request has its answer.
     constructor(base, onWait) {
         this.base = (base || '').replace(/\/+$/, '');
         this.onWait = onWait || (() => {});
@@ -97,6 +98,8 @@ export class Api {
                     throw new ApiError(resp.status, null, `bad JSON from the daemon: ${e.message}`);
                 }
             }
+            if (attempt > 0)
+                this.onWait(0, attempt); // answered after waiting
             if (resp.status >= 400) {
                 const problem = isJson && parsed && typeof parsed === 'object' ? parsed : null;
                 const msg = problem

@@ -48,8 +48,8 @@ export function drawCompare(doc, opts) {
         { key: 'ext', label: 'extrema before → after', render: (m) =>
             `${m.curvature_extrema.surface_before} → ${m.curvature_extrema.surface_after}` },
         { key: 'blend', label: 'blending at segment ends', render: (m) =>
-            (m.blending || []).map((b) => Object.entries(b).map(([k, v]) =>
-                `${k} ${num(v)}`).join(' ')).join('; ') || '–' },
+            (m.blending || []).map((b) => `${b.end} x=${num(b.x, 3)}: ${num(b.before)} → ` +
+                `${num(b.after)}`).join('; ') || '–' },
         { key: 'thk', label: 'max thickness change', render: (m) => num(m.max_thickness.change) },
         { key: 'ms', label: 'time (ms)', render: (m) => num(m.elapsed_ms, 3) },
     ], doc.methods);

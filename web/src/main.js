@@ -22,7 +22,9 @@ const DEBOUNCE_MS = 250;
 
 const params = new URLSearchParams(location.search);
 const api = new Api(params.get('api') || '', (s, attempt) =>
-    status(`The daemon is busy; trying again in ${s} s (attempt ${attempt}).`));
+    status(s > 0 ? `The daemon is busy; trying again in ${s} s (attempt ${attempt}).`
+        : `Connected to ${api.base || location.origin} (answered after ${attempt} ` +
+          `polite ${attempt === 1 ? 'retry' : 'retries'}).`));
 
 const state = {
     airfoil: null,      // AirfoilInput sent with every request
@@ -38,7 +40,8 @@ const state = {
 };
 
 const cfacs = window.cfacs = {
-    state, plotSeries, plotRange, renders: 0, runs: 0, firstResultMs: null, study: null,
+    state, plotSeries, plotRange, renders: 0, runs: 0, errors: 0, compares: 0, last: null,
+    firstResultMs: null, study: null,
 };
 
 function status(text) {
@@ -59,6 +62,11 @@ function showError(e, slot, rewrite) {
 
 function rendered(kind) {
     cfacs.renders++;
+    cfacs.last = kind;
+    if (kind === 'error')
+        cfacs.errors++;
+    else if (kind === 'compare')
+        cfacs.compares++;
     document.dispatchEvent(new CustomEvent('cfacs:rendered', { detail: { kind } }));
 }
 

@@ -60,7 +60,7 @@ export function drawPlots(input, result, opts) {
 function thicknessCell(st) {
     if (!st.thickness || !st.thickness.length)
         return '–';
-    return st.thickness.map((t) => `x=${num(t.x, 3)}: ${num(t.before)} → ${num(t.after)}`).join('; ');
+    return st.thickness.map((t) => `x=${num(t.station, 3)}: ${num(t.before)} → ${num(t.after)}`).join('; ');
 }
 
 const STEP_COLUMNS = [
