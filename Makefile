@@ -3,8 +3,8 @@
 # Layers build as static libraries so the linker enforces the dependency
 # direction: core (numerics, libc + LAPACK only) <- api (JSON, files) <- cli
 # and server. Every target that compiles first runs scripts/deps.sh for the
-# packages it needs (run: compiler and libraries; test: also libcurl and
-# Node.js; dev: clang-format), which installs the missing ones and is a
+# packages it needs (run: compiler and libraries; test: also libcurl,
+# Node.js and Chromium; dev: clang-format), which installs the missing ones and is a
 # no-op otherwise. The targets that build do so in parallel, one job per
 # core, unless the command line says -j.
 
@@ -84,7 +84,7 @@ BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw \
              $(BUILD)/bench-document $(BUILD)/bench-inproc $(BUILD)/bench-sweep
 
 .PHONY: all deps deps-run deps-test deps-dev test bench asan clean check-layers \
-        format check-format run
+        format check-format run web
 .DEFAULT_GOAL := all
 
 all: deps-test
@@ -196,7 +196,8 @@ run: deps-run
 	./$(BUILD)/cfacsd --db data/cfacs.db $(ARGS)
 
 # The test suite: every unit/property test program, then the reference
-# check on the shipped cases. Ends with the summed "N passed, N failed".
+# check on the shipped cases, the OpenAPI check and the dashboard's checks
+# (scripts/test-web.sh). Ends with the summed "N passed, N failed".
 test: all check-layers
 	@bash scripts/run-tests.sh $(BUILD)
 
@@ -230,6 +231,13 @@ asan: deps-test
 
 check-layers:
 	@bash scripts/check-layers.sh
+
+# The dashboard's bundle (web/README.md): npm ci, then esbuild from web/src
+# into web/dist, which is committed (make test checks that it equals a
+# fresh build). Needed only after editing web/src.
+.PHONY: web
+web: deps-test
+	cd web && npm ci --no-audit --no-fund --loglevel=error && node build.mjs
 
 format: deps-dev
 	clang-format -i $(CORE_SRC) $(wildcard core/*.h) $(API_SRC) $(wildcard api/*.h)

@@ -2,8 +2,10 @@
 # Installs the Debian packages cfacs needs, by purpose:
 #   run   the compiler and the five libraries of the daemon and the command
 #         line (LAPACK, BLAS, cJSON, libmicrohttpd, SQLite)  - make run
-#   test  run's, plus libcurl for the HTTP tests and Node.js with npm for
-#         the OpenAPI check (scripts/check-openapi.sh)        - make test
+#   test  run's, plus libcurl for the HTTP tests, Node.js with npm for
+#         the OpenAPI check (scripts/check-openapi.sh) and the dashboard's
+#         build and browser tests, and Chromium for the latter
+#         (scripts/test-web.sh)                             - make test
 #   dev   the formatter (clang-format)                      - make format
 #   all   every group                                       - .ci/run
 # Usage: scripts/deps.sh [GROUP]... (default: all). Called by the make
@@ -22,6 +24,7 @@ run_packages=(
 )
 test_packages=(
     libcurl4-openssl-dev
+    chromium
 )
 dev_packages=(
     clang-format
@@ -55,7 +58,8 @@ for p in "${want[@]}"; do
     fi
 done
 
-# Node.js and npm run the OpenAPI checks. They are looked up as commands,
+# Node.js and npm run the OpenAPI checks and the dashboard's build and
+# tests. They are looked up as commands,
 # not as packages, so that a Node.js installed another way (NodeSource's
 # nodejs package carries npm) counts as present.
 if $node; then

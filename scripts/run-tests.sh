@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Runs every test program under BUILD/tests and the reference check, prints
-# each program's output, and ends with the summed "N passed, N failed".
+# Runs every test program under BUILD/tests, the reference check, the
+# OpenAPI check and the dashboard's checks (scripts/test-web.sh: the
+# committed bundle, the browser tests), prints each one's output, and ends
+# with the summed "N passed, N failed".
 # Exit status is non-zero when any check failed or any program crashed.
 set -u
 build=${1:-build}
@@ -46,6 +48,7 @@ for t in $(find "$build/tests" -type f -perm -u+x -name 'test_*' | sort); do
 done
 run_one cfacs-check "$build/cfacs-check" tests/data/reference/cases.json
 run_one check-openapi bash scripts/check-openapi.sh --require-coverage "$CFACS_RECORD_DIR"
+run_one test-web bash scripts/test-web.sh "$build"
 echo
 echo "total: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ] || status=1

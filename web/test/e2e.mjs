@@ -495,6 +495,55 @@ async function study(page, A) {
         `the 400-variant study was cancelled (${j2.state}, ${JSON.stringify(j2.progress)})`);
 }
 
+// Presets, reordering, removing, the slider by keyboard, a dropped file.
+async function recipeEditing(page) {
+    const rae = (recipe) => JSON.parse(cliSmooth(recipe, 'rae2822.dat', 'json'));
+    const same = async (st, what) => {
+        const doc = rae({ steps: st });
+        const got = await plotted(page, 'curvature');
+        check(['upper', 'lower'].every((s) => sameSeries(series(got, `${s} after`),
+            pairs(doc.curvature[s].x, doc.curvature[s].analytic_after))),
+        `${what}: plotted curvature after equals cfacs smooth's`);
+    };
+    await page.selectOption('#preset', 'cleanup');
+    await nextRun(page, () => page.click('#apply-preset'), 'the cleanup preset');
+    let st = await steps(page);
+    const presets = await (await fetch(new URL('/v1/presets', page.url()))).json();
+    check(JSON.stringify(st) === JSON.stringify(presets.presets[0].steps),
+        `the preset's steps are the recipe (${JSON.stringify(st)})`);
+    const doc = JSON.parse(cli(['smooth', '--preset', 'cleanup', path.join(AIRFOILS, 'rae2822.dat')]));
+    const got = await plotted(page, 'curvature');
+    check(sameSeries(series(got, 'upper after'), pairs(doc.curvature.upper.x,
+        doc.curvature.upper.analytic_after)), 'cleanup: equals cfacs smooth --preset cleanup');
+    await nextRun(page, () => page.click('button[aria-label="Move step 3 up"]'), 'moving step 3 up');
+    st = await steps(page);
+    check(st.map((x) => x.surface).join() === 'upper,le,lower', `step 3 moved up (${st.map((x) => x.surface)})`);
+    await same(st, 'reordered');
+    await nextRun(page, () => page.click('button[aria-label="Remove step 2"]'), 'removing step 2');
+    st = await steps(page);
+    check(st.map((x) => x.surface).join() === 'upper,lower', `step 2 removed (${st.map((x) => x.surface)})`);
+    await same(st, 'removed');
+    const slider = page.locator('#steps > li').nth(0).locator('input[type="range"]');
+    await nextRun(page, async () => {
+        await slider.focus();
+        await page.keyboard.press('ArrowRight');
+        await page.keyboard.press('ArrowRight');
+    }, 'the slider moved by keyboard');
+    st = await steps(page);
+    check(st[0].epsilon === Number(Math.pow(10, -3 + 0.1).toPrecision(3)),
+        `two slider steps: epsilon 10^-2.9 (${st[0].epsilon})`);
+    await same(st, 'slider');
+    const text = fs.readFileSync(path.join(AIRFOILS, 'n0012.dat'), 'utf8');
+    await nextRun(page, () => page.evaluate((t) => {
+        const dt = new DataTransfer();
+        dt.items.add(new File([t], 'n0012.dat', { type: 'text/plain' }));
+        document.querySelector('main').dispatchEvent(new DragEvent('drop', { dataTransfer: dt,
+            bubbles: true, cancelable: true }));
+    }, text), 'dropping a file');
+    const name = await page.textContent('#airfoil-name');
+    check(/NACA 0012/i.test(name), `the dropped file is loaded (${name})`);
+}
+
 async function cors(ctx, A, B, C) {
     const page = await ctx.newPage();
     await page.goto(`${A.origin}/?api=${encodeURIComponent(B.origin)}#example=rae2822.dat`);
@@ -550,6 +599,7 @@ async function main() {
         await a11y(page);
         await compareView(page);
         await study(page, A);
+        await recipeEditing(page);
         await cors(ctx, A, B, C);
         check(foreign.length === 0, `the page asked only its daemons (${foreign.slice(0, 3)})`);
         check(pageErrors.length === 0, `no script error on the page (${pageErrors.slice(0, 3)})`);
