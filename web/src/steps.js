@@ -14,7 +14,7 @@ let uid = 0;
 function field(pointer, label, control, extra) {
     const id = control.id || (control.id = `f${++uid}`);
     return el('div', { class: 'field', dataset: { pointer } },
-        el('label', { for: id }, label), control, extra || null,
+        el('label', { for: id }, label), el('span', { class: 'ctl' }, control, extra || null),
         el('span', { class: 'field-error', role: 'alert', id: id + '-err' }));
 }
 

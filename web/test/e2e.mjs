@@ -356,7 +356,9 @@ async function urlReload(ctx, page) {
         'the reloaded URL restores the recipe');
     check(JSON.stringify(await plotted(again, 'curvature')) ===
         JSON.stringify(await plotted(page, 'curvature')), 'and the same plotted curvature');
+    const file = await shot(again, 'dashboard-smoothing.png');
     await again.close();
+    return file;
 }
 
 async function retry(page) {
@@ -588,10 +590,8 @@ async function main() {
         await regionsAndDrag(page);
         await fieldError(page);
         await downloads(page);
-        await urlReload(ctx, page);
+        const main = await urlReload(ctx, page);
         await retry(page);
-        await page.click('[data-region="full"]');
-        const main = await shot(page, 'dashboard-smoothing.png');
         if (UPDATE_DOCS) {
             fs.mkdirSync(path.join(ROOT, 'docs', 'img'), { recursive: true });
             fs.copyFileSync(main, path.join(ROOT, 'docs', 'img', 'dashboard.png'));
