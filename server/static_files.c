@@ -16,13 +16,13 @@
 #define ASSET_PREFIX "/assets/"
 #define NAME_MAX_LEN 64
 
-/* Headers of every dashboard file: no sniffing, and a policy that lets
+/* Headers of every dashboard file, name and value pairs: no sniffing, and
+ * a policy that lets
  * the page load only its own scripts and styles. connect-src allows other
  * origins so that a page can talk to another daemon that lists it in
  * --cors-origins. */
 static const char *const file_headers[] = {
-    "X-Content-Type-Options", "nosniff",
-    "Content-Security-Policy",
+    "X-Content-Type-Options", "nosniff", "Content-Security-Policy",
     "default-src 'self'; script-src 'self'; style-src 'self' "
     "'unsafe-inline'; img-src 'self' data: blob:; connect-src 'self' "
     "http: https:; frame-ancestors 'none'; base-uri 'none'; "
@@ -74,8 +74,7 @@ is_etag_listed(const char *list, const char *etag)
         size_t len = strcspn(list, ",");
         while (len > 0 && list[len - 1] == ' ')
             len--;
-        if ((len == 1 && *list == '*') ||
-            (len == n && !strncmp(list, etag, n)))
+        if ((len == 1 && *list == '*') || (len == n && !strncmp(list, etag, n)))
             return true;
         list += strcspn(list, ",");
     }

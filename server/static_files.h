@@ -15,10 +15,10 @@
 struct request;
 
 struct static_asset {
-    const char *name;  /* file name, [A-Za-z0-9._-] */
-    const char *data;  /* its bytes (NUL-terminated, len bytes) */
-    size_t len;        /* byte count */
-    const char *etag;  /* strong ETag, quoted hex of the SHA-256 */
+    const char *name; /* file name, [A-Za-z0-9._-] */
+    const char *data; /* its bytes (NUL-terminated, len bytes) */
+    size_t len;       /* byte count */
+    const char *etag; /* strong ETag, quoted hex of the SHA-256 */
 };
 
 /* The embedded table (generated). */

@@ -60,21 +60,23 @@ check_file(const char *path, const char *name)
     char *want = h_read_file(file, &len);
     struct hresp r;
     hc_get(D, path, &r);
-    STEP(f, 0, want && r.status == 200 && r.len == len &&
-                   !memcmp(r.body, want, len),
+    STEP(f, 0,
+         want && r.status == 200 && r.len == len && !memcmp(r.body, want, len),
          "GET %s: status %ld, %zu bytes; %s has %zu", path, r.status, r.len,
          file, len);
     const char *type = type_of(name);
     STEP(f, 1, type && h_header_is(&r, "content-type", type),
          "GET %s: Content-Type %s", path, hc_header(&r, "content-type"));
-    STEP(f, 2, h_header_is(&r, "cache-control", "no-cache") &&
-                   is_etag(hc_header(&r, "etag")),
+    STEP(f, 2,
+         h_header_is(&r, "cache-control", "no-cache") &&
+             is_etag(hc_header(&r, "etag")),
          "GET %s: Cache-Control %s, ETag %s", path,
          hc_header(&r, "cache-control"), hc_header(&r, "etag"));
     const char *csp = hc_header(&r, "content-security-policy");
-    STEP(f, 3, h_header_is(&r, "x-content-type-options", "nosniff") && csp &&
-                   strstr(csp, "default-src 'self'") &&
-                   strstr(csp, "script-src 'self'"),
+    STEP(f, 3,
+         h_header_is(&r, "x-content-type-options", "nosniff") && csp &&
+             strstr(csp, "default-src 'self'") &&
+             strstr(csp, "script-src 'self'"),
          "GET %s: nosniff and a self-only policy (CSP %s)", path,
          csp ? csp : "(none)");
     free(want);
@@ -101,8 +103,10 @@ scenario_files(void)
     }
     if (dir)
         closedir(dir);
-    STEP(f, 4, n >= 3, "web/dist holds %d files (index.html, app.js, "
-         "app.css at least)", n);
+    STEP(f, 4, n >= 3,
+         "web/dist holds %d files (index.html, app.js, "
+         "app.css at least)",
+         n);
     /* the query string is not part of the name */
     struct hresp r;
     hc_get(D, "/assets/app.js?v=1", &r);
@@ -132,10 +136,12 @@ scenario_references(void)
         hc_clear(&r);
         refs++;
     }
-    STEP(f, 1, refs >= 2, "the page references %d files under /assets/ "
-         "(app.js and app.css)", refs);
-    STEP(f, 2, !strstr(page.body, "src=\"http") &&
-                   !strstr(page.body, "href=\"http"),
+    STEP(f, 1, refs >= 2,
+         "the page references %d files under /assets/ "
+         "(app.js and app.css)",
+         refs);
+    STEP(f, 2,
+         !strstr(page.body, "src=\"http") && !strstr(page.body, "href=\"http"),
          "the page loads nothing from another host");
     hc_clear(&page);
     return f;
@@ -158,17 +164,18 @@ scenario_conditional(void)
         char line[128], value[96];
         snprintf(value, sizeof value, "%s%s", prefix[k], k < 3 ? etag : "");
         snprintf(line, sizeof line, "If-None-Match: %s", value);
-        struct hreq rq = {.method = "GET", .path = "/assets/app.js",
-                          .headers = {line, NULL}};
+        struct hreq rq = {
+            .method = "GET", .path = "/assets/app.js", .headers = {line, NULL}};
         hc_do(D, &rq, &r);
-        STEP(f, 0, r.status == 304 && r.len == 0 &&
-                       h_header_is(&r, "etag", etag) &&
-                       h_header_is(&r, "cache-control", "no-cache"),
+        STEP(f, 0,
+             r.status == 304 && r.len == 0 && h_header_is(&r, "etag", etag) &&
+                 h_header_is(&r, "cache-control", "no-cache"),
              "If-None-Match: %s: status %ld, %zu bytes, ETag %s", value,
              r.status, r.len, hc_header(&r, "etag"));
         hc_clear(&r);
     }
-    struct hreq other = {.method = "GET", .path = "/assets/app.js",
+    struct hreq other = {.method = "GET",
+                         .path = "/assets/app.js",
                          .headers = {"If-None-Match: \"0123\"", NULL}};
     hc_do(D, &other, &r);
     STEP(f, 1, r.status == 200 && r.len > 0,
@@ -178,8 +185,9 @@ scenario_conditional(void)
     struct hresp a, b;
     hc_get(D, "/", &a);
     hc_get(D, "/assets/index.html", &b);
-    STEP(f, 2, hc_header(&a, "etag") && h_header_is(&b, "etag",
-                                                    hc_header(&a, "etag")),
+    STEP(f, 2,
+         hc_header(&a, "etag") &&
+             h_header_is(&b, "etag", hc_header(&a, "etag")),
          "ETag of / %s, of /assets/index.html %s", hc_header(&a, "etag"),
          hc_header(&b, "etag"));
     hc_clear(&a);
@@ -217,12 +225,18 @@ static unsigned
 scenario_unknown(void)
 {
     unsigned f = 0;
-    static const char *const raw[] = {
-        "/assets/../openapi.yaml", "/assets/..%2fopenapi.yaml",
-        "/assets/%2e%2e/%2e%2e/etc/passwd", "/assets/../../etc/passwd",
-        "/assets//etc/passwd", "/assets/app.js/../app.js",
-        "/assets/.", "/assets/..", "/assets/app.js%2f",
-        "/assets/APP.JS", "/assets/main.js", "/assets/index.html/"};
+    static const char *const raw[] = {"/assets/../openapi.yaml",
+                                      "/assets/..%2fopenapi.yaml",
+                                      "/assets/%2e%2e/%2e%2e/etc/passwd",
+                                      "/assets/../../etc/passwd",
+                                      "/assets//etc/passwd",
+                                      "/assets/app.js/../app.js",
+                                      "/assets/.",
+                                      "/assets/..",
+                                      "/assets/app.js%2f",
+                                      "/assets/APP.JS",
+                                      "/assets/main.js",
+                                      "/assets/index.html/"};
     for (size_t k = 0; k < sizeof raw / sizeof raw[0]; k++) {
         int st = raw_status(raw[k]);
         STEP(f, 0, st == 404, "GET %s (raw): %d", raw[k], st);
@@ -251,13 +265,12 @@ scenario_methods(void)
     unsigned f = 0;
     static const char *const paths[] = {"/", "/assets/app.js"};
     for (int k = 0; k < 2; k++) {
-        struct hreq post = {.method = "POST", .path = paths[k],
-                            .body = "{}"};
+        struct hreq post = {.method = "POST", .path = paths[k], .body = "{}"};
         struct hresp r;
         hc_do(D, &post, &r);
-        STEP(f, 0, h_problem(&r, 405, "method-not-allowed", NULL, why,
-                             sizeof why) &&
-                       h_same_methods(hc_header(&r, "allow"), "GET, OPTIONS"),
+        STEP(f, 0,
+             h_problem(&r, 405, "method-not-allowed", NULL, why, sizeof why) &&
+                 h_same_methods(hc_header(&r, "allow"), "GET, OPTIONS"),
              "POST %s: %s; Allow %s", paths[k], why, hc_header(&r, "allow"));
         hc_clear(&r);
         struct hreq del = {.method = "DELETE", .path = paths[k]};
@@ -296,8 +309,10 @@ main(int argc, char **argv)
     CHECK(f == 0, "methods: failures 0x%x", f);
     char last[256];
     int missing = hc_missing_common_headers(last, sizeof last);
-    CHECK(missing == 0, "%d responses without X-Request-Id or the "
-          "Cache-Control of their route; last: %s", missing, last);
+    CHECK(missing == 0,
+          "%d responses without X-Request-Id or the "
+          "Cache-Control of their route; last: %s",
+          missing, last);
     CHECK(hd_alive(D), "the daemon is still running");
     CHECK(hd_sanitizer_reports(D) == 0, "no sanitizer report in the log");
     hd_destroy(D);
