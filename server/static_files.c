@@ -16,11 +16,10 @@
 #define ASSET_PREFIX "/assets/"
 #define NAME_MAX_LEN 64
 
-/* Headers of every dashboard file, name and value pairs: no sniffing, and
- * a policy that lets
- * the page load only its own scripts and styles. connect-src allows other
- * origins so that a page can talk to another daemon that lists it in
- * --cors-origins. */
+/* Headers of every dashboard file, as name, value pairs: no sniffing, and
+ * a policy that lets the page load only its own scripts and styles.
+ * connect-src allows other origins so that a page can talk to another
+ * daemon that lists it in --cors-origins. */
 static const char *const file_headers[] = {
     "X-Content-Type-Options", "nosniff", "Content-Security-Policy",
     "default-src 'self'; script-src 'self'; style-src 'self' "

@@ -61,7 +61,7 @@ function startDaemon(name, flags = []) {
     const child = spawn(path.join(BUILD, 'cfacsd'), ['--listen', '127.0.0.1:0', '--db',
         path.join(dir, 'x.db'), '--log-requests', 'off', ...flags],
     { stdio: ['ignore', 'pipe', log] });
-    daemons.push(child);
+    daemons.push({ child, log: path.join(dir, 'cfacsd.log') });
     return new Promise((resolve, reject) => {
         let out = '';
         const timer = setTimeout(() => reject(new Error(`${name}: no port in 10 s`)), 10000);
@@ -481,8 +481,8 @@ async function study(page, A) {
     `the overlaid variant ${first} plots its document's curvature`);
     await shot(page, 'dashboard-study.png');
 
-    // a large study, cancelled at once
-    const epsList = Array.from({ length: 100 }, (_, k) => (0.0005 * (1 + k / 10)).toPrecision(3));
+    // a large study (the API's most variants), cancelled at once
+    const epsList = Array.from({ length: 250 }, (_, k) => (0.0005 * (1 + k / 25)).toPrecision(3));
     await page.fill('#study-eps', epsList.join(', '));
     await page.fill('#study-seg', '0 1; 0.05 0.95; 0.1 0.9; 0.2 0.8');
     await page.click('#study-run');
@@ -493,8 +493,8 @@ async function study(page, A) {
         ['succeeded', 'failed', 'cancelled'].includes(window.cfacs.study.job.state), null,
     'the cancelled study');
     const j2 = await page.evaluate(() => window.cfacs.study.job);
-    check(j2.state === 'cancelled' && j2.progress.total === 400 && j2.progress.succeeded < 400,
-        `the 400-variant study was cancelled (${j2.state}, ${JSON.stringify(j2.progress)})`);
+    check(j2.state === 'cancelled' && j2.progress.total === 1000 && j2.progress.succeeded < 1000,
+        `the 1000-variant study was cancelled (${j2.state}, ${JSON.stringify(j2.progress)})`);
 }
 
 // Presets, reordering, removing, the slider by keyboard, a dropped file.
@@ -614,16 +614,21 @@ try {
 } catch (e) {
     check(false, `stopped: ${e.stack || e.message}`);
 }
-for (const d of daemons)
+for (const { child: d, log } of daemons) {
     if (d.exitCode === null) {
         d.kill('SIGTERM');
         await new Promise((r) => {
-            const t = setTimeout(() => { d.kill('SIGKILL'); r(); }, 5000);
+            const t = setTimeout(() => { d.kill('SIGKILL'); r(); }, 10000);
             d.on('exit', () => { clearTimeout(t); r(); });
         });
-        if (d.exitCode !== 0 && d.signalCode === null)
-            check(false, `a daemon exited with ${d.exitCode} on SIGTERM`);
     }
+    check(d.exitCode === 0, `a daemon ended with status ${d.exitCode} (signal ${d.signalCode}) ` +
+        `on SIGTERM`);
+    const text = fs.existsSync(log) ? fs.readFileSync(log, 'utf8') : '';
+    const report = /(AddressSanitizer|LeakSanitizer|runtime error)/.exec(text);
+    check(!report, `a daemon's log has a sanitizer report: ${report && text.slice(report.index,
+        report.index + 300)}`);
+}
 fs.rmSync(tmp, { recursive: true, force: true });
 console.log(`web-e2e: screenshots in ${path.relative(ROOT, ARTIFACTS) || '.'}`);
 console.log(`web-e2e: ${passed} passed, ${failed} failed`);
