@@ -79,9 +79,10 @@ function seriesOpts(s, k) {
         dash: s.dash || undefined,
         points: { show: !!s.points, size: 5 },
     };
-    if (s.points === 'only') {
+    if (s.points === 'only' || s.points === 'hollow') {
         o.paths = () => null;
-        o.points = { show: true, size: 7, fill: o.stroke };
+        o.points = { show: true, size: 7, width: 1.5,
+            fill: s.points === 'only' ? o.stroke : '#ffffff' };
     }
     return o;
 }

@@ -5,6 +5,7 @@
 
 import { $, el, fillTable, num } from './dom.js';
 import { PALETTE, chordChart } from './plots.js';
+import { jumpSeries } from './jumps.js';
 
 const UPPER = PALETTE[0];
 const LOWER = PALETTE[1];
@@ -55,6 +56,30 @@ export function drawPlots(input, result, opts) {
         }
     chordChart('change', $('#plot-change'), change, { title: 'Change (smoothed − input)',
         ylabel: 'Δy / chord', height: 200 });
+    drawJumps(input, result);
+}
+
+// One chart per surface a step treated: the jumps before and after and
+// the bounds ±|before|.
+function drawJumps(input, result) {
+    const found = result ? jumpSeries(input, result) : [];
+    for (const [surface, color] of [['upper', UPPER], ['lower', LOWER]]) {
+        const el = $(`#plot-jumps-${surface}`);
+        const j = found.find((f) => f.surface === surface);
+        if (!j) {
+            chordChart(`jumps-${surface}`, el, [], { link: false });
+            el.replaceChildren(Object.assign(document.createElement('p'), { className: 'note',
+                textContent: `No ${surface} jumps: no ${surface} step in the recipe.` }));
+            continue;
+        }
+        const bound = j.before.map(Math.abs);
+        chordChart(`jumps-${surface}`, el, [
+            { label: 'bound +|before|', color: PALETTE[6], width: 1, x: j.x, y: bound },
+            { label: 'bound −|before|', color: PALETTE[6], width: 1, x: j.x, y: bound.map((v) => -v) },
+            { label: 'before', color, points: 'hollow', x: j.x, y: j.before },
+            { label: 'after', color, points: 'only', x: j.x, y: j.after },
+        ], { title: `Third-derivative jumps, ${surface}`, ylabel: 'jump', symlog: true, height: 240 });
+    }
 }
 
 function thicknessCell(st) {

@@ -3,7 +3,8 @@
 // (Debian's /usr/bin/chromium, driven by playwright-core) against real
 // daemons (BUILD/cfacsd on free 127.0.0.1 ports, started and stopped
 // here). What the page plots is read back from its charts and compared
-// with what BUILD/cfacs computes for the same airfoil and recipe; the
+// with what BUILD/cfacs computes for the same airfoil and recipe (and its
+// third-derivative jumps checked against CFACS's bounds); the
 // downloads are compared with `cfacs smooth` byte for byte. Also: a
 // field error placed at its field, the 503 Retry-After retry, region
 // zoom on linked plots, dragging a segment, the recipe in the URL, the
@@ -268,6 +269,25 @@ async function recipeAndPlots(page) {
     `diagnostics: two rows, outcome and thickness shown (${JSON.stringify(cells)})`);
     const summary = await page.$$eval('#summary tbody tr', (rows) => rows.length);
     check(summary === 8, `geometry summary has 8 rows (${summary})`);
+
+    // the third-derivative jumps: CFACS keeps every jump within ±|jump
+    // before|, which holds for the page's jumps only if they are the
+    // core's (the spline in t = x^abar through the result's points)
+    for (const surf of ['upper', 'lower']) {
+        const j = await plotted(page, `jumps-${surf}`);
+        const b = series(j, 'bound +|before|'), a = series(j, 'after'), pre = series(j, 'before');
+        const n = doc.airfoil[surf].length;
+        if (!check(a && b && pre && a.y.length === n - 4 && b.y.length === n - 4,
+            `${surf} jumps: ${n - 4} knots plotted (${a && a.y.length})`))
+            continue;
+        const max = Math.max(...b.y);
+        const over = a.y.filter((v, i) => Math.abs(v) > b.y[i] + 1e-9 * max).length;
+        check(over === 0 && max > 0, `${surf} jumps after within their bounds (${over} outside)`);
+        check(pre.y.every((v, i) => Math.abs(v) === b.y[i]), `${surf} bounds are |jump before|`);
+        const atBound = a.y.filter((v, i) => Math.abs(Math.abs(v) - b.y[i]) <= 1e-9 * max).length;
+        check(a.y.some((v, i) => Math.abs(v - pre.y[i]) > 1e-6 * max) && atBound > 0,
+            `${surf} jumps changed, ${atBound} of ${a.y.length} at their bound`);
+    }
 
     // the three-point curvature, and the linear axis
     await page.selectOption('#kappa-kind', 'three_point');
