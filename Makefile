@@ -4,9 +4,9 @@
 # direction: core (numerics, libc + LAPACK only) <- api (JSON, files) <- cli
 # and server. Every target that compiles first runs scripts/deps.sh for the
 # packages it needs (run: compiler and libraries; test: also libcurl,
-# Node.js and Chromium; dev: clang-format), which installs the missing ones and is a
-# no-op otherwise. The targets that build do so in parallel, one job per
-# core, unless the command line says -j.
+# Node.js and Chromium; dev: clang-format), which installs the missing ones
+# and is a no-op otherwise. The targets that build do so in parallel, one
+# job per core, unless the command line says -j.
 
 BUILD      ?= build
 CC         ?= cc

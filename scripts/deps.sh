@@ -59,9 +59,9 @@ for p in "${want[@]}"; do
 done
 
 # Node.js and npm run the OpenAPI checks and the dashboard's build and
-# tests. They are looked up as commands,
-# not as packages, so that a Node.js installed another way (NodeSource's
-# nodejs package carries npm) counts as present.
+# tests. They are looked up as commands, not as packages, so that a
+# Node.js installed another way (NodeSource's nodejs package carries npm)
+# counts as present.
 if $node; then
     command -v node >/dev/null 2>&1 || missing+=(nodejs)
     command -v npm >/dev/null 2>&1 || missing+=(npm)
