@@ -68,10 +68,12 @@ export class Study {
         this.sort = { key: 'variant', dir: 1 };
         this.overlay = new Map(); // variant -> curvature series
         this.timer = null;
+        this.epoch = 0; // bumped by launch and cancel: older poll answers are dropped
     }
 
     async launch(body, stepIndex) {
         this.stop();
+        this.epoch++;
         this.stepIndex = stepIndex;
         this.rows = [];
         this.overlay.clear();
@@ -93,10 +95,16 @@ export class Study {
         if (!this.job)
             return;
         const id = this.job.id;
+        const epoch = this.epoch;
         try {
             const r = await this.api.jobResult(id);
             if (!this.job || this.job.id !== id)
                 return;
+            if (epoch !== this.epoch) {
+                // answered before a cancel: poll again for the state after it
+                this.timer = setTimeout(() => this.poll(), 0);
+                return;
+            }
             this.job = r.body.job;
             this.rows = r.body.rows;
             this.render();
@@ -113,8 +121,10 @@ export class Study {
     async cancel() {
         if (!this.job)
             return;
+        this.epoch++;
         try {
             const r = await this.api.cancelJob(this.job.id);
+            this.epoch++; // polls sent while the cancel ran may predate it
             this.job = r.body;
         } catch (e) {
             if (e.status !== 409) // already ended: the poll shows it
