@@ -5,7 +5,9 @@
 #      missing or older than package-lock.json;
 #   2. web/build.mjs --check: the committed web/dist equals a fresh build
 #      of web/src with the pinned esbuild and uPlot (one check);
-#   3. web/test/e2e.mjs: the page in headless Chromium against BUILD's
+#   3. web/test/unit.mjs: the page's number format and jump computation
+#      (against BUILD's cfacs documents and known splines);
+#   4. web/test/e2e.mjs: the page in headless Chromium against BUILD's
 #      cfacsd, compared with BUILD's cfacs (its own count of checks);
 #      screenshots in BUILD/web-e2e.
 # Usage: scripts/test-web.sh [BUILD]   (default build)
@@ -45,16 +47,24 @@ else
     failed=$((failed + 1))
 fi
 
-out=$(node web/test/e2e.mjs --build "$build" 2>&1)
-rc=$?
-printf '%s\n' "$out"
-line=$(printf '%s\n' "$out" | grep -E '^web-e2e: [0-9]+ passed, [0-9]+ failed$' | tail -n 1)
-if [ -n "$line" ]; then
-    passed=$((passed + $(printf '%s' "$line" | sed -E 's/^web-e2e: ([0-9]+) passed.*/\1/')))
-    failed=$((failed + $(printf '%s' "$line" | sed -E 's/.* ([0-9]+) failed$/\1/')))
-fi
-if [ "$rc" -ne 0 ] && { [ -z "$line" ] || [ "$rc" -gt 1 ]; }; then
-    echo "test-web: e2e.mjs exited with status $rc"
-    failed=$((failed + 1))
-fi
+# run_node NAME SCRIPT: runs web/test/SCRIPT and adds its
+# "NAME: N passed, N failed" line; a crash counts as one failure.
+run_node() {
+    local name=$1 script=$2 out rc line
+    out=$(node "web/test/$script" --build "$build" 2>&1)
+    rc=$?
+    printf '%s\n' "$out"
+    line=$(printf '%s\n' "$out" | grep -E "^$name: [0-9]+ passed, [0-9]+ failed\$" | tail -n 1)
+    if [ -n "$line" ]; then
+        passed=$((passed + $(printf '%s' "$line" | sed -E 's/^[^:]+: ([0-9]+) passed.*/\1/')))
+        failed=$((failed + $(printf '%s' "$line" | sed -E 's/.* ([0-9]+) failed$/\1/')))
+    fi
+    if [ "$rc" -ne 0 ] && { [ -z "$line" ] || [ "$rc" -gt 1 ]; }; then
+        echo "test-web: $script exited with status $rc"
+        failed=$((failed + 1))
+    fi
+}
+
+run_node web-unit unit.mjs
+run_node web-e2e e2e.mjs
 finish
