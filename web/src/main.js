@@ -87,9 +87,14 @@ function redraw() {
 
 // ------------------------------------------------------------- running
 
-function recipeChanged() {
+function updateUrl() {
+    const job = cfacs.study && cfacs.study.job ? cfacs.study.job.id : null;
     history.replaceState(null, '', location.pathname + location.search +
-        writeUrl(state.steps, state.example));
+        writeUrl(state.steps, state.example, job));
+}
+
+function recipeChanged() {
+    updateUrl();
     if ($('#auto-run').checked)
         schedule();
 }
@@ -301,6 +306,7 @@ async function runStudy() {
         name: `dashboard study of ${state.example || 'an airfoil'}` };
     try {
         await cfacs.study.launch(body, k);
+        updateUrl();
     } catch (e) {
         showError(e, '#study-error', (p) => (p.startsWith('/sweep') ? '/sweep' : p));
     }
@@ -371,6 +377,10 @@ async function start() {
     const first = url.example && EXAMPLES.some((e) => e.name === url.example) ? url.example : null;
     if (first)
         await loadExample(first);
+    if (url.job) {
+        selectTab($('#tab-study'));
+        cfacs.study.resume(url.job);
+    }
 }
 
 start();

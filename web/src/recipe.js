@@ -1,8 +1,9 @@
 // recipe.js - the recipe the page builds: a list of steps, each the JSON
 // object of openapi.yaml's RecipeStep holding only the fields the user
 // set (the daemon fills the defaults and validates everything), and its
-// round trip through the page's URL (#recipe=...&example=...), so that a
-// view can be shared and reloaded.
+// round trip through the page's URL (#recipe=...&example=...&job=...,
+// the last the trade study on screen), so that a view can be shared and
+// reloaded.
 
 export const SURFACES = ['upper', 'lower', 'le'];
 export const METHODS = ['cfacs', 'smoothing_spline', 'cdisc'];
@@ -57,8 +58,8 @@ export function recipeOf(steps) {
     return { steps: steps.map(prune) };
 }
 
-// Reads "#recipe=<json>&example=<name>" (or the same as a query string):
-// {steps, example}, each null when absent or unreadable.
+// Reads "#recipe=<json>&example=<name>&job=<id>" (or the same as a query
+// string): {steps, example, job}, each null when absent or unreadable.
 export function readUrl(loc) {
     const params = new URLSearchParams((loc.hash || '').replace(/^#/, ''));
     const query = new URLSearchParams(loc.search || '');
@@ -75,14 +76,17 @@ export function readUrl(loc) {
             steps = null;
         }
     }
-    return { steps, example: get('example') };
+    const job = get('job');
+    return { steps, example: get('example'), job: job && /^[A-Za-z0-9-]{1,64}$/.test(job) ? job : null };
 }
 
-export function writeUrl(steps, example) {
+export function writeUrl(steps, example, job) {
     const p = new URLSearchParams();
     p.set('recipe', JSON.stringify(recipeOf(steps)));
     if (example)
         p.set('example', example);
+    if (job)
+        p.set('job', job);
     return '#' + p.toString();
 }
 

@@ -77,11 +77,23 @@ export class Study {
         this.stepIndex = stepIndex;
         this.rows = [];
         this.overlay.clear();
-        this.surface = body.recipe.steps[stepIndex].surface;
+        this.surface = body.recipe.steps[stepIndex].surface === 'lower' ? 'lower' : 'upper';
         const r = await this.api.submitJob(body);
         this.job = r.body;
         $('#study-cancel').disabled = false;
         this.render();
+        this.poll();
+    }
+
+    // Follows the job id (from a shared URL): the swept step is the one
+    // the rows' parameters name.
+    resume(id) {
+        this.stop();
+        this.epoch++;
+        this.job = { id, state: 'queued', progress: { total: 0, done: 0, succeeded: 0, failed: 0 } };
+        this.rows = [];
+        this.overlay.clear();
+        this.stepIndex = null;
         this.poll();
     }
 
@@ -107,15 +119,23 @@ export class Study {
             }
             this.job = r.body.job;
             this.rows = r.body.rows;
+            if (this.stepIndex === null) {
+                const key = Object.keys((this.rows[0] || {}).parameters || {})[0] || '/steps/0/';
+                this.stepIndex = Number((/^\/steps\/(\d+)\//.exec(key) || [0, 0])[1]);
+            }
             this.render();
         } catch (e) {
             this.hooks.error(e);
+            if (e.status === 404) { // purged, or never was
+                this.job = null;
+                return;
+            }
         }
         const s = this.job && this.job.state;
-        if (s === 'queued' || s === 'running')
+        const live = s === 'queued' || s === 'running';
+        $('#study-cancel').disabled = !live;
+        if (live)
             this.timer = setTimeout(() => this.poll(), POLL_MS);
-        else
-            $('#study-cancel').disabled = true;
     }
 
     async cancel() {
@@ -144,6 +164,8 @@ export class Study {
             return;
         try {
             const r = await this.api.variant(this.job.id, variant);
+            const sw = r.body.steps[this.stepIndex];
+            this.surface = sw && sw.surface === 'lower' ? 'lower' : 'upper'; // an LE step: upper
             const c = r.body.curvature[this.surface];
             this.overlay.set(variant, { x: c.x, y: c.analytic_after });
             this.drawOverlay();

@@ -501,6 +501,17 @@ async function study(page, A) {
     `the overlaid variant ${first} plots its document's curvature`);
     await shot(page, 'dashboard-study.png');
 
+    // the URL names the study: a new page shows it again
+    const shared = await page.context().newPage();
+    await shared.goto(page.url());
+    await waitFor(shared, () => window.cfacs && window.cfacs.study.job &&
+        window.cfacs.study.job.state === 'succeeded' &&
+        document.querySelectorAll('#variants tbody tr').length === 4, null, 'the shared study');
+    check(await shared.evaluate(() => window.cfacs.study.job.id) === job.id &&
+        await shared.getAttribute('#tab-study', 'aria-selected') === 'true',
+    'the URL reopens the trade study in its tab');
+    await shared.close();
+
     // a large study (the API's most variants), cancelled at once
     const epsList = Array.from({ length: 250 }, (_, k) => (0.0005 * (1 + k / 25)).toPrecision(3));
     await page.fill('#study-eps', epsList.join(', '));
