@@ -3,10 +3,10 @@
 # Layers build as static libraries so the linker enforces the dependency
 # direction: core (numerics, libc + LAPACK only) <- api (JSON, files) <- cli
 # and server. Every target that compiles first runs scripts/deps.sh for the
-# packages it needs (run: compiler and libraries; test: also libcurl and
-# Node.js; dev: clang-format), which installs the missing ones and is a
-# no-op otherwise. The targets that build do so in parallel, one job per
-# core, unless the command line says -j.
+# packages it needs (run: compiler and libraries; test: also libcurl,
+# Node.js and Chromium; dev: clang-format), which installs the missing ones
+# and is a no-op otherwise. The targets that build do so in parallel, one
+# job per core, unless the command line says -j.
 
 BUILD      ?= build
 CC         ?= cc
@@ -52,7 +52,11 @@ API_OBJ  := $(API_SRC:%.c=$(BUILD)/%.o) $(API_CXX:%.cc=$(BUILD)/%.o)
 
 # server/: every file but main.c goes into libcfserver.a (tests link it).
 SERVER_SRC := $(filter-out server/main.c,$(wildcard server/*.c))
-SERVER_OBJ := $(SERVER_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/openapi_spec.o
+SERVER_OBJ := $(SERVER_SRC:%.c=$(BUILD)/%.o) $(BUILD)/gen/openapi_spec.o \
+              $(BUILD)/gen/web_assets.o
+# The dashboard's built files (web/README.md: committed, so that the
+# daemon builds without npm), embedded into the daemon.
+WEB_DIST := $(sort $(wildcard web/dist/*))
 
 CORE_LIB := $(BUILD)/libcfcore.a
 API_LIB  := $(BUILD)/libcfapi.a
@@ -84,7 +88,7 @@ BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw \
              $(BUILD)/bench-document $(BUILD)/bench-inproc $(BUILD)/bench-sweep
 
 .PHONY: all deps deps-run deps-test deps-dev test bench asan clean check-layers check-xreq \
-        format check-format run
+        format check-format run web
 .DEFAULT_GOAL := all
 
 all: deps-test
@@ -127,6 +131,13 @@ $(BUILD)/gen/openapi_spec.c: openapi.yaml scripts/embed.sh
 
 $(BUILD)/gen/openapi_spec.o: $(BUILD)/gen/openapi_spec.c
 	$(CC) -std=c11 $(OPT) $(SANITIZE) -c $< -o $@
+
+$(BUILD)/gen/web_assets.c: web/dist $(WEB_DIST) scripts/embed-web.sh
+	@mkdir -p $(dir $@)
+	bash scripts/embed-web.sh web/dist $@
+
+$(BUILD)/gen/web_assets.o: $(BUILD)/gen/web_assets.c server/static_files.h
+	$(CC) -std=c11 $(OPT) $(SANITIZE) -I. -c $< -o $@
 
 $(SERVER_LIB): $(SERVER_OBJ)
 	@mkdir -p $(dir $@)
@@ -194,7 +205,8 @@ run: deps-run
 	./$(BUILD)/cfacsd --db data/cfacs.db $(RUN_ROOT_FLAG) $(ARGS)
 
 # The test suite: every unit/property test program, then the reference
-# check on the shipped cases. Ends with the summed "N passed, N failed".
+# check on the shipped cases, the OpenAPI check and the dashboard's checks
+# (scripts/test-web.sh). Ends with the summed "N passed, N failed".
 test: all check-layers
 	@bash scripts/run-tests.sh $(BUILD)
 
@@ -232,6 +244,13 @@ check-layers:
 # every x-req id of openapi.yaml is cited by at least one test
 check-xreq:
 	@bash scripts/check-xreq.sh
+
+# The dashboard's bundle (web/README.md): npm ci, then esbuild from web/src
+# into web/dist, which is committed (make test checks that it equals a
+# fresh build). Needed only after editing web/src.
+.PHONY: web
+web: deps-test
+	cd web && npm ci --no-audit --no-fund --loglevel=error && node build.mjs
 
 format: deps-dev
 	clang-format -i $(CORE_SRC) $(wildcard core/*.h) $(API_SRC) $(wildcard api/*.h)

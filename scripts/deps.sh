@@ -4,8 +4,10 @@
 #         line (LAPACK, BLAS, cJSON, libmicrohttpd, SQLite, GnuTLS for
 #         token hashes and TLS)                              - make run
 #   test  run's, plus libcurl for the HTTP tests, openssl (the TLS tests
-#         make certificates and probe protocol versions with it) and
-#         Node.js with npm for the OpenAPI check              - make test
+#         make certificates and probe protocol versions with it),
+#         Node.js with npm for the OpenAPI check and the dashboard's
+#         build and browser tests, and Chromium for the latter
+#         (scripts/test-web.sh)                             - make test
 #   dev   the formatter (clang-format)                      - make format
 #   all   every group                                       - .ci/run
 # Usage: scripts/deps.sh [GROUP]... (default: all). Called by the make
@@ -26,6 +28,7 @@ run_packages=(
 test_packages=(
     libcurl4-openssl-dev
     openssl
+    chromium
 )
 dev_packages=(
     clang-format
@@ -59,9 +62,10 @@ for p in "${want[@]}"; do
     fi
 done
 
-# Node.js and npm run the OpenAPI checks. They are looked up as commands,
-# not as packages, so that a Node.js installed another way (NodeSource's
-# nodejs package carries npm) counts as present.
+# Node.js and npm run the OpenAPI checks and the dashboard's build and
+# tests. They are looked up as commands, not as packages, so that a
+# Node.js installed another way (NodeSource's nodejs package carries npm)
+# counts as present.
 if $node; then
     command -v node >/dev/null 2>&1 || missing+=(nodejs)
     command -v npm >/dev/null 2>&1 || missing+=(npm)

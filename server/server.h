@@ -75,6 +75,10 @@ struct reply {
     bool replayed;            /* Idempotent-Replayed: true */
     const char *allow;        /* Allow header (405), NULL = none */
     char www_auth[160];       /* WWW-Authenticate (401, 403), "" = none */
+    const char *cache_control; /* Cache-Control, NULL = no-store */
+    const char *etag;         /* ETag header (static), NULL = none */
+    const char *const *headers; /* more name, value pairs (static),
+                                 * NULL-ended; NULL = none */
 };
 
 struct request;

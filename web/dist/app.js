@@ -1,0 +1,761 @@
+(()=>{var rt=class extends Error{constructor(t,n,l){super(l),this.status=t,this.problem=n}get fieldErrors(){return this.problem&&Array.isArray(this.problem.errors)?this.problem.errors:[]}};function Li(e,t){return new Promise((n,l)=>{let r=setTimeout(n,e);t&&t.addEventListener("abort",()=>{clearTimeout(r),l(new DOMException("aborted","AbortError"))},{once:!0})})}function Ci(e){if(e==null)return 1;let t=Number(e);if(!Number.isFinite(t)){let n=Date.parse(e);t=Number.isFinite(n)?(n-Date.now())/1e3:1}return Math.min(30,Math.max(1,Math.ceil(t)))}var Sl=class{constructor(t,n){this.base=(t||"").replace(/\/+$/,""),this.onWait=n||(()=>{})}async request(t,n,{body:l,accept:r,headers:i,signal:a}={}){let f={method:t,headers:{...i||{}},signal:a};l!==void 0&&(f.headers["Content-Type"]="application/json",f.body=typeof l=="string"?l:JSON.stringify(l)),r&&(f.headers.Accept=r);for(let p=0;;p++){let h;try{h=await fetch(this.base+n,f)}catch(v){throw v.name==="AbortError"?v:new rt(0,null,`no answer from the daemon: ${v.message}`)}if(h.status===503&&p<4&&h.headers.has("Retry-After")){let v=Ci(h.headers.get("Retry-After"));this.onWait(v,p+1),await Li(v*1e3,a);continue}let y=h.headers.get("Content-Type")||"",g=/^application\/(problem\+)?json/.test(y),m=await h.text(),k=m;if(g&&m)try{k=JSON.parse(m)}catch(v){throw new rt(h.status,null,`bad JSON from the daemon: ${v.message}`)}if(p>0&&this.onWait(0,p),h.status>=400){let v=g&&k&&typeof k=="object"?k:null,$=v?`${v.title||"Error"}${v.detail?": "+v.detail:""}`:`HTTP ${h.status}`;throw new rt(h.status,v,$)}return{status:h.status,headers:h.headers,body:k}}}presets(){return this.request("GET","/v1/presets")}curvature(t,n){return this.request("POST","/v1/curvature",{body:{airfoil:t},signal:n})}smooth(t,n,l){return this.request("POST","/v1/smooth",{body:{airfoil:t,recipe:n},signal:l})}smoothSelig(t,n){return this.request("POST","/v1/smooth",{body:{airfoil:t,recipe:n},accept:"text/plain"})}compare(t,n,l,r){return this.request("POST","/v1/compare",{body:{airfoil:t,step:n,methods:l},signal:r})}submitJob(t){let n="dash-"+Math.random().toString(36).slice(2)+Date.now().toString(36);return this.request("POST","/v1/jobs",{body:t,headers:{"Idempotency-Key":n}})}job(t){return this.request("GET",`/v1/jobs/${encodeURIComponent(t)}`)}jobResult(t){return this.request("GET",`/v1/jobs/${encodeURIComponent(t)}/result`)}variant(t,n){return this.request("GET",`/v1/jobs/${encodeURIComponent(t)}/variants/${n}`)}cancelJob(t){return this.request("DELETE",`/v1/jobs/${encodeURIComponent(t)}`)}};function L(e,t=document){return t.querySelector(e)}function V(e,t={},...n){let l=document.createElement(e);for(let[r,i]of Object.entries(t||{}))i==null||i===!1||(r.startsWith("on")&&typeof i=="function"?l.addEventListener(r.slice(2),i):r==="dataset"?Object.assign(l.dataset,i):r in l&&typeof i!="string"?l[r]=i:l.setAttribute(r,i===!0?"":String(i)));for(let r of n.flat())r!=null&&r!==!1&&l.append(r instanceof Node?r:String(r));return l}function ze(e,t=4){if(e==null)return"–";if(typeof e!="number"||Number.isInteger(e))return String(e);let n=Math.abs(e);return n!==0&&(n<.001||n>=1e5)?e.toExponential(t-1):e.toPrecision(t)}function Xt(e,t,n,l){let r=e.querySelector("caption");e.replaceChildren(),r&&e.append(r),e.append(V("thead",{},V("tr",{},t.map(i=>V("th",{scope:"col"},i.header||i.label))))),e.append(V("tbody",{},n.map((i,a)=>V("tr",l?l(i,a):{},t.map((f,p)=>V(p===0?"th":"td",p===0?{scope:"row"}:{},f.render?f.render(i):ze(i[f.key])))))))}function el(e,t,n){let l=URL.createObjectURL(new Blob([t],{type:n})),r=V("a",{href:l,download:e});document.body.append(r),r.click(),r.remove(),setTimeout(()=>URL.revokeObjectURL(l),1e3)}function Ct(e=document){for(let t of e.querySelectorAll(".field-error"))t.textContent="";for(let t of e.querySelectorAll('[aria-invalid="true"]'))t.removeAttribute("aria-invalid")}function jr(e,t=n=>n){let n=[];for(let{pointer:l,message:r}of e){let i=t(l||""),a=null;for(;i!==null&&(a=document.querySelector(`[data-pointer="${CSS.escape(i)}"]`),!a);)i=i===""?null:i.slice(0,Math.max(0,i.lastIndexOf("/")));let f=a&&(a.querySelector(":scope > .field-error")||document.querySelector(`[data-error-for="${CSS.escape(i)}"]`));if(!f){n.push(`${l}: ${r}`);continue}f.textContent=f.textContent?`${f.textContent}; ${r}`:r;let p=a.matches("input, select, textarea")?[a]:a.querySelectorAll("input, select, textarea");for(let h of p)h.setAttribute("aria-invalid","true")}return n}var zr=` RAE 2822 AIRFOIL
+1.000000 0.000000
+0.999398 0.000128
+0.997592 0.000510
+0.994588 0.001137
+0.990393 0.002001
+0.985016 0.003092
+0.978470 0.004401
+0.970772 0.005915
+0.961940 0.007622
+0.951995 0.009508
+0.940961 0.011562
+0.928864 0.013769
+0.915735 0.016113
+0.901604 0.018580
+0.886505 0.021153
+0.870476 0.023817
+0.853553 0.026554
+0.835779 0.029347
+0.817197 0.032176
+0.797850 0.035017
+0.777785 0.037847
+0.757051 0.040641
+0.735698 0.043377
+0.713778 0.046029
+0.691342 0.048575
+0.668445 0.050993
+0.645142 0.053258
+0.621490 0.055344
+0.597545 0.057218
+0.573365 0.058845
+0.549009 0.060194
+0.524534 0.061254
+0.500000 0.062029
+0.475466 0.062530
+0.450991 0.062774
+0.426635 0.062779
+0.402455 0.062562
+0.378510 0.062133
+0.354858 0.061497
+0.331555 0.060660
+0.308658 0.059629
+0.286222 0.058414
+0.264302 0.057026
+0.242949 0.055470
+0.222215 0.053753
+0.202150 0.051885
+0.182803 0.049874
+0.164221 0.047729
+0.146447 0.045457
+0.129524 0.043071
+0.113495 0.040585
+0.098396 0.038011
+0.084265 0.035360
+0.071136 0.032644
+0.059039 0.029874
+0.048005 0.027062
+0.038060 0.024219
+0.029228 0.021348
+0.021530 0.018441
+0.014984 0.015489
+0.009607 0.012480
+0.005412 0.009416
+0.002408 0.006306
+0.000602 0.003165
+0.000000 0.000000
+0.000602 -.003160
+0.002408 -.006308
+0.005412 -.009443
+0.009607 -.012559
+0.014984 -.015649
+0.021530 -.018707
+0.029228 -.021722
+0.038060 -.024685
+0.048005 -.027586
+0.059039 -.030416
+0.071136 -.033170
+0.084265 -.035843
+0.098396 -.038431
+0.113495 -.040929
+0.129524 -.043326
+0.146447 -.045610
+0.164221 -.047773
+0.182803 -.049805
+0.202150 -.051694
+0.222215 -.053427
+0.242949 -.054994
+0.264302 -.056376
+0.286222 -.057547
+0.308658 -.058459
+0.331555 -.059046
+0.354858 -.059236
+0.378510 -.058974
+0.402455 -.058224
+0.426635 -.056979
+0.450991 -.055257
+0.475466 -.053099
+0.500000 -.050563
+0.524534 -.047719
+0.549009 -.044642
+0.573365 -.041397
+0.597545 -.038043
+0.621490 -.034631
+0.645142 -.031207
+0.668445 -.027814
+0.691342 -.024495
+0.713778 -.021289
+0.735698 -.018232
+0.757051 -.015357
+0.777785 -.012690
+0.797850 -.010244
+0.817197 -.008027
+0.835779 -.006048
+0.853553 -.004314
+0.870476 -.002829
+0.886505 -.001592
+0.901604 -.000600
+0.915735 0.000157
+0.928864 0.000694
+0.940961 0.001033
+0.951995 0.001197
+0.961940 0.001212
+0.970772 0.001112
+0.978470 0.000935
+0.985016 0.000719
+0.990393 0.000497
+0.994588 0.000296
+0.997592 0.000137
+0.999398 0.000035
+1.000000 0.000000
+`;var Ir=`NASA SC(2)-0714 AIRFOIL
+1.000000 -0.009500
+0.990000 -0.006300
+0.980000 -0.003200
+0.970000 -0.000200
+0.960000 0.002700
+0.950000 0.005600
+0.940000 0.008400
+0.930000 0.011100
+0.920000 0.013700
+0.910000 0.016200
+0.900000 0.018700
+0.890000 0.021100
+0.880000 0.023400
+0.870000 0.025600
+0.860000 0.027800
+0.850000 0.029900
+0.840000 0.031900
+0.830000 0.033900
+0.820000 0.035800
+0.810000 0.037600
+0.800000 0.039400
+0.790000 0.041100
+0.780000 0.042700
+0.770000 0.044300
+0.760000 0.045800
+0.750000 0.047300
+0.740000 0.048700
+0.730000 0.050000
+0.720000 0.051300
+0.710000 0.052500
+0.700000 0.053700
+0.690000 0.054800
+0.680000 0.055900
+0.670000 0.056900
+0.660000 0.057900
+0.650000 0.058800
+0.640000 0.059700
+0.630000 0.060500
+0.620000 0.061300
+0.610000 0.062100
+0.600000 0.062800
+0.590000 0.063500
+0.580000 0.064100
+0.570000 0.064700
+0.560000 0.065300
+0.550000 0.065800
+0.540000 0.066300
+0.530000 0.066800
+0.520000 0.067200
+0.510000 0.067600
+0.500000 0.068000
+0.490000 0.068300
+0.480000 0.068600
+0.470000 0.068900
+0.460000 0.069100
+0.450000 0.069300
+0.440000 0.069500
+0.430000 0.069600
+0.420000 0.069700
+0.410000 0.069800
+0.400000 0.069900
+0.390000 0.069900
+0.380000 0.069900
+0.370000 0.069900
+0.360000 0.069800
+0.350000 0.069700
+0.340000 0.069600
+0.330000 0.069400
+0.320000 0.069200
+0.310000 0.068900
+0.300000 0.068600
+0.290000 0.068300
+0.280000 0.067900
+0.270000 0.067500
+0.260000 0.067000
+0.250000 0.066500
+0.240000 0.066000
+0.230000 0.065400
+0.220000 0.064800
+0.210000 0.064100
+0.200000 0.063300
+0.190000 0.062500
+0.180000 0.061600
+0.170000 0.060700
+0.160000 0.059700
+0.150000 0.058600
+0.140000 0.057400
+0.130000 0.056200
+0.120000 0.054900
+0.110000 0.053500
+0.100000 0.051900
+0.090000 0.050200
+0.080000 0.048400
+0.070000 0.046300
+0.060000 0.044000
+0.050000 0.041400
+0.040000 0.038300
+0.030000 0.034600
+0.020000 0.029600
+0.010000 0.022400
+0.005000 0.016580
+0.002000 0.010770
+0.000000 0.000000
+0.002000 -0.010770
+0.005000 -0.016580
+0.010000 -0.022400
+0.020000 -0.029600
+0.030000 -0.034500
+0.040000 -0.038200
+0.050000 -0.041300
+0.060000 -0.043900
+0.070000 -0.046200
+0.080000 -0.048300
+0.090000 -0.050100
+0.100000 -0.051800
+0.110000 -0.053400
+0.120000 -0.054900
+0.130000 -0.056200
+0.140000 -0.057400
+0.150000 -0.058600
+0.160000 -0.059700
+0.170000 -0.060700
+0.180000 -0.061600
+0.190000 -0.062500
+0.200000 -0.063300
+0.210000 -0.064100
+0.220000 -0.064800
+0.230000 -0.065500
+0.240000 -0.066100
+0.250000 -0.066700
+0.260000 -0.067200
+0.270000 -0.067700
+0.280000 -0.068100
+0.290000 -0.068500
+0.300000 -0.068800
+0.310000 -0.069100
+0.320000 -0.069300
+0.330000 -0.069500
+0.340000 -0.069600
+0.350000 -0.069700
+0.360000 -0.069700
+0.370000 -0.069700
+0.380000 -0.069600
+0.390000 -0.069500
+0.400000 -0.069300
+0.410000 -0.069100
+0.420000 -0.068800
+0.430000 -0.068500
+0.440000 -0.068100
+0.450000 -0.067700
+0.460000 -0.067200
+0.470000 -0.066700
+0.480000 -0.066100
+0.490000 -0.065400
+0.500000 -0.064600
+0.510000 -0.063700
+0.520000 -0.062700
+0.530000 -0.061600
+0.540000 -0.060400
+0.550000 -0.059100
+0.560000 -0.057700
+0.570000 -0.056200
+0.580000 -0.054600
+0.590000 -0.052900
+0.600000 -0.051100
+0.610000 -0.049200
+0.620000 -0.047300
+0.630000 -0.045300
+0.640000 -0.043300
+0.650000 -0.041200
+0.660000 -0.039100
+0.670000 -0.037000
+0.680000 -0.034800
+0.690000 -0.032600
+0.700000 -0.030400
+0.710000 -0.028200
+0.720000 -0.026000
+0.730000 -0.023800
+0.740000 -0.021600
+0.750000 -0.019400
+0.760000 -0.017300
+0.770000 -0.015200
+0.780000 -0.013200
+0.790000 -0.011300
+0.800000 -0.009500
+0.810000 -0.007900
+0.820000 -0.006400
+0.830000 -0.005000
+0.840000 -0.003800
+0.850000 -0.002800
+0.860000 -0.002000
+0.870000 -0.001400
+0.880000 -0.001000
+0.890000 -0.000800
+0.900000 -0.000900
+0.910000 -0.001200
+0.920000 -0.001700
+0.930000 -0.002500
+0.940000 -0.003600
+0.950000 -0.005000
+0.960000 -0.006700
+0.970000 -0.008700
+0.980000 -0.011000
+0.990000 -0.013600
+1.000000 -0.016500
+`;var Vr=`SC(2)-0714 Supercritical airfoil (coordinates from Raymer w/ one correction)
+These coordinates are actual model coordinates, not coordinates as designed.
+From NASA TP-2890 
+1.000  -.0104
+0.99    -.0071
+0.98    -.0039
+0.97    -.0009
+0.95    .0049
+0.92    .0131
+0.9      .0181
+0.87    .0251
+0.85    .0294
+0.82    .0353
+0.800  .0389
+0.77    .0439
+0.75    .0469
+0.72    .0509
+0.7      .0533
+0.68    .0555
+0.65    .0585
+0.62    .0610
+0.6      .0625
+0.57    .0645
+0.55    .0656
+0.53    .0666
+0.50    .0678
+0.48    .0684
+0.45    .0692
+0.43    .0695
+0.4      .0697
+0.38    .0698
+0.35    .0696
+0.33    .0692
+0.3      .0685
+0.27    .0673
+0.25    .0664
+0.22    .0646
+0.2      .0632
+0.17    .0606
+0.15    .0585
+0.12    .0548
+0.1      .0518
+0.07    .0462
+0.05    .0411
+0.04    .0381
+0.03    .0343
+0.02    .0293
+0.01    .0219
+0.005  .0158
+0.002  .0095
+0.00    .00
+0.002  -.0093
+.005    -.016
+0.01    -.0221
+0.02    -.0295
+0.03    -.0344
+0.04    -.0381
+0.05    -.0412
+0.07    -.0462
+0.1      -.0517
+0.12    -.0547
+0.15    -.0585
+0.17    -.0606
+0.20    -.0633
+0.22    -.0647
+0.25    -.0666
+0.28    -.068
+0.3      -.0687
+0.32    -.0692
+0.35    -.0696
+0.37    -.0696
+0.4      -.0692
+0.42    -.0688
+0.45    -.0676
+0.48    -.0657
+0.5      -.0644
+0.53    -.0614
+0.55    -.0588
+0.58    -.0543
+0.6      -.0509
+0.63    -.0451
+0.65    -.041
+0.68    -.0346
+0.70    -.0302
+0.73    -.0235
+0.75    -.0192
+0.77    -.0150
+0.80    -.0093
+0.83    -.0048
+0.85    -.0024
+0.87    -.0013
+0.89   -.0008
+0.92    -.0016
+0.94    -.0035
+0.95    -.0049
+0.96    -.0066
+0.97    -.0085
+0.98    -.0109
+0.99    -.0137
+1.0      -.0163
+`;var Wr=` NACA 0012 AIRFOILS
+1.0000000 0.0012600
+0.9994161 0.0013419
+0.9976658 0.0015870
+0.9947532 0.0019938
+0.9906850 0.0025595
+0.9854709 0.0032804
+0.9791229 0.0041519
+0.9716559 0.0051685
+0.9630873 0.0063238
+0.9534372 0.0076108
+0.9427280 0.0090217
+0.9309849 0.0105485
+0.9182351 0.0121823
+0.9045085 0.0139143
+0.8898372 0.0157351
+0.8742554 0.0176353
+0.8577995 0.0196051
+0.8405079 0.0216347
+0.8224211 0.0237142
+0.8035813 0.0258337
+0.7840324 0.0279828
+0.7638202 0.0301515
+0.7429917 0.0323294
+0.7215958 0.0345058
+0.6996823 0.0366700
+0.6773025 0.0388109
+0.6545085 0.0409174
+0.6313537 0.0429778
+0.6078921 0.0449802
+0.5841786 0.0469124
+0.5602683 0.0487619
+0.5362174 0.0505161
+0.5120819 0.0521620
+0.4879181 0.0536866
+0.4637826 0.0550769
+0.4397317 0.0563200
+0.4158215 0.0574033
+0.3921079 0.0583145
+0.3686463 0.0590419
+0.3454915 0.0595747
+0.3226976 0.0599028
+0.3003177 0.0600172
+0.2784042 0.0599102
+0.2570083 0.0595755
+0.2361799 0.0590081
+0.2159676 0.0582048
+0.1964187 0.0571640
+0.1775789 0.0558856
+0.1594921 0.0543715
+0.1422005 0.0526251
+0.1257446 0.0506513
+0.1101628 0.0484567
+0.0954915 0.0460489
+0.0817649 0.0434371
+0.0690152 0.0406310
+0.0572720 0.0376414
+0.0465628 0.0344792
+0.0369127 0.0311559
+0.0283441 0.0276827
+0.0208771 0.0240706
+0.0145291 0.0203300
+0.0093149 0.0164706
+0.0052468 0.0125011
+0.0023342 0.0084289
+0.0005839 0.0042603
+0.0000000 0.0000000
+0.0005839 -.0042603
+0.0023342 -.0084289
+0.0052468 -.0125011
+0.0093149 -.0164706
+0.0145291 -.0203300
+0.0208771 -.0240706
+0.0283441 -.0276827
+0.0369127 -.0311559
+0.0465628 -.0344792
+0.0572720 -.0376414
+0.0690152 -.0406310
+0.0817649 -.0434371
+0.0954915 -.0460489
+0.1101628 -.0484567
+0.1257446 -.0506513
+0.1422005 -.0526251
+0.1594921 -.0543715
+0.1775789 -.0558856
+0.1964187 -.0571640
+0.2159676 -.0582048
+0.2361799 -.0590081
+0.2570083 -.0595755
+0.2784042 -.0599102
+0.3003177 -.0600172
+0.3226976 -.0599028
+0.3454915 -.0595747
+0.3686463 -.0590419
+0.3921079 -.0583145
+0.4158215 -.0574033
+0.4397317 -.0563200
+0.4637826 -.0550769
+0.4879181 -.0536866
+0.5120819 -.0521620
+0.5362174 -.0505161
+0.5602683 -.0487619
+0.5841786 -.0469124
+0.6078921 -.0449802
+0.6313537 -.0429778
+0.6545085 -.0409174
+0.6773025 -.0388109
+0.6996823 -.0366700
+0.7215958 -.0345058
+0.7429917 -.0323294
+0.7638202 -.0301515
+0.7840324 -.0279828
+0.8035813 -.0258337
+0.8224211 -.0237142
+0.8405079 -.0216347
+0.8577995 -.0196051
+0.8742554 -.0176353
+0.8898372 -.0157351
+0.9045085 -.0139143
+0.9182351 -.0121823
+0.9309849 -.0105485
+0.9427280 -.0090217
+0.9534372 -.0076108
+0.9630873 -.0063238
+0.9716559 -.0051685
+0.9791229 -.0041519
+0.9854709 -.0032804
+0.9906850 -.0025595
+0.9947532 -.0019938
+0.9976658 -.0015870
+0.9994161 -.0013419
+1.0000000 -.0012600
+`;var Hr=`CLARK Y AIRFOIL
+       61.       61.
+
+  0.000000  0.000000
+  0.000500  0.002339
+  0.001000  0.003727
+  0.002000  0.005803
+  0.004000  0.008924
+  0.008000  0.013735
+  0.012000  0.017858
+  0.020000  0.025374
+  0.030000  0.033022
+  0.040000  0.039128
+  0.050000  0.044275
+  0.060000  0.048757
+  0.080000  0.056431
+  0.100000  0.062998
+  0.120000  0.068620
+  0.140000  0.073436
+  0.160000  0.077571
+  0.180000  0.081069
+  0.200000  0.083920
+  0.220000  0.086143
+  0.240000  0.087831
+  0.260000  0.089084
+  0.280000  0.090002
+  0.300000  0.090680
+  0.320000  0.091186
+  0.340000  0.091508
+  0.360000  0.091627
+  0.380000  0.091521
+  0.400000  0.091171
+  0.420000  0.090566
+  0.440000  0.089718
+  0.460000  0.088643
+  0.480000  0.087357
+  0.500000  0.085877
+  0.520000  0.084214
+  0.540000  0.082371
+  0.560000  0.080348
+  0.580000  0.078145
+  0.600000  0.075763
+  0.620000  0.073206
+  0.640000  0.070482
+  0.660000  0.067605
+  0.680000  0.064584
+  0.700000  0.061433
+  0.720000  0.058160
+  0.740000  0.054767
+  0.760000  0.051257
+  0.780000  0.047628
+  0.800000  0.043884
+  0.820000  0.040024
+  0.840000  0.036054
+  0.860000  0.031974
+  0.880000  0.027789
+  0.900000  0.023502
+  0.920000  0.019116
+  0.940000  0.014624
+  0.960000  0.010023
+  0.970000  0.007687
+  0.980000  0.005333
+  0.990000  0.002969
+  1.000000  0.000599
+
+  0.000000  0.000000
+  0.000500 -0.004670
+  0.001000 -0.005942
+  0.002000 -0.007811
+  0.004000 -0.010513
+  0.008000 -0.014286
+  0.012000 -0.016973
+  0.020000 -0.020272
+  0.030000 -0.022606
+  0.040000 -0.024521
+  0.050000 -0.026045
+  0.060000 -0.027128
+  0.080000 -0.028459
+  0.100000 -0.029379
+  0.120000 -0.029963
+  0.140000 -0.030240
+  0.160000 -0.030255
+  0.180000 -0.030049
+  0.200000 -0.029666
+  0.220000 -0.029145
+  0.240000 -0.028518
+  0.260000 -0.027816
+  0.280000 -0.027070
+  0.300000 -0.026308
+  0.320000 -0.025556
+  0.340000 -0.024818
+  0.360000 -0.024087
+  0.380000 -0.023361
+  0.400000 -0.022634
+  0.420000 -0.021904
+  0.440000 -0.021171
+  0.460000 -0.020435
+  0.480000 -0.019699
+  0.500000 -0.018962
+  0.520000 -0.018226
+  0.540000 -0.017491
+  0.560000 -0.016757
+  0.580000 -0.016023
+  0.600000 -0.015289
+  0.620000 -0.014555
+  0.640000 -0.013821
+  0.660000 -0.013086
+  0.680000 -0.012351
+  0.700000 -0.011617
+  0.720000 -0.010882
+  0.740000 -0.010148
+  0.760000 -0.009413
+  0.780000 -0.008679
+  0.800000 -0.007944
+  0.820000 -0.007210
+  0.840000 -0.006475
+  0.860000 -0.005741
+  0.880000 -0.005006
+  0.900000 -0.004272
+  0.920000 -0.003537
+  0.940000 -0.002803
+  0.960000 -0.002068
+  0.970000 -0.001701
+  0.980000 -0.001334
+  0.990000 -0.000967
+  1.000000 -0.000599
+`;var Gr=`NACA 63-412 AIRFOIL
+       26.       26.
+
+  0.000000  0.000000
+  0.003360  0.010710
+  0.005670  0.013200
+  0.010410  0.017190
+  0.022570  0.024600
+  0.047270  0.035440
+  0.072180  0.043790
+  0.097180  0.050630
+  0.147350  0.061380
+  0.197650  0.069290
+  0.248000  0.074990
+  0.298400  0.078720
+  0.348820  0.080590
+  0.399240  0.080620
+  0.449640  0.078940
+  0.500000  0.075670
+  0.550310  0.071250
+  0.600570  0.065620
+  0.650760  0.058990
+  0.700870  0.051530
+  0.750890  0.043440
+  0.800840  0.034920
+  0.850700  0.026180
+  0.900490  0.017390
+  0.950230  0.008810
+  1.000000  0.000000
+
+  0.000000  0.000000
+  0.006640 -0.008710
+  0.009330 -0.010400
+  0.014590 -0.012910
+  0.027430 -0.017160
+  0.052730 -0.022800
+  0.077820 -0.026850
+  0.102820 -0.029950
+  0.152650 -0.034460
+  0.202350 -0.037450
+  0.252000 -0.039190
+  0.301600 -0.039840
+  0.351118 -0.039390
+  0.400760 -0.037780
+  0.450350 -0.035140
+  0.500000 -0.031640
+  0.549690 -0.027450
+  0.599430 -0.022780
+  0.649240 -0.017990
+  0.699130 -0.012650
+  0.749110 -0.007640
+  0.799160 -0.003080
+  0.849300  0.000740
+  0.899510  0.003290
+  0.949770  0.003300
+  1.000000  0.000000
+`;var vl=[{name:"rae2822.dat",label:"RAE 2822, 129 points, Selig",text:zr},{name:"sc20714.dat",label:"NASA SC(2)-0714, 205 points, noisy",text:Ir},{name:"nasasc2-0714.dat",label:"NASA SC(2)-0714 model, 97 points, noisy",text:Vr},{name:"n0012.dat",label:"NACA 0012, 131 points",text:Wr},{name:"clarky_lednicer.dat",label:"Clark Y, 122 points, Lednicer",text:Hr},{name:"naca63412_lednicer.dat",label:"NACA 63-412, 52 points, Lednicer",text:Gr}];function kl(e){if(!Number.isFinite(e))throw new RangeError(`not a finite number: ${e}`);if(e===0)return Object.is(e,-0)?"-0":"0";let t=e<0?"-":"",[n,l]=Math.abs(e).toExponential().split("e"),r=n.replace(".",""),i=Number(l);if(i>=-5&&i<=15)return i<0?t+"0."+"0".repeat(-i-1)+r:r.length<=i+1?t+r+"0".repeat(i+1-r.length):t+r.slice(0,i+1)+"."+r.slice(i+1);let a=Math.abs(i)<10?"0"+Math.abs(i):String(Math.abs(i)),f=r.length>1?r[0]+"."+r.slice(1):r;return`${t}${f}e${i<0?"-":"+"}${a}`}function Ur(e,t){let n=e.airfoil,l=[];t&&l.push(t+`
+`),l.push(`${n.upper.length}. ${n.lower.length}.
+
+`);for(let[r,i]of n.upper)l.push(`${kl(r)} ${kl(i)}
+`);l.push(`
+`);for(let[r,i]of n.lower)l.push(`${kl(r)} ${kl(i)}
+`);return l.join("")}function _l(e){return e==null?"-":typeof e=="number"?Number.isInteger(e)?String(e):e.toPrecision(4):String(e).replace(/\|/g,"\\|")}function qr(e,t){let n=e.summary,l=[`# CFACS smoothing report: ${e.airfoil.name||"(unnamed airfoil)"}`,"","Recipe:","","```json",JSON.stringify(t,null,2),"```","","## Steps","","| # | surface | method | outcome | epsilon target | epsilon achieved | theta | n0 | max change | roughness before | roughness after | extrema before | extrema after |","|---|---|---|---|---|---|---|---|---|---|---|---|---|"];(e.steps||[]).forEach((r,i)=>{l.push("| "+[i,r.surface,r.method,r.outcome,r.epsilon_target,r.epsilon_achieved,r.theta,r.n0,r.max_abs_change,r.roughness_before,r.roughness_after,r.curvature_extrema_before,r.curvature_extrema_after].map(_l).join(" | ")+" |")}),l.push("","## Geometry","","| | before | after |","|---|---|---|");for(let r of["max_thickness","max_thickness_x","max_camber","max_camber_x","le_radius","te_thickness","te_angle_deg","area"])l.push(`| ${r} | ${_l(n.before[r])} | ${_l(n.after[r])} |`);if(l.push("",`Largest point displacement: ${_l(n.max_abs_change)} (chords).`,""),e.warnings.length){l.push("## Warnings","");for(let r of e.warnings)l.push(`- ${r}`);l.push("")}return l.join(`
+`)}var Fi="uplot",ji="u-hz",zi="u-vt",Ii="u-title",Vi="u-wrap",Wi="u-under",Hi="u-over",Gi="u-axis",it="u-off",Ui="u-select",qi="u-cursor-x",Bi="u-cursor-y",Yi="u-cursor-pt",Ji="u-legend",Ki="u-live",Zi="u-inline",Qi="u-series",Xi="u-marker",Br="u-label",ea="u-value",ll="width",nl="height";var Yr="bottom",Pt="left",mn="right",Rn="#000",Jr=Rn+"0",gn="mousemove",Kr="mousedown",bn="mouseup",Zr="mouseenter",Qr="mouseleave",Xr="dblclick",ta="resize",la="scroll",eo="change",Ll="dppxchange",$n="--",jt=typeof window<"u",vn=jt?document:null,$t=jt?window:null,na=jt?navigator:null,ae,El;function kn(){let e=devicePixelRatio;ae!=e&&(ae=e,El&&En(eo,El,kn),El=matchMedia(`(min-resolution: ${ae-.001}dppx) and (max-resolution: ${ae+.001}dppx)`),at(eo,El,kn),$t.dispatchEvent(new CustomEvent(Ll)))}function o0(e,t){if(t!=null){let n=e.classList;!n.contains(t)&&n.add(t)}}function _n(e,t){let n=e.classList;n.contains(t)&&n.remove(t)}function xe(e,t,n){e.style[t]=n+"px"}function S0(e,t,n,l){let r=vn.createElement(e);return t!=null&&o0(r,t),n?.insertBefore(r,l),r}function h0(e,t){return S0("div",e,t)}var to=new WeakMap;function P0(e,t,n,l,r){let i="translate("+t+"px,"+n+"px)",a=to.get(e);i!=a&&(e.style.transform=i,to.set(e,i),t<0||n<0||t>l||n>r?o0(e,it):_n(e,it))}var lo=new WeakMap;function no(e,t,n){let l=t+n,r=lo.get(e);l!=r&&(lo.set(e,l),e.style.background=t,e.style.borderColor=n)}var ro=new WeakMap;function oo(e,t,n,l){let r=t+""+n,i=ro.get(e);r!=i&&(ro.set(e,r),e.style.height=n+"px",e.style.width=t+"px",e.style.marginLeft=l?-t/2+"px":0,e.style.marginTop=l?-n/2+"px":0)}var Dn={passive:!0},ra={...Dn,capture:!0};function at(e,t,n,l){t.addEventListener(e,n,l?ra:Dn)}function En(e,t,n,l){t.removeEventListener(e,n,Dn)}jt&&kn();function v0(e,t,n,l){let r;n=n||0,l=l||t.length-1;let i=l<=2147483647;for(;l-n>1;)r=i?n+l>>1:s0((n+l)/2),t[r]<e?n=r:l=r;return e-t[n]<=t[l]-e?n:l}function Do(e){return(n,l,r)=>{let i=-1,a=-1;for(let f=l;f<=r;f++)if(e(n[f])){i=f;break}for(let f=r;f>=l;f--)if(e(n[f])){a=f;break}return[i,a]}}var Oo=e=>e!=null,No=e=>e!=null&&e>0,Rl=Do(Oo),oa=Do(No);function sa(e,t,n,l=0,r=!1){let i=r?oa:Rl,a=r?No:Oo;[t,n]=i(e,t,n);let f=e[t],p=e[t];if(t>-1)if(l==1)f=e[t],p=e[n];else if(l==-1)f=e[n],p=e[t];else for(let h=t;h<=n;h++){let y=e[h];a(y)&&(y<f?f=y:y>p&&(p=y))}return[f??de,p??-de]}function $l(e,t,n,l){let r=ao(e),i=ao(t);e==t&&(r==-1?(e*=n,t/=n):(e/=n,t*=n));let a=n==10?F0:Fo,f=r==1?s0:m0,p=i==1?m0:s0,h=f(a(Pe(e))),y=p(a(Pe(t))),g=Dt(n,h),m=Dt(n,y);return n==10&&(h<0&&(g=he(g,-h)),y<0&&(m=he(m,-y))),l||n==2?(e=g*r,t=m*i):(e=Vo(e,g),t=Dl(t,m)),[e,t]}function On(e,t,n,l){let r=$l(e,t,n,l);return e==0&&(r[0]=0),t==0&&(r[1]=0),r}var Nn=.1,so={mode:3,pad:Nn},ol={pad:0,soft:null,mode:0},ia={min:ol,max:ol};function Cl(e,t,n,l){return Ol(n)?io(e,t,n):(ol.pad=n,ol.soft=l?0:null,ol.mode=l?3:0,io(e,t,ia))}function se(e,t){return e??t}function aa(e,t,n){for(t=se(t,0),n=se(n,e.length-1);t<=n;){if(e[t]!=null)return!0;t++}return!1}function io(e,t,n){let l=n.min,r=n.max,i=se(l.pad,0),a=se(r.pad,0),f=se(l.hard,-de),p=se(r.hard,de),h=se(l.soft,de),y=se(r.soft,-de),g=se(l.mode,0),m=se(r.mode,0),k=t-e,v=F0(k),$=Ye(Pe(e),Pe(t)),W=F0($),G=Pe(W-v);(k<1e-24||G>10)&&(k=0,(e==0||t==0)&&(k=1e-24,g==2&&h!=de&&(i=0),m==2&&y!=-de&&(a=0)));let _=k||$||1e3,I=F0(_),E=Dt(10,s0(I)),Z=_*(k==0?e==0?.1:1:i),R=he(Vo(e-Z,E/10),24),Q=e>=h&&(g==1||g==3&&R<=h||g==2&&R>=h)?h:de,Y=Ye(f,R<Q&&e>=Q?Q:k0(Q,R)),te=_*(k==0?t==0?.1:1:a),B=he(Dl(t+te,E/10),24),A=t<=y&&(m==1||m==3&&B>=y||m==2&&B<=y)?y:-de,K=k0(p,B>A&&t<=A?A:Ye(A,B));return Y==K&&Y==0&&(K=100),[Y,K]}var ca=new Intl.NumberFormat(jt?na.language:"en-US"),Fn=e=>ca.format(e),i0=Math,Ml=i0.PI,Pe=i0.abs,s0=i0.floor,Ce=i0.round,m0=i0.ceil,k0=i0.min,Ye=i0.max,Dt=i0.pow,ao=i0.sign,F0=i0.log10,Fo=i0.log2,ua=(e,t=1)=>i0.sinh(e)*t,yn=(e,t=1)=>i0.asinh(e/t),de=1/0;function co(e){return(F0((e^e>>31)-(e>>31))|0)+1}function An(e,t,n){return k0(Ye(e,t),n)}function jo(e){return typeof e=="function"}function le(e){return jo(e)?e:()=>e}var fa=()=>{},zo=e=>e,Io=(e,t)=>t,pa=e=>null,uo=e=>!0,fo=(e,t)=>e==t,da=/\.\d*?(?=9{6,}|0{6,})/gm,ct=e=>{if(Ho(e)||q0.has(e))return e;let t=`${e}`,n=t.match(da);if(n==null)return e;let l=n[0].length-1;if(t.indexOf("e-")!=-1){let[r,i]=t.split("e");return+`${ct(r)}e${i}`}return he(e,l)};function ot(e,t){return ct(he(ct(e/t))*t)}function Dl(e,t){return ct(m0(ct(e/t))*t)}function Vo(e,t){return ct(s0(ct(e/t))*t)}function he(e,t=0){if(Ho(e))return e;let n=10**t,l=e*n*(1+Number.EPSILON);return Ce(l)/n}var q0=new Map;function Wo(e){return((""+e).split(".")[1]||"").length}function il(e,t,n,l){let r=[],i=l.map(Wo);for(let a=t;a<n;a++){let f=Pe(a),p=he(Dt(e,a),f);for(let h=0;h<l.length;h++){let y=e==10?+`${l[h]}e${a}`:l[h]*p,g=(a>=0?0:f)+(a>=i[h]?0:i[h]),m=e==10?y:he(y,g);r.push(m),q0.set(m,g)}}return r}var sl={},jn=[],Ot=[null,null],U0=Array.isArray,Ho=Number.isInteger,ha=e=>e===void 0;function po(e){return typeof e=="string"}function Ol(e){let t=!1;if(e!=null){let n=e.constructor;t=n==null||n==Object}return t}function ma(e){return e!=null&&typeof e=="object"}var ga=Object.getPrototypeOf(Uint8Array),Go="__proto__";function Nt(e,t=Ol){let n;if(U0(e)){let l=e.find(r=>r!=null);if(U0(l)||t(l)){n=Array(e.length);for(let r=0;r<e.length;r++)n[r]=Nt(e[r],t)}else n=e.slice()}else if(e instanceof ga)n=e.slice();else if(t(e)){n={};for(let l in e)l!=Go&&(n[l]=Nt(e[l],t))}else n=e;return n}function Te(e){let t=arguments;for(let n=1;n<t.length;n++){let l=t[n];for(let r in l)r!=Go&&(Ol(e[r])?Te(e[r],Nt(l[r])):e[r]=Nt(l[r]))}return e}var ba=0,ya=1,xa=2;function wa(e,t,n){for(let l=0,r,i=-1;l<t.length;l++){let a=t[l];if(a>i){for(r=a-1;r>=0&&e[r]==null;)e[r--]=null;for(r=a+1;r<n&&e[r]==null;)e[i=r++]=null}}}function Sa(e,t){if(_a(e)){let a=e[0].slice();for(let f=1;f<e.length;f++)a.push(...e[f].slice(1));return Ea(a[0])||(a=ka(a)),a}let n=new Set;for(let a=0;a<e.length;a++){let p=e[a][0],h=p.length;for(let y=0;y<h;y++)n.add(p[y])}let l=[Array.from(n).sort((a,f)=>a-f)],r=l[0].length,i=new Map;for(let a=0;a<r;a++)i.set(l[0][a],a);for(let a=0;a<e.length;a++){let f=e[a],p=f[0];for(let h=1;h<f.length;h++){let y=f[h],g=Array(r).fill(void 0),m=t?t[a][h]:ya,k=[];for(let v=0;v<y.length;v++){let $=y[v],W=i.get(p[v]);$===null?m!=ba&&(g[W]=$,m==xa&&k.push(W)):g[W]=$}wa(g,k,r),l.push(g)}}return l}var va=typeof queueMicrotask>"u"?e=>Promise.resolve().then(e):queueMicrotask;function ka(e){let t=e[0],n=t.length,l=Array(n);for(let i=0;i<l.length;i++)l[i]=i;l.sort((i,a)=>t[i]-t[a]);let r=[];for(let i=0;i<e.length;i++){let a=e[i],f=Array(n);for(let p=0;p<n;p++)f[p]=a[l[p]];r.push(f)}return r}function _a(e){let t=e[0][0],n=t.length;for(let l=1;l<e.length;l++){let r=e[l][0];if(r.length!=n)return!1;if(r!=t){for(let i=0;i<n;i++)if(r[i]!=t[i])return!1}}return!0}function Ea(e,t=100){let n=e.length;if(n<=1)return!0;let l=0,r=n-1;for(;l<=r&&e[l]==null;)l++;for(;r>=l&&e[r]==null;)r--;if(r<=l)return!0;let i=Ye(1,s0((r-l+1)/t));for(let a=e[l],f=l+i;f<=r;f+=i){let p=e[f];if(p!=null){if(p<=a)return!1;a=p}}return!0}var Uo=["January","February","March","April","May","June","July","August","September","October","November","December"],qo=["Sunday","Monday","Tuesday","Wednesday","Thursday","Friday","Saturday"];function Bo(e){return e.slice(0,3)}var Aa=qo.map(Bo),Ta=Uo.map(Bo),Ma={MMMM:Uo,MMM:Ta,WWWW:qo,WWW:Aa};function tl(e){return(e<10?"0":"")+e}function La(e){return(e<10?"00":e<100?"0":"")+e}var Ca={YYYY:e=>e.getFullYear(),YY:e=>(e.getFullYear()+"").slice(2),MMMM:(e,t)=>t.MMMM[e.getMonth()],MMM:(e,t)=>t.MMM[e.getMonth()],MM:e=>tl(e.getMonth()+1),M:e=>e.getMonth()+1,DD:e=>tl(e.getDate()),D:e=>e.getDate(),WWWW:(e,t)=>t.WWWW[e.getDay()],WWW:(e,t)=>t.WWW[e.getDay()],HH:e=>tl(e.getHours()),H:e=>e.getHours(),h:e=>{let t=e.getHours();return t==0?12:t>12?t-12:t},AA:e=>e.getHours()>=12?"PM":"AM",aa:e=>e.getHours()>=12?"pm":"am",a:e=>e.getHours()>=12?"p":"a",mm:e=>tl(e.getMinutes()),m:e=>e.getMinutes(),ss:e=>tl(e.getSeconds()),s:e=>e.getSeconds(),fff:e=>La(e.getMilliseconds())};function zn(e,t){t=t||Ma;let n=[],l=/\{([a-z]+)\}|[^{]+/gi,r;for(;r=l.exec(e);)n.push(r[0][0]=="{"?Ca[r[1]]:r[0]);return i=>{let a="";for(let f=0;f<n.length;f++)a+=typeof n[f]=="string"?n[f]:n[f](i,t);return a}}var Pa=new Intl.DateTimeFormat().resolvedOptions().timeZone;function Ra(e,t){let n;return t=="UTC"||t=="Etc/UTC"?n=new Date(+e+e.getTimezoneOffset()*6e4):t==Pa?n=e:(n=new Date(e.toLocaleString("en-US",{timeZone:t})),n.setMilliseconds(e.getMilliseconds())),n}var Yo=e=>e%1==0,Pl=[1,2,2.5,5],$a=il(10,-32,0,Pl),Jo=il(10,0,32,Pl),Da=Jo.filter(Yo),st=$a.concat(Jo),In=`
+`,Ko="{YYYY}",ho=In+Ko,Zo="{M}/{D}",rl=In+Zo,Al=rl+"/{YY}",Qo="{aa}",Oa="{h}:{mm}",Rt=Oa+Qo,mo=In+Rt,go=":{ss}",ue=null;function Xo(e){let t=e*1e3,n=t*60,l=n*60,r=l*24,i=r*30,a=r*365,p=(e==1?il(10,0,3,Pl).filter(Yo):il(10,-3,0,Pl)).concat([t,t*5,t*10,t*15,t*30,n,n*5,n*10,n*15,n*30,l,l*2,l*3,l*4,l*6,l*8,l*12,r,r*2,r*3,r*4,r*5,r*6,r*7,r*8,r*9,r*10,r*15,i,i*2,i*3,i*4,i*6,a,a*2,a*5,a*10,a*25,a*50,a*100]),h=[[a,Ko,ue,ue,ue,ue,ue,ue,1],[r*28,"{MMM}",ho,ue,ue,ue,ue,ue,1],[r,Zo,ho,ue,ue,ue,ue,ue,1],[l,"{h}"+Qo,Al,ue,rl,ue,ue,ue,1],[n,Rt,Al,ue,rl,ue,ue,ue,1],[t,go,Al+" "+Rt,ue,rl+" "+Rt,ue,mo,ue,1],[e,go+".{fff}",Al+" "+Rt,ue,rl+" "+Rt,ue,mo,ue,1]];function y(g){return(m,k,v,$,W,G)=>{let _=[],I=W>=a,E=W>=i&&W<a,Z=g(v),R=he(Z*e,3),Q=xn(Z.getFullYear(),I?0:Z.getMonth(),E||I?1:Z.getDate()),Y=he(Q*e,3);if(E||I){let te=E?W/i:0,B=I?W/a:0,A=R==Y?R:he(xn(Q.getFullYear()+B,Q.getMonth()+te,1)*e,3),K=new Date(Ce(A/e)),O=K.getFullYear(),U=K.getMonth();for(let z=0;A<=$;z++){let ne=xn(O+B*z,U+te*z,1),j=ne-g(he(ne*e,3));A=he((+ne+j)*e,3),A<=$&&_.push(A)}}else{let te=W>=r?r:W,B=s0(v)-s0(R),A=Y+B+Dl(R-Y,te);_.push(A);let K=g(A),O=K.getHours()+K.getMinutes()/n+K.getSeconds()/l,U=W/l,z=m.axes[k]._space,ne=G/z;for(;A=he(A+W,e==1?0:3),!(A>$);)if(U>1){let j=s0(he(O+U,6))%24,re=g(A).getHours()-j;re>1&&(re=-1),A-=re*l,O=(O+U)%24;let fe=_[_.length-1];he((A-fe)/W,3)*ne>=.7&&_.push(A)}else _.push(A)}return _}}return[p,h,y]}var[Na,Fa,ja]=Xo(1),[za,Ia,Va]=Xo(.001);il(2,-53,53,[1]);function bo(e,t){return e.map(n=>n.map((l,r)=>r==0||r==8||l==null?l:t(r==1||n[8]==0?l:n[1]+l)))}function yo(e,t){return(n,l,r,i,a)=>{let f=t.find(v=>a>=v[0])||t[t.length-1],p,h,y,g,m,k;return l.map(v=>{let $=e(v),W=$.getFullYear(),G=$.getMonth(),_=$.getDate(),I=$.getHours(),E=$.getMinutes(),Z=$.getSeconds(),R=W!=p&&f[2]||G!=h&&f[3]||_!=y&&f[4]||I!=g&&f[5]||E!=m&&f[6]||Z!=k&&f[7]||f[1];return p=W,h=G,y=_,g=I,m=E,k=Z,R($)})}}function Wa(e,t){let n=zn(t);return(l,r,i,a,f)=>r.map(p=>n(e(p)))}function xn(e,t,n){return new Date(e,t,n)}function xo(e,t){return t(e)}var Ha="{YYYY}-{MM}-{DD} {h}:{mm}{aa}";function wo(e,t){return(n,l,r,i)=>i==null?$n:t(e(l))}function Ga(e,t){let n=e.series[t];return n.width?n.stroke(e,t):n.points.width?n.points.stroke(e,t):null}function Ua(e,t){return e.series[t].fill(e,t)}var qa={show:!0,live:!0,isolate:!1,mount:fa,markers:{show:!0,width:2,stroke:Ga,fill:Ua,dash:"solid"},idx:null,idxs:null,values:[]};function Ba(e,t){let n=e.cursor.points,l=h0(),r=n.size(e,t);xe(l,ll,r),xe(l,nl,r);let i=r/-2;xe(l,"marginLeft",i),xe(l,"marginTop",i);let a=n.width(e,t,r);return a&&xe(l,"borderWidth",a),l}function Ya(e,t){let n=e.series[t].points;return n._fill||n._stroke}function Ja(e,t){let n=e.series[t].points;return n._stroke||n._fill}function Ka(e,t){return e.series[t].points.size}var wn=[0,0];function Za(e,t,n){return wn[0]=t,wn[1]=n,wn}function Tl(e,t,n,l=!0){return r=>{r.button==0&&(!l||r.target==t)&&n(r)}}function Sn(e,t,n,l=!0){return r=>{(!l||r.target==t)&&n(r)}}var Qa={show:!0,x:!0,y:!0,lock:!1,move:Za,points:{one:!1,show:Ba,size:Ka,width:0,stroke:Ja,fill:Ya},bind:{mousedown:Tl,mouseup:Tl,click:Tl,dblclick:Tl,mousemove:Sn,mouseleave:Sn,mouseenter:Sn},drag:{setScale:!0,x:!0,y:!1,dist:0,uni:null,click:(e,t)=>{t.stopPropagation(),t.stopImmediatePropagation()},_x:!1,_y:!1},focus:{dist:(e,t,n,l,r)=>l-r,prox:-1,bias:0},hover:{skip:[void 0],prox:null,bias:0},left:-10,top:-10,idx:null,dataIdx:null,idxs:null,event:null},es={show:!0,stroke:"rgba(0,0,0,0.07)",width:2},Vn=Te({},es,{filter:Io}),ts=Te({},Vn,{size:10}),ls=Te({},es,{show:!1}),Wn='12px system-ui, -apple-system, "Segoe UI", Roboto, "Helvetica Neue", Arial, "Noto Sans", sans-serif, "Apple Color Emoji", "Segoe UI Emoji", "Segoe UI Symbol", "Noto Color Emoji"',ns="bold "+Wn,rs=1.5,So={show:!0,scale:"x",stroke:Rn,space:50,gap:5,alignTo:1,size:50,labelGap:0,labelSize:30,labelFont:ns,side:2,grid:Vn,ticks:ts,border:ls,font:Wn,lineGap:rs,rotate:0},Xa="Value",ec="Time",vo={show:!0,scale:"x",auto:!1,sorted:1,min:de,max:-de,idxs:[]};function tc(e,t,n,l,r){return t.map(i=>i==null?"":Fn(i))}function lc(e,t,n,l,r,i,a){let f=[],p=q0.get(r)||0;n=a?n:he(Dl(n,r),p);for(let h=n;h<=l;h=he(h+r,p))f.push(Object.is(h,-0)?0:h);return f}function Tn(e,t,n,l,r,i,a){let f=[],p=e.scales[e.axes[t].scale].log,h=p==10?F0:Fo,y=s0(h(n));r=Dt(p,y),p==10&&(r=st[v0(r,st)]);let g=n,m=r*p;p==10&&(m=st[v0(m,st)]);do f.push(g),g=g+r,p==10&&!q0.has(g)&&(g=he(g,q0.get(r))),g>=m&&(r=g,m=r*p,p==10&&(m=st[v0(m,st)]));while(g<=l);return f}function nc(e,t,n,l,r,i,a){let p=e.scales[e.axes[t].scale].asinh,h=l>p?Tn(e,t,Ye(p,n),l,r):[p],y=l>=0&&n<=0?[0]:[];return(n<-p?Tn(e,t,Ye(p,-l),-n,r):[p]).reverse().map(m=>-m).concat(y,h)}var os=/./,rc=/[12357]/,oc=/[125]/,ko=/1/,Mn=(e,t,n,l)=>e.map((r,i)=>t==4&&r==0||i%l==0&&n.test(r.toExponential()[r<0?1:0])?r:null);function sc(e,t,n,l,r){let i=e.axes[n],a=i.scale,f=e.scales[a],p=e.valToPos,h=i._space,y=p(10,a),g=p(9,a)-y>=h?os:p(7,a)-y>=h?rc:p(5,a)-y>=h?oc:ko;if(g==ko){let m=Pe(p(1,a)-y);if(m<h)return Mn(t.slice().reverse(),f.distr,g,m0(h/m)).reverse()}return Mn(t,f.distr,g,1)}function ic(e,t,n,l,r){let i=e.axes[n],a=i.scale,f=i._space,p=e.valToPos,h=Pe(p(1,a)-p(2,a));return h<f?Mn(t.slice().reverse(),3,os,m0(f/h)).reverse():t}function ac(e,t,n,l){return l==null?$n:t==null?"":Fn(t)}var _o={show:!0,scale:"y",stroke:Rn,space:30,gap:5,alignTo:1,size:50,labelGap:0,labelSize:30,labelFont:ns,side:3,grid:Vn,ticks:ts,border:ls,font:Wn,lineGap:rs,rotate:0};function cc(e,t){let n=3+(e||1)*2;return he(n*t,3)}function uc(e,t){let{scale:n,idxs:l}=e.series[0],r=e._data[0],i=e.valToPos(r[l[0]],n,!0),a=e.valToPos(r[l[1]],n,!0),f=Pe(a-i),p=e.series[t],h=f/(p.points.space*ae);return l[1]-l[0]<=h}var Eo={scale:null,auto:!0,sorted:0,min:de,max:-de},ss=(e,t,n,l,r)=>r,Ao={show:!0,auto:!0,sorted:0,gaps:ss,alpha:1,facets:[Te({},Eo,{scale:"x"}),Te({},Eo,{scale:"y"})]},To={scale:"y",auto:!0,sorted:0,show:!0,spanGaps:!1,gaps:ss,alpha:1,points:{show:uc,filter:null},values:null,min:de,max:-de,idxs:[],path:null,clip:null};function fc(e,t,n,l,r){return n/10}var is={time:!0,auto:!0,distr:1,log:10,asinh:1,min:null,max:null,dir:1,ori:0},pc=Te({},is,{time:!1,ori:1}),Mo={};function as(e,t){let n=Mo[e];return n||(n={key:e,plots:[],sub(l){n.plots.push(l)},unsub(l){n.plots=n.plots.filter(r=>r!=l)},pub(l,r,i,a,f,p,h){for(let y=0;y<n.plots.length;y++)n.plots[y]!=r&&n.plots[y].pub(l,r,i,a,f,p,h)}},e!=null&&(Mo[e]=n)),n}var Ft=1,Ln=2;function ut(e,t,n){let l=e.mode,r=e.series[t],i=l==2?e._data[t]:e._data,a=e.scales,f=e.bbox,p=i[0],h=l==2?i[1]:i[t],y=l==2?a[r.facets[0].scale]:a[e.series[0].scale],g=l==2?a[r.facets[1].scale]:a[r.scale],m=f.left,k=f.top,v=f.width,$=f.height,W=e.valToPosH,G=e.valToPosV;return y.ori==0?n(r,p,h,y,g,W,G,m,k,v,$,Fl,zt,zl,us,ps):n(r,p,h,y,g,G,W,k,m,$,v,jl,It,Un,fs,ds)}function Hn(e,t){let n=0,l=0,r=se(e.bands,jn);for(let i=0;i<r.length;i++){let a=r[i];a.series[0]==t?n=a.dir:a.series[1]==t&&(a.dir==1?l|=1:l|=2)}return[n,l==1?-1:l==2?1:l==3?2:0]}function dc(e,t,n,l,r){let i=e.mode,a=e.series[t],f=i==2?a.facets[1].scale:a.scale,p=e.scales[f];return r==-1?p.min:r==1?p.max:p.distr==3?p.dir==1?p.min:p.max:0}function j0(e,t,n,l,r,i){return ut(e,t,(a,f,p,h,y,g,m,k,v,$,W)=>{let G=a.pxRound,_=h.dir*(h.ori==0?1:-1),I=h.ori==0?zt:It,E,Z;_==1?(E=n,Z=l):(E=l,Z=n);let R=G(g(f[E],h,$,k)),Q=G(m(p[E],y,W,v)),Y=G(g(f[Z],h,$,k)),te=G(m(i==1?y.max:y.min,y,W,v)),B=new Path2D(r);return I(B,Y,te),I(B,R,te),I(B,R,Q),B})}function Nl(e,t,n,l,r,i){let a=null;if(e.length>0){a=new Path2D;let f=t==0?zl:Un,p=n;for(let g=0;g<e.length;g++){let m=e[g];if(m[1]>m[0]){let k=m[0]-p;k>0&&f(a,p,l,k,l+i),p=m[1]}}let h=n+r-p,y=10;h>0&&f(a,p,l-y/2,h,l+i+y)}return a}function hc(e,t,n){let l=e[e.length-1];l&&l[0]==t?l[1]=n:e.push([t,n])}function Gn(e,t,n,l,r,i,a){let f=[],p=e.length;for(let h=r==1?n:l;h>=n&&h<=l;h+=r)if(t[h]===null){let g=h,m=h;if(r==1)for(;++h<=l&&t[h]===null;)m=h;else for(;--h>=n&&t[h]===null;)m=h;let k=i(e[g]),v=m==g?k:i(e[m]),$=g-r;k=a<=0&&$>=0&&$<p?i(e[$]):k;let G=m+r;v=a>=0&&G>=0&&G<p?i(e[G]):v,v>=k&&f.push([k,v])}return f}function Lo(e){return e==0?zo:e==1?Ce:t=>ot(t,e)}function cs(e){let t=e==0?Fl:jl,n=e==0?(r,i,a,f,p,h)=>{r.arcTo(i,a,f,p,h)}:(r,i,a,f,p,h)=>{r.arcTo(a,i,p,f,h)},l=e==0?(r,i,a,f,p)=>{r.rect(i,a,f,p)}:(r,i,a,f,p)=>{r.rect(a,i,p,f)};return(r,i,a,f,p,h=0,y=0)=>{h==0&&y==0?l(r,i,a,f,p):(h=k0(h,f/2,p/2),y=k0(y,f/2,p/2),t(r,i+h,a),n(r,i+f,a,i+f,a+p,h),n(r,i+f,a+p,i,a+p,y),n(r,i,a+p,i,a,y),n(r,i,a,i+f,a,h),r.closePath())}}var Fl=(e,t,n)=>{e.moveTo(t,n)},jl=(e,t,n)=>{e.moveTo(n,t)},zt=(e,t,n)=>{e.lineTo(t,n)},It=(e,t,n)=>{e.lineTo(n,t)},zl=cs(0),Un=cs(1),us=(e,t,n,l,r,i)=>{e.arc(t,n,l,r,i)},fs=(e,t,n,l,r,i)=>{e.arc(n,t,l,r,i)},ps=(e,t,n,l,r,i,a)=>{e.bezierCurveTo(t,n,l,r,i,a)},ds=(e,t,n,l,r,i,a)=>{e.bezierCurveTo(n,t,r,l,a,i)};function hs(e){return(t,n,l,r,i)=>ut(t,n,(a,f,p,h,y,g,m,k,v,$,W)=>{let{pxRound:G,points:_}=a,I,E;h.ori==0?(I=Fl,E=us):(I=jl,E=fs);let Z=he(_.width*ae,3),R=(_.size-_.width)/2*ae,Q=he(R*2,3),Y=new Path2D,te=new Path2D,{left:B,top:A,width:K,height:O}=t.bbox;zl(te,B-Q,A-Q,K+Q*2,O+Q*2);let U=z=>{if(p[z]!=null){let ne=G(g(f[z],h,$,k)),j=G(m(p[z],y,W,v));I(Y,ne+R,j),E(Y,ne,j,R,0,Ml*2)}};if(i)i.forEach(U);else for(let z=l;z<=r;z++)U(z);return{stroke:Z>0?Y:null,fill:Y,clip:te,flags:Ft|Ln}})}function ms(e){return(t,n,l,r,i,a)=>{l!=r&&(i!=l&&a!=l&&e(t,n,l),i!=r&&a!=r&&e(t,n,r),e(t,n,a))}}var mc=ms(zt),gc=ms(It);function gs(e){let t=se(e?.alignGaps,0);return(n,l,r,i)=>ut(n,l,(a,f,p,h,y,g,m,k,v,$,W)=>{[r,i]=Rl(p,r,i);let G=a.pxRound,_=O=>G(g(O,h,$,k)),I=O=>G(m(O,y,W,v)),E,Z;h.ori==0?(E=zt,Z=mc):(E=It,Z=gc);let R=h.dir*(h.ori==0?1:-1),Q={stroke:new Path2D,fill:null,clip:null,band:null,gaps:null,flags:Ft},Y=Q.stroke,te=!1;if(i-r>=$*4){let O=N=>n.posToVal(N,h.key,!0),U=null,z=null,ne,j,Ke,we=_(f[R==1?r:i]),re=_(f[r]),fe=_(f[i]),X=O(R==1?re+1:fe-1);for(let N=R==1?r:i;N>=r&&N<=i;N+=R){let Me=f[N],Se=(R==1?Me<X:Me>X)?we:_(Me),ce=p[N];Se==we?ce!=null?(j=ce,U==null?(E(Y,Se,I(j)),ne=U=z=j):j<U?U=j:j>z&&(z=j)):ce===null&&(te=!0):(U!=null&&Z(Y,we,I(U),I(z),I(ne),I(j)),ce!=null?(j=ce,E(Y,Se,I(j)),U=z=ne=j):(U=z=null,ce===null&&(te=!0)),we=Se,X=O(we+R))}U!=null&&U!=z&&Ke!=we&&Z(Y,we,I(U),I(z),I(ne),I(j))}else for(let O=R==1?r:i;O>=r&&O<=i;O+=R){let U=p[O];U===null?te=!0:U!=null&&E(Y,_(f[O]),I(U))}let[A,K]=Hn(n,l);if(a.fill!=null||A!=0){let O=Q.fill=new Path2D(Y),U=a.fillTo(n,l,a.min,a.max,A),z=I(U),ne=_(f[r]),j=_(f[i]);R==-1&&([j,ne]=[ne,j]),E(O,j,z),E(O,ne,z)}if(!a.spanGaps){let O=[];te&&O.push(...Gn(f,p,r,i,R,_,t)),Q.gaps=O=a.gaps(n,l,r,i,O),Q.clip=Nl(O,h.ori,k,v,$,W)}return K!=0&&(Q.band=K==2?[j0(n,l,r,i,Y,-1),j0(n,l,r,i,Y,1)]:j0(n,l,r,i,Y,K)),Q})}function bc(e){let t=se(e.align,1),n=se(e.ascDesc,!1),l=se(e.alignGaps,0),r=se(e.extend,!1);return(i,a,f,p)=>ut(i,a,(h,y,g,m,k,v,$,W,G,_,I)=>{[f,p]=Rl(g,f,p);let E=h.pxRound,{left:Z,width:R}=i.bbox,Q=re=>E(v(re,m,_,W)),Y=re=>E($(re,k,I,G)),te=m.ori==0?zt:It,B={stroke:new Path2D,fill:null,clip:null,band:null,gaps:null,flags:Ft},A=B.stroke,K=m.dir*(m.ori==0?1:-1),O=Y(g[K==1?f:p]),U=Q(y[K==1?f:p]),z=U,ne=U;r&&t==-1&&(ne=Z,te(A,ne,O)),te(A,U,O);for(let re=K==1?f:p;re>=f&&re<=p;re+=K){let fe=g[re];if(fe==null)continue;let X=Q(y[re]),N=Y(fe);t==1?te(A,X,O):te(A,z,N),te(A,X,N),O=N,z=X}let j=z;r&&t==1&&(j=Z+R,te(A,j,O));let[Ke,we]=Hn(i,a);if(h.fill!=null||Ke!=0){let re=B.fill=new Path2D(A),fe=h.fillTo(i,a,h.min,h.max,Ke),X=Y(fe);te(re,j,X),te(re,ne,X)}if(!h.spanGaps){let re=[];re.push(...Gn(y,g,f,p,K,Q,l));let fe=h.width*ae/2,X=n||t==1?fe:-fe,N=n||t==-1?-fe:fe;re.forEach(Me=>{Me[0]+=X,Me[1]+=N}),B.gaps=re=h.gaps(i,a,f,p,re),B.clip=Nl(re,m.ori,W,G,_,I)}return we!=0&&(B.band=we==2?[j0(i,a,f,p,A,-1),j0(i,a,f,p,A,1)]:j0(i,a,f,p,A,we)),B})}function Co(e,t,n,l,r,i,a=de){if(e.length>1){let f=null;for(let p=0,h=1/0;p<e.length;p++)if(t[p]!==void 0){if(f!=null){let y=Pe(e[p]-e[f]);y<h&&(h=y,a=Pe(n(e[p],l,r,i)-n(e[f],l,r,i)))}f=p}}return a}function yc(e){e=e||sl;let t=se(e.size,[.6,de,1]),n=e.align||0,l=e.gap||0,r=e.radius;r=r==null?[0,0]:typeof r=="number"?[r,0]:r;let i=le(r),a=1-t[0],f=se(t[1],de),p=se(t[2],1),h=se(e.disp,sl),y=se(e.each,k=>{}),{fill:g,stroke:m}=h;return(k,v,$,W)=>ut(k,v,(G,_,I,E,Z,R,Q,Y,te,B,A)=>{let K=G.pxRound,O=n,U=l*ae,z=f*ae,ne=p*ae,j,Ke;E.ori==0?[j,Ke]=i(k,v):[Ke,j]=i(k,v);let we=E.dir*(E.ori==0?1:-1),re=E.ori==0?zl:Un,fe=E.ori==0?y:(C,me,Le,ht,K0,E0,Z0)=>{y(C,me,Le,K0,ht,Z0,E0)},X=se(k.bands,jn).find(C=>C.series[0]==v),N=X!=null?X.dir:0,Me=G.fillTo(k,v,G.min,G.max,N),He=K(Q(Me,Z,A,te)),Se,ce,g0,e0=B,ke=K(G.width*ae),_0=!1,D0=null,a0=null,z0=null,ft=null;g!=null&&(ke==0||m!=null)&&(_0=!0,D0=g.values(k,v,$,W),a0=new Map,new Set(D0).forEach(C=>{C!=null&&a0.set(C,new Path2D)}),ke>0&&(z0=m.values(k,v,$,W),ft=new Map,new Set(z0).forEach(C=>{C!=null&&ft.set(C,new Path2D)})));let{x0:pt,size:Ut}=h;if(pt!=null&&Ut!=null){O=1,_=pt.values(k,v,$,W),pt.unit==2&&(_=_.map(Le=>k.posToVal(Y+Le*B,E.key,!0)));let C=Ut.values(k,v,$,W);Ut.unit==2?ce=C[0]*B:ce=R(C[0],E,B,Y)-R(0,E,B,Y),e0=Co(_,I,R,E,B,Y,e0),g0=e0-ce+U}else e0=Co(_,I,R,E,B,Y,e0),g0=e0*a+U,ce=e0-g0;g0<1&&(g0=0),ke>=ce/2&&(ke=0),g0<5&&(K=zo);let fl=g0>0,Y0=e0-g0-(fl?ke:0);ce=K(An(Y0,ne,z)),Se=(O==0?ce/2:O==we?0:ce)-O*we*((O==0?U/2:0)+(fl?ke/2:0));let Ge={stroke:null,fill:null,clip:null,band:null,gaps:null,flags:0},dt=_0?null:new Path2D,O0=null;if(X!=null)O0=k.data[X.series[1]];else{let{y0:C,y1:me}=h;C!=null&&me!=null&&(I=me.values(k,v,$,W),O0=C.values(k,v,$,W))}let J0=j*ce,J=Ke*ce;for(let C=we==1?$:W;C>=$&&C<=W;C+=we){let me=I[C];if(me==null)continue;if(O0!=null){let Ze=O0[C]??0;if(me-Ze==0)continue;He=Q(Ze,Z,A,te)}let Le=E.distr!=2||h!=null?_[C]:C,ht=R(Le,E,B,Y),K0=Q(se(me,Me),Z,A,te),E0=K(ht-Se),Z0=K(Ye(K0,He)),t0=K(k0(K0,He)),c0=Z0-t0;if(me!=null){let Ze=me<0?J:J0,b0=me<0?J0:J;_0?(ke>0&&z0[C]!=null&&re(ft.get(z0[C]),E0,t0+s0(ke/2),ce,Ye(0,c0-ke),Ze,b0),D0[C]!=null&&re(a0.get(D0[C]),E0,t0+s0(ke/2),ce,Ye(0,c0-ke),Ze,b0)):re(dt,E0,t0+s0(ke/2),ce,Ye(0,c0-ke),Ze,b0),fe(k,v,C,E0-ke/2,t0,ce+ke,c0)}}return ke>0?Ge.stroke=_0?ft:dt:_0||(Ge._fill=G.width==0?G._fill:G._stroke??G._fill,Ge.width=0),Ge.fill=_0?a0:dt,Ge})}function xc(e,t){let n=se(t?.alignGaps,0);return(l,r,i,a)=>ut(l,r,(f,p,h,y,g,m,k,v,$,W,G)=>{[i,a]=Rl(h,i,a);let _=f.pxRound,I=j=>_(m(j,y,W,v)),E=j=>_(k(j,g,G,$)),Z,R,Q;y.ori==0?(Z=Fl,Q=zt,R=ps):(Z=jl,Q=It,R=ds);let Y=y.dir*(y.ori==0?1:-1),te=I(p[Y==1?i:a]),B=te,A=[],K=[];for(let j=Y==1?i:a;j>=i&&j<=a;j+=Y)if(h[j]!=null){let we=p[j],re=I(we);A.push(B=re),K.push(E(h[j]))}let O={stroke:e(A,K,Z,Q,R,_),fill:null,clip:null,band:null,gaps:null,flags:Ft},U=O.stroke,[z,ne]=Hn(l,r);if(f.fill!=null||z!=0){let j=O.fill=new Path2D(U),Ke=f.fillTo(l,r,f.min,f.max,z),we=E(Ke);Q(j,B,we),Q(j,te,we)}if(!f.spanGaps){let j=[];j.push(...Gn(p,h,i,a,Y,I,n)),O.gaps=j=f.gaps(l,r,i,a,j),O.clip=Nl(j,y.ori,v,$,W,G)}return ne!=0&&(O.band=ne==2?[j0(l,r,i,a,U,-1),j0(l,r,i,a,U,1)]:j0(l,r,i,a,U,ne)),O})}function wc(e){return xc(Sc,e)}function Sc(e,t,n,l,r,i){let a=e.length;if(a<2)return null;let f=new Path2D;if(n(f,e[0],t[0]),a==2)l(f,e[1],t[1]);else{let p=Array(a),h=Array(a-1),y=Array(a-1),g=Array(a-1);for(let m=0;m<a-1;m++)y[m]=t[m+1]-t[m],g[m]=e[m+1]-e[m],h[m]=y[m]/g[m];p[0]=h[0];for(let m=1;m<a-1;m++)h[m]===0||h[m-1]===0||h[m-1]>0!=h[m]>0?p[m]=0:(p[m]=3*(g[m-1]+g[m])/((2*g[m]+g[m-1])/h[m-1]+(g[m]+2*g[m-1])/h[m]),isFinite(p[m])||(p[m]=0));p[a-1]=h[a-2];for(let m=0;m<a-1;m++)r(f,e[m]+g[m]/3,t[m]+p[m]*g[m]/3,e[m+1]-g[m]/3,t[m+1]-p[m+1]*g[m]/3,e[m+1],t[m+1])}return f}var Cn=new Set;function Po(){for(let e of Cn)e.syncRect(!0)}jt&&(at(ta,$t,Po),at(la,$t,Po,!0),at(Ll,$t,()=>{Re.pxRatio=ae}));var vc=gs(),kc=hs();function Ro(e,t,n,l){return(l?[e[0],e[1]].concat(e.slice(2)):[e[0]].concat(e.slice(1))).map((i,a)=>Pn(i,a,t,n))}function _c(e,t){return e.map((n,l)=>l==0?{}:Te({},t,n))}function Pn(e,t,n,l){return Te({},t==0?n:l,e)}function bs(e,t,n){return t==null?Ot:[t,n]}var Ec=bs;function Ac(e,t,n){return t==null?Ot:Cl(t,n,Nn,!0)}function ys(e,t,n,l){return t==null?Ot:$l(t,n,e.scales[l].log,!1)}var Tc=ys;function xs(e,t,n,l){return t==null?Ot:On(t,n,e.scales[l].log,!1)}var Mc=xs;function Lc(e,t,n,l,r){let i=Ye(co(e),co(t)),a=t-e,f=v0(r/l*a,n);do{let p=n[f],h=l*p/a;if(h>=r&&i+(p<5?q0.get(p):0)<=17)return[p,h]}while(++f<n.length);return[0,0]}function $o(e){let t,n;return e=e.replace(/(\d+)px/,(l,r)=>(t=Ce((n=+r)*ae))+"px"),[e,t,n]}function Cc(e){e.show&&[e.font,e.labelFont].forEach(t=>{let n=he(t[2]*ae,1);t[0]=t[0].replace(/[0-9.]+px/,n+"px"),t[1]=n})}function Re(e,t,n){let l={mode:se(e.mode,1)},r=l.mode;function i(o,s,c,u){let d=s.valToPct(o);return u+c*(s.dir==-1?1-d:d)}function a(o,s,c,u){let d=s.valToPct(o);return u+c*(s.dir==-1?d:1-d)}function f(o,s,c,u){return s.ori==0?i(o,s,c,u):a(o,s,c,u)}l.valToPosH=i,l.valToPosV=a;let p=!1;l.status=0;let h=l.root=h0(Fi);if(e.id!=null&&(h.id=e.id),o0(h,e.class),e.title){let o=h0(Ii,h);o.textContent=e.title}let y=S0("canvas"),g=l.ctx=y.getContext("2d"),m=h0(Vi,h);at("click",m,o=>{o.target===v&&(ge!=Et||ve!=At)&&Ve.click(l,o)},!0);let k=l.under=h0(Wi,m);m.appendChild(y);let v=l.over=h0(Hi,m);e=Nt(e);let $=+se(e.pxAlign,1),W=Lo($);(e.plugins||[]).forEach(o=>{o.opts&&(e=o.opts(l,e)||e)});let G=e.ms||.001,_=l.series=r==1?Ro(e.series||[],vo,To,!1):_c(e.series||[null],Ao),I=l.axes=Ro(e.axes||[],So,_o,!0),E=l.scales={},Z=l.bands=e.bands||[];Z.forEach(o=>{o.fill=le(o.fill||null),o.dir=se(o.dir,-1)});let R=r==2?_[1].facets[0].scale:_[0].scale,Q={axes:hi,series:ci},Y=(e.drawOrder||["axes","series"]).map(o=>Q[o]);function te(o){let s=o.distr==3?c=>F0(c>0?c:o.clamp(l,c,o.min,o.max,o.key)):o.distr==4?c=>yn(c,o.asinh):o.distr==100?c=>o.fwd(c):c=>c;return c=>{let u=s(c),{_min:d,_max:b}=o,x=b-d;return(u-d)/x}}function B(o){let s=E[o];if(s==null){let c=(e.scales||sl)[o]||sl;if(c.from!=null){B(c.from);let u=Te({},E[c.from],c,{key:o});u.valToPct=te(u),E[o]=u}else{s=E[o]=Te({},o==R?is:pc,c),s.key=o;let u=s.time,d=s.range,b=U0(d);if((o!=R||r==2&&!u)&&(b&&(d[0]==null||d[1]==null)&&(d={min:d[0]==null?so:{mode:1,hard:d[0],soft:d[0]},max:d[1]==null?so:{mode:1,hard:d[1],soft:d[1]}},b=!1),!b&&Ol(d))){let x=d;d=(w,S,T)=>S==null?Ot:Cl(S,T,x)}s.range=le(d||(u?Ec:o==R?s.distr==3?Tc:s.distr==4?Mc:bs:s.distr==3?ys:s.distr==4?xs:Ac)),s.auto=le(b?!1:s.auto),s.clamp=le(s.clamp||fc),s._min=s._max=null,s.valToPct=te(s)}}}B("x"),B("y"),r==1&&_.forEach(o=>{B(o.scale)}),I.forEach(o=>{B(o.scale)});for(let o in e.scales)B(o);let A=E[R],K=A.distr,O,U;A.ori==0?(o0(h,ji),O=i,U=a):(o0(h,zi),O=a,U=i);let z={};for(let o in E){let s=E[o];(s.min!=null||s.max!=null)&&(z[o]={min:s.min,max:s.max},s.min=s.max=null)}let ne=e.tzDate||(o=>new Date(Ce(o/G))),j=e.fmtDate||zn,Ke=G==1?ja(ne):Va(ne),we=yo(ne,bo(G==1?Fa:Ia,j)),re=wo(ne,xo(Ha,j)),fe=[],X=l.legend=Te({},qa,e.legend),N=l.cursor=Te({},Qa,{drag:{y:r==2}},e.cursor),Me=X.show,He=N.show,Se=X.markers;X.idxs=fe,Se.width=le(Se.width),Se.dash=le(Se.dash),Se.stroke=le(Se.stroke),Se.fill=le(Se.fill);let ce,g0,e0,ke=[],_0=[],D0,a0=!1,z0={};if(X.live){let o=_[1]?_[1].values:null;a0=o!=null,D0=a0?o(l,1,0):{_:0};for(let s in D0)z0[s]=$n}if(Me)if(ce=S0("table",Ji,h),e0=S0("tbody",null,ce),X.mount(l,ce),a0){g0=S0("thead",null,ce,e0);let o=S0("tr",null,g0);S0("th",null,o);for(var ft in D0)S0("th",Br,o).textContent=ft}else o0(ce,Zi),X.live&&o0(ce,Ki);let pt={show:!0},Ut={show:!1};function fl(o,s){if(s==0&&(a0||!X.live||r==2))return Ot;let c=[],u=S0("tr",Qi,e0,e0.childNodes[s]);o0(u,o.class),o.show||o0(u,it);let d=S0("th",null,u);if(Se.show){let w=h0(Xi,d);if(s>0){let S=Se.width(l,s);S&&(w.style.border=S+"px "+Se.dash(l,s)+" "+Se.stroke(l,s)),w.style.background=Se.fill(l,s)}}let b=h0(Br,d);o.label instanceof HTMLElement?b.appendChild(o.label):b.textContent=o.label,s>0&&(Se.show||(b.style.color=o.width>0?Se.stroke(l,s):Se.fill(l,s)),Ge("click",d,w=>{if(N._lock)return;X0(w);let S=_.indexOf(o);if((w.ctrlKey||w.metaKey)!=X.isolate){let T=_.some((M,P)=>P>0&&P!=S&&M.show);_.forEach((M,P)=>{P>0&&T0(P,T?P==S?pt:Ut:pt,!0,Ae.setSeries)})}else T0(S,{show:!o.show},!0,Ae.setSeries)},!1),gt&&Ge(Zr,d,w=>{N._lock||(X0(w),T0(_.indexOf(o),Mt,!0,Ae.setSeries))},!1));for(var x in D0){let w=S0("td",ea,u);w.textContent="--",c.push(w)}return[u,c]}let Y0=new Map;function Ge(o,s,c,u=!0){let d=Y0.get(s)||{},b=N.bind[o](l,s,c,u);b&&(at(o,s,d[o]=b),Y0.set(s,d))}function dt(o,s,c){let u=Y0.get(s)||{};for(let d in u)(o==null||d==o)&&(En(d,s,u[d]),delete u[d]);o==null&&Y0.delete(s)}let O0=0,J0=0,J=0,C=0,me=0,Le=0,ht=me,K0=Le,E0=J,Z0=C,t0=0,c0=0,Ze=0,b0=0;l.bbox={};let Ul=!1,pl=!1,mt=!1,Q0=!1,dl=!1,u0=!1;function ql(o,s,c){(c||o!=l.width||s!=l.height)&&ar(o,s),St(!1),mt=!0,pl=!0,vt()}function ar(o,s){l.width=O0=J=o,l.height=J0=C=s,me=Le=0,li(),ni();let c=l.bbox;t0=c.left=ot(me*ae,.5),c0=c.top=ot(Le*ae,.5),Ze=c.width=ot(J*ae,.5),b0=c.height=ot(C*ae,.5)}let Xs=3;function ei(){let o=!1,s=0;for(;!o;){s++;let c=pi(s),u=di(s);o=s==Xs||c&&u,o||(ar(l.width,l.height),pl=!0)}}function ti({width:o,height:s}){ql(o,s)}l.setSize=ti;function li(){let o=!1,s=!1,c=!1,u=!1;I.forEach((d,b)=>{if(d.show&&d._show){let{side:x,_size:w}=d,S=x%2,T=d.label!=null?d.labelSize:0,M=w+T;M>0&&(S?(J-=M,x==3?(me+=M,u=!0):c=!0):(C-=M,x==0?(Le+=M,o=!0):s=!0))}}),et[0]=o,et[1]=c,et[2]=s,et[3]=u,J-=I0[1]+I0[3],me+=I0[3],C-=I0[2]+I0[0],Le+=I0[0]}function ni(){let o=me+J,s=Le+C,c=me,u=Le;function d(b,x){switch(b){case 1:return o+=x,o-x;case 2:return s+=x,s-x;case 3:return c-=x,c+x;case 0:return u-=x,u+x}}I.forEach((b,x)=>{if(b.show&&b._show){let w=b.side;b._pos=d(w,b._size),b.label!=null&&(b._lpos=d(w,b.labelSize))}})}if(N.dataIdx==null){let o=N.hover,s=o.skip=new Set(o.skip??[]);s.add(void 0);let c=o.prox=le(o.prox),u=o.bias??=0;N.dataIdx=(d,b,x,w)=>{if(b==0)return x;let S=x,T=c(d,b,x,w)??de,M=T>=0&&T<de,P=A.ori==0?J:C,q=N.left,ie=t[0],oe=t[b];if(s.has(oe[x])){S=null;let ee=null,H=null,F;if(u==0||u==-1)for(F=x;ee==null&&F-- >0;)s.has(oe[F])||(ee=F);if(u==0||u==1)for(F=x;H==null&&F++<oe.length;)s.has(oe[F])||(H=F);if(ee!=null||H!=null)if(M){let ye=ee==null?-1/0:O(ie[ee],A,P,0),_e=H==null?1/0:O(ie[H],A,P,0),je=q-ye,pe=_e-q;je<=pe?je<=T&&(S=ee):pe<=T&&(S=H)}else S=H==null?ee:ee==null?H:x-ee<=H-x?ee:H}else M&&Pe(q-O(ie[x],A,P,0))>T&&(S=null);return S}}let X0=o=>{N.event=o};N.idxs=fe,N._lock=!1;let We=N.points;We.show=le(We.show),We.size=le(We.size),We.stroke=le(We.stroke),We.width=le(We.width),We.fill=le(We.fill);let A0=l.focus=Te({},e.focus||{alpha:.3},N.focus),gt=A0.prox>=0,bt=gt&&We.one,f0=[],yt=[],xt=[];function cr(o,s){let c=We.show(l,s);if(c instanceof HTMLElement)return o0(c,Yi),o0(c,o.class),P0(c,-10,-10,J,C),v.insertBefore(c,f0[s]),c}function ur(o,s){if(r==1||s>0){let c=r==1&&E[o.scale].time,u=o.value;o.value=c?po(u)?wo(ne,xo(u,j)):u||re:u||ac,o.label=o.label||(c?ec:Xa)}if(bt||s>0){o.width=o.width==null?1:o.width,o.paths=o.paths||vc||pa,o.fillTo=le(o.fillTo||dc),o.pxAlign=+se(o.pxAlign,$),o.pxRound=Lo(o.pxAlign),o.stroke=le(o.stroke||null),o.fill=le(o.fill||null),o._stroke=o._fill=o._paths=o._focus=null;let c=cc(Ye(1,o.width),1),u=o.points=Te({},{size:c,width:Ye(1,c*.2),stroke:o.stroke,space:c*2,paths:kc,_stroke:null,_fill:null},o.points);u.show=le(u.show),u.filter=le(u.filter),u.fill=le(u.fill),u.stroke=le(u.stroke),u.paths=le(u.paths),u.pxAlign=o.pxAlign}if(Me){let c=fl(o,s);ke.splice(s,0,c[0]),_0.splice(s,0,c[1]),X.values.push(null)}if(He){fe.splice(s,0,null);let c=null;bt?s==0&&(c=cr(o,s)):s>0&&(c=cr(o,s)),f0.splice(s,0,c),yt.splice(s,0,0),xt.splice(s,0,0)}Fe("addSeries",s)}function ri(o,s){s=s??_.length,o=r==1?Pn(o,s,vo,To):Pn(o,s,{},Ao),_.splice(s,0,o),ur(_[s],s)}l.addSeries=ri;function oi(o){if(_.splice(o,1),Me){X.values.splice(o,1),_0.splice(o,1);let s=ke.splice(o,1)[0];dt(null,s.firstChild),s.remove()}He&&(fe.splice(o,1),f0.splice(o,1)[0].remove(),yt.splice(o,1),xt.splice(o,1)),Fe("delSeries",o)}l.delSeries=oi;let et=[!1,!1,!1,!1];function si(o,s){if(o._show=o.show,o.show){let c=o.side%2,u=E[o.scale];u==null&&(o.scale=c?_[1].scale:R,u=E[o.scale]);let d=u.time;o.size=le(o.size),o.space=le(o.space),o.rotate=le(o.rotate),U0(o.incrs)&&o.incrs.forEach(x=>{!q0.has(x)&&q0.set(x,Wo(x))}),o.incrs=le(o.incrs||(u.distr==2?Da:d?G==1?Na:za:st)),o.splits=le(o.splits||(d&&u.distr==1?Ke:u.distr==3?Tn:u.distr==4?nc:lc)),o.stroke=le(o.stroke),o.grid.stroke=le(o.grid.stroke),o.ticks.stroke=le(o.ticks.stroke),o.border.stroke=le(o.border.stroke);let b=o.values;o.values=U0(b)&&!U0(b[0])?le(b):d?U0(b)?yo(ne,bo(b,j)):po(b)?Wa(ne,b):b||we:b||tc,o.filter=le(o.filter||(u.distr>=3&&u.log==10?sc:u.distr==3&&u.log==2?ic:Io)),o.font=$o(o.font),o.labelFont=$o(o.labelFont),o._size=o.size(l,null,s,0),o._space=o._rotate=o._incrs=o._found=o._splits=o._values=null,o._size>0&&(et[s]=!0,o._el=h0(Gi,m))}}function qt(o,s,c,u){let[d,b,x,w]=c,S=s%2,T=0;return S==0&&(w||b)&&(T=s==0&&!d||s==2&&!x?Ce(So.size/3):0),S==1&&(d||x)&&(T=s==1&&!b||s==3&&!w?Ce(_o.size/2):0),T}let fr=l.padding=(e.padding||[qt,qt,qt,qt]).map(o=>le(se(o,qt))),I0=l._padding=fr.map((o,s)=>o(l,s,et,0)),Ie,$e=null,De=null,hl=r==1?_[0].idxs:null,y0=null,Bt=!1;function pr(o,s){if(t=o??[],l.data=l._data=t,r==2){Ie=0;for(let c=1;c<_.length;c++)Ie+=t[c][0].length}else{t.length==0&&(l.data=l._data=t=[[]]),y0=t[0],Ie=y0.length;let c=t;if(K==2){c=t.slice();let u=c[0]=Array(Ie);for(let d=0;d<Ie;d++)u[d]=d}l._data=t=c}if(St(!0),Fe("setData"),K==2&&(mt=!0),s!==!1){let c=A;c.auto(l,Bt)?Bl():W0(R,c.min,c.max),Q0=Q0||N.left>=0,u0=!0,vt()}}l.setData=pr;function Bl(){Bt=!0;let o,s;r==1&&(Ie>0?($e=hl[0]=0,De=hl[1]=Ie-1,o=t[0][$e],s=t[0][De],K==2?(o=$e,s=De):o==s&&(K==3?[o,s]=$l(o,o,A.log,!1):K==4?[o,s]=On(o,o,A.log,!1):A.time?s=o+Ce(86400/G):[o,s]=Cl(o,s,Nn,!0))):($e=hl[0]=o=null,De=hl[1]=s=null)),W0(R,o,s)}let ml,wt,Yl,Jl,Kl,Zl,Ql,Xl,en,Qe;function dr(o,s,c,u,d,b){o??=Jr,c??=jn,u??="butt",d??=Jr,b??="round",o!=ml&&(g.strokeStyle=ml=o),d!=wt&&(g.fillStyle=wt=d),s!=Yl&&(g.lineWidth=Yl=s),b!=Kl&&(g.lineJoin=Kl=b),u!=Zl&&(g.lineCap=Zl=u),c!=Jl&&g.setLineDash(Jl=c)}function hr(o,s,c,u){s!=wt&&(g.fillStyle=wt=s),o!=Ql&&(g.font=Ql=o),c!=Xl&&(g.textAlign=Xl=c),u!=en&&(g.textBaseline=en=u)}function tn(o,s,c,u,d=0){if(u.length>0&&o.auto(l,Bt)&&(s==null||s.min==null)){let b=se($e,0),x=se(De,u.length-1),w=c.min==null?sa(u,b,x,d,o.distr==3):[c.min,c.max];o.min=k0(o.min,c.min=w[0]),o.max=Ye(o.max,c.max=w[1])}}let mr={min:null,max:null};function ii(){for(let u in E){let d=E[u];z[u]==null&&(d.min==null||z[R]!=null&&d.auto(l,Bt))&&(z[u]=mr)}for(let u in E){let d=E[u];z[u]==null&&d.from!=null&&z[d.from]!=null&&(z[u]=mr)}z[R]!=null&&St(!0);let o={};for(let u in z){let d=z[u];if(d!=null){let b=o[u]=Nt(E[u],ma);if(d.min!=null)Te(b,d);else if(u!=R||r==2)if(Ie==0&&b.from==null){let x=b.range(l,null,null,u);b.min=x[0],b.max=x[1]}else b.min=de,b.max=-de}}if(Ie>0){_.forEach((u,d)=>{if(r==1){let b=u.scale,x=z[b];if(x==null)return;let w=o[b];if(d==0){let S=w.range(l,w.min,w.max,b);w.min=S[0],w.max=S[1],$e=v0(w.min,t[0]),De=v0(w.max,t[0]),De-$e>1&&(t[0][$e]<w.min&&$e++,t[0][De]>w.max&&De--),u.min=y0[$e],u.max=y0[De]}else u.show&&u.auto&&tn(w,x,u,t[d],u.sorted);u.idxs[0]=$e,u.idxs[1]=De}else if(d>0&&u.show&&u.auto){let[b,x]=u.facets,w=b.scale,S=x.scale,[T,M]=t[d],P=o[w],q=o[S];P!=null&&tn(P,z[w],b,T,b.sorted),q!=null&&tn(q,z[S],x,M,x.sorted),u.min=x.min,u.max=x.max}});for(let u in o){let d=o[u],b=z[u];if(d.from==null&&(b==null||b.min==null)){let x=d.range(l,d.min==de?null:d.min,d.max==-de?null:d.max,u);d.min=x[0],d.max=x[1]}}}for(let u in o){let d=o[u];if(d.from!=null){let b=o[d.from];if(b.min==null)d.min=d.max=null;else{let x=d.range(l,b.min,b.max,u);d.min=x[0],d.max=x[1]}}}let s={},c=!1;for(let u in o){let d=o[u],b=E[u];if(b.min!=d.min||b.max!=d.max){b.min=d.min,b.max=d.max;let x=b.distr;b._min=x==3?F0(b.min):x==4?yn(b.min,b.asinh):x==100?b.fwd(b.min):b.min,b._max=x==3?F0(b.max):x==4?yn(b.max,b.asinh):x==100?b.fwd(b.max):b.max,s[u]=c=!0}}if(c){_.forEach((u,d)=>{r==2?d>0&&s.y&&(u._paths=null):s[u.scale]&&(u._paths=null)});for(let u in s)mt=!0,Fe("setScale",u);He&&N.left>=0&&(Q0=u0=!0)}for(let u in z)z[u]=null}function ai(o){let s=An($e-1,0,Ie-1),c=An(De+1,0,Ie-1);for(;o[s]==null&&s>0;)s--;for(;o[c]==null&&c<Ie-1;)c++;return[s,c]}function ci(){if(Ie>0){let o=_.some(s=>s._focus)&&Qe!=A0.alpha;o&&(g.globalAlpha=Qe=A0.alpha),_.forEach((s,c)=>{if(c>0&&s.show&&(gr(c,!1),gr(c,!0),s._paths==null)){let u=Qe;Qe!=s.alpha&&(g.globalAlpha=Qe=s.alpha);let d=r==2?[0,t[c][0].length-1]:ai(t[c]);s._paths=s.paths(l,c,d[0],d[1]),Qe!=u&&(g.globalAlpha=Qe=u)}}),_.forEach((s,c)=>{if(c>0&&s.show){let u=Qe;Qe!=s.alpha&&(g.globalAlpha=Qe=s.alpha),s._paths!=null&&br(c,!1);{let d=s._paths!=null?s._paths.gaps:null,b=s.points.show(l,c,$e,De,d),x=s.points.filter(l,c,b,d);(b||x)&&(s.points._paths=s.points.paths(l,c,$e,De,x),br(c,!0))}Qe!=u&&(g.globalAlpha=Qe=u),Fe("drawSeries",c)}}),o&&(g.globalAlpha=Qe=1)}}function gr(o,s){let c=s?_[o].points:_[o];c._stroke=c.stroke(l,o),c._fill=c.fill(l,o)}function br(o,s){let c=s?_[o].points:_[o],{stroke:u,fill:d,clip:b,flags:x,_stroke:w=c._stroke,_fill:S=c._fill,_width:T=c.width}=c._paths;T=he(T*ae,3);let M=null,P=T%2/2;s&&S==null&&(S=T>0?"#fff":w);let q=c.pxAlign==1&&P>0;if(q&&g.translate(P,P),!s){let ie=t0-T/2,oe=c0-T/2,ee=Ze+T,H=b0+T;M=new Path2D,M.rect(ie,oe,ee,H)}s?ln(w,T,c.dash,c.cap,S,u,d,x,b):ui(o,w,T,c.dash,c.cap,S,u,d,x,M,b),q&&g.translate(-P,-P)}function ui(o,s,c,u,d,b,x,w,S,T,M){let P=!1;S!=0&&Z.forEach((q,ie)=>{if(q.series[0]==o){let oe=_[q.series[1]],ee=t[q.series[1]],H=(oe._paths||sl).band;U0(H)&&(H=q.dir==1?H[0]:H[1]);let F,ye=null;oe.show&&H&&aa(ee,$e,De)?(ye=q.fill(l,ie)||b,F=oe._paths.clip):H=null,ln(s,c,u,d,ye,x,w,S,T,M,F,H),P=!0}}),P||ln(s,c,u,d,b,x,w,S,T,M)}let yr=Ft|Ln;function ln(o,s,c,u,d,b,x,w,S,T,M,P){dr(o,s,c,u,d),(S||T||P)&&(g.save(),S&&g.clip(S),T&&g.clip(T)),P?(w&yr)==yr?(g.clip(P),M&&g.clip(M),bl(d,x),gl(o,b,s)):w&Ln?(bl(d,x),g.clip(P),gl(o,b,s)):w&Ft&&(g.save(),g.clip(P),M&&g.clip(M),bl(d,x),g.restore(),gl(o,b,s)):(bl(d,x),gl(o,b,s)),(S||T||P)&&g.restore()}function gl(o,s,c){c>0&&(s instanceof Map?s.forEach((u,d)=>{g.strokeStyle=ml=d,g.stroke(u)}):s!=null&&o&&g.stroke(s))}function bl(o,s){s instanceof Map?s.forEach((c,u)=>{g.fillStyle=wt=u,g.fill(c)}):s!=null&&o&&g.fill(s)}function fi(o,s,c,u){let d=I[o],b;if(u<=0)b=[0,0];else{let x=d._space=d.space(l,o,s,c,u),w=d._incrs=d.incrs(l,o,s,c,u,x);b=Lc(s,c,w,u,x)}return d._found=b}function nn(o,s,c,u,d,b,x,w,S,T){let M=x%2/2;$==1&&g.translate(M,M),dr(w,x,S,T,w),g.beginPath();let P,q,ie,oe,ee=d+(u==0||u==3?-b:b);c==0?(q=d,oe=ee):(P=d,ie=ee);for(let H=0;H<o.length;H++)s[H]!=null&&(c==0?P=ie=o[H]:q=oe=o[H],g.moveTo(P,q),g.lineTo(ie,oe));g.stroke(),$==1&&g.translate(-M,-M)}function pi(o){let s=!0;return I.forEach((c,u)=>{if(!c.show)return;let d=E[c.scale];if(d.min==null){c._show&&(s=!1,c._show=!1,St(!1));return}else c._show||(s=!1,c._show=!0,St(!1));let b=c.side,x=b%2,{min:w,max:S}=d,[T,M]=fi(u,w,S,x==0?J:C);if(M==0)return;let P=d.distr==2,q=c._splits=c.splits(l,u,w,S,T,M,P),ie=d.distr==2?q.map(F=>y0[F]):q,oe=d.distr==2?y0[q[1]]-y0[q[0]]:T,ee=c._values=c.values(l,c.filter(l,ie,u,M,oe),u,M,oe);c._rotate=b==2?c.rotate(l,ee,u,M):0;let H=c._size;c._size=m0(c.size(l,ee,u,o)),H!=null&&c._size!=H&&(s=!1)}),s}function di(o){let s=!0;return fr.forEach((c,u)=>{let d=c(l,u,et,o);d!=I0[u]&&(s=!1),I0[u]=d}),s}function hi(){for(let o=0;o<I.length;o++){let s=I[o];if(!s.show||!s._show)continue;let c=s.side,u=c%2,d,b,x=s.stroke(l,o),w=c==0||c==3?-1:1,[S,T]=s._found;if(s.label!=null){let qe=s.labelGap*w,r0=Ce((s._lpos+qe)*ae);hr(s.labelFont[0],x,"center",c==2?"top":Yr),g.save(),u==1?(d=b=0,g.translate(r0,Ce(c0+b0/2)),g.rotate((c==3?-Ml:Ml)/2)):(d=Ce(t0+Ze/2),b=r0);let nt=jo(s.label)?s.label(l,o,S,T):s.label;g.fillText(nt,d,b),g.restore()}if(T==0)continue;let M=E[s.scale],P=u==0?Ze:b0,q=u==0?t0:c0,ie=s._splits,oe=M.distr==2?ie.map(qe=>y0[qe]):ie,ee=M.distr==2?y0[ie[1]]-y0[ie[0]]:S,H=s.ticks,F=s.border,ye=H.show?H.size:0,_e=Ce(ye*ae),je=Ce((s.alignTo==2?s._size-ye-s.gap:s.gap)*ae),pe=s._rotate*-Ml/180,Ee=W(s._pos*ae),l0=(_e+je)*w,Ue=Ee+l0;b=u==0?Ue:0,d=u==1?Ue:0;let p0=s.font[0],x0=s.align==1?Pt:s.align==2?mn:pe>0?Pt:pe<0?mn:u==0?"center":c==3?mn:Pt,L0=pe||u==1?"middle":c==2?"top":Yr;hr(p0,x,x0,L0);let n0=s.font[1]*s.lineGap,d0=ie.map(qe=>W(f(qe,M,P,q))),w0=s._values;for(let qe=0;qe<w0.length;qe++){let r0=w0[qe];if(r0!=null){u==0?d=d0[qe]:b=d0[qe],r0=""+r0;let nt=r0.indexOf(`
+`)==-1?[r0]:r0.split(/\n/gm);for(let Be=0;Be<nt.length;Be++){let Fr=nt[Be];pe?(g.save(),g.translate(d,b+Be*n0),g.rotate(pe),g.fillText(Fr,0,0),g.restore()):g.fillText(Fr,d,b+Be*n0)}}}H.show&&nn(d0,H.filter(l,oe,o,T,ee),u,c,Ee,_e,he(H.width*ae,3),H.stroke(l,o),H.dash,H.cap);let C0=s.grid;C0.show&&nn(d0,C0.filter(l,oe,o,T,ee),u,u==0?2:1,u==0?c0:t0,u==0?b0:Ze,he(C0.width*ae,3),C0.stroke(l,o),C0.dash,C0.cap),F.show&&nn([Ee],[1],u==0?1:0,u==0?1:2,u==1?c0:t0,u==1?b0:Ze,he(F.width*ae,3),F.stroke(l,o),F.dash,F.cap)}Fe("drawAxes")}function St(o){_.forEach((s,c)=>{c>0&&(s._paths=null,o&&(r==1?(s.min=null,s.max=null):s.facets.forEach(u=>{u.min=null,u.max=null})))})}let yl=!1,rn=!1,Yt=[];function mi(){rn=!1;for(let o=0;o<Yt.length;o++)Fe(...Yt[o]);Yt.length=0}function vt(){yl||(va(xr),yl=!0)}function gi(o,s=!1){yl=!0,rn=s,o(l),xr(),s&&Yt.length>0&&queueMicrotask(mi)}l.batch=gi;function xr(){if(Ul&&(ii(),Ul=!1),mt&&(ei(),mt=!1),pl){if(xe(k,Pt,me),xe(k,"top",Le),xe(k,ll,J),xe(k,nl,C),xe(v,Pt,me),xe(v,"top",Le),xe(v,ll,J),xe(v,nl,C),xe(m,ll,O0),xe(m,nl,J0),y.width=Ce(O0*ae),y.height=Ce(J0*ae),I.forEach(({_el:o,_show:s,_size:c,_pos:u,side:d})=>{if(o!=null)if(s){let b=d===3||d===0?c:0,x=d%2==1;xe(o,x?"left":"top",u-b),xe(o,x?"width":"height",c),xe(o,x?"top":"left",x?Le:me),xe(o,x?"height":"width",x?C:J),_n(o,it)}else o0(o,it)}),ml=wt=Yl=Kl=Zl=Ql=Xl=en=Jl=null,Qe=1,Zt(!0),me!=ht||Le!=K0||J!=E0||C!=Z0){St(!1);let o=J/E0,s=C/Z0;if(He&&!Q0&&N.left>=0){N.left*=o,N.top*=s,kt&&P0(kt,Ce(N.left),0,J,C),_t&&P0(_t,0,Ce(N.top),J,C);for(let c=0;c<f0.length;c++){let u=f0[c];u!=null&&(yt[c]*=o,xt[c]*=s,P0(u,m0(yt[c]),m0(xt[c]),J,C))}}if(be.show&&!dl&&be.left>=0&&be.width>0){be.left*=o,be.width*=o,be.top*=s,be.height*=s;for(let c in fn)xe(Tt,c,be[c])}ht=me,K0=Le,E0=J,Z0=C}Fe("setSize"),pl=!1}O0>0&&J0>0&&(g.clearRect(0,0,y.width,y.height),Fe("drawClear"),Y.forEach(o=>o()),Fe("draw")),be.show&&dl&&(xl(be),dl=!1),He&&Q0&&(lt(null,!0,!1),Q0=!1),X.show&&X.live&&u0&&(cn(),u0=!1),p||(p=!0,l.status=1,Fe("ready")),Bt=!1,yl=!1}l.redraw=(o,s)=>{mt=s||!1,o!==!1?W0(R,A.min,A.max):vt()};function on(o,s){let c=E[o];if(c.from==null){if(Ie==0){let u=c.range(l,s.min,s.max,o);s.min=u[0],s.max=u[1]}if(s.min>s.max){let u=s.min;s.min=s.max,s.max=u}if(Ie>1&&s.min!=null&&s.max!=null&&s.max-s.min<1e-16)return;o==R&&c.distr==2&&Ie>0&&(s.min=v0(s.min,t[0]),s.max=v0(s.max,t[0]),s.min==s.max&&s.max++),z[o]=s,Ul=!0,vt()}}l.setScale=on;let sn,an,kt,_t,wr,Sr,Et,At,vr,kr,ge,ve,V0=!1,Ve=N.drag,Oe=Ve.x,Ne=Ve.y;He&&(N.x&&(sn=h0(qi,v)),N.y&&(an=h0(Bi,v)),A.ori==0?(kt=sn,_t=an):(kt=an,_t=sn),ge=N.left,ve=N.top);let be=l.select=Te({show:!0,over:!0,left:0,width:0,top:0,height:0},e.select),Tt=be.show?h0(Ui,be.over?v:k):null;function xl(o,s){if(be.show){for(let c in o)be[c]=o[c],c in fn&&xe(Tt,c,o[c]);s!==!1&&Fe("setSelect")}}l.setSelect=xl;function bi(o){if(_[o].show)Me&&_n(ke[o],it);else if(Me&&o0(ke[o],it),He){let c=bt?f0[0]:f0[o];c!=null&&P0(c,-10,-10,J,C)}}function W0(o,s,c){on(o,{min:s,max:c})}function T0(o,s,c,u){s.focus!=null&&vi(o),s.show!=null&&_.forEach((d,b)=>{b>0&&(o==b||o==null)&&(d.show=s.show,bi(b),r==2?(W0(d.facets[0].scale,null,null),W0(d.facets[1].scale,null,null)):W0(d.scale,null,null),vt())}),c!==!1&&Fe("setSeries",o,s),u&&Qt("setSeries",l,o,s)}l.setSeries=T0;function yi(o,s){Te(Z[o],s)}function xi(o,s){o.fill=le(o.fill||null),o.dir=se(o.dir,-1),s=s??Z.length,Z.splice(s,0,o)}function wi(o){o==null?Z.length=0:Z.splice(o,1)}l.addBand=xi,l.setBand=yi,l.delBand=wi;function Si(o,s){_[o].alpha=s,He&&f0[o]!=null&&(f0[o].style.opacity=s),Me&&ke[o]&&(ke[o].style.opacity=s)}let N0,H0,tt,Mt={focus:!0};function vi(o){if(o!=tt){let s=o==null,c=A0.alpha!=1;_.forEach((u,d)=>{if(r==1||d>0){let b=s||d==0||d==o;u._focus=s?null:b,c&&Si(d,b?1:A0.alpha)}}),tt=o,c&&vt()}}Me&&gt&&Ge(Qr,ce,o=>{N._lock||(X0(o),tt!=null&&T0(null,Mt,!0,Ae.setSeries))});function M0(o,s,c){let u=E[s];c&&(o=o/ae-(u.ori==1?Le:me));let d=J;u.ori==1&&(d=C,o=d-o),u.dir==-1&&(o=d-o);let b=u._min,x=u._max,w=o/d,S=b+(x-b)*w,T=u.distr;return T==3?Dt(10,S):T==4?ua(S,u.asinh):T==100?u.bwd(S):S}function ki(o,s){let c=M0(o,R,s);return v0(c,t[0],$e,De)}l.valToIdx=o=>v0(o,t[0]),l.posToIdx=ki,l.posToVal=M0,l.valToPos=(o,s,c)=>E[s].ori==0?i(o,E[s],c?Ze:J,c?t0:0):a(o,E[s],c?b0:C,c?c0:0),l.setCursor=(o,s,c)=>{ge=o.left,ve=o.top,lt(null,s,c)};function _r(o,s){xe(Tt,Pt,be.left=o),xe(Tt,ll,be.width=s)}function Er(o,s){xe(Tt,"top",be.top=o),xe(Tt,nl,be.height=s)}let Jt=A.ori==0?_r:Er,Kt=A.ori==1?_r:Er;function _i(){if(Me&&X.live)for(let o=r==2?1:0;o<_.length;o++){if(o==0&&a0)continue;let s=X.values[o],c=0;for(let u in s)_0[o][c++].firstChild.nodeValue=s[u]}}function cn(o,s){if(o!=null&&(o.idxs?o.idxs.forEach((c,u)=>{fe[u]=c}):ha(o.idx)||fe.fill(o.idx),X.idx=fe[0]),Me&&X.live){for(let c=0;c<_.length;c++)(c>0||r==1&&!a0)&&Ei(c,fe[c]);_i()}u0=!1,s!==!1&&Fe("setLegend")}l.setLegend=cn;function Ei(o,s){let c=_[o],u=o==0&&K==2?y0:t[o],d;a0?d=c.values(l,o,s)??z0:(d=c.value(l,s==null?null:u[s],o,s),d=d==null?z0:{_:d}),X.values[o]=d}function lt(o,s,c){vr=ge,kr=ve,[ge,ve]=N.move(l,ge,ve),N.left=ge,N.top=ve,He&&(kt&&P0(kt,Ce(ge),0,J,C),_t&&P0(_t,0,Ce(ve),J,C));let u,d=$e>De;N0=de,H0=null;let b=A.ori==0?J:C,x=A.ori==1?J:C;if(ge<0||Ie==0||d){u=N.idx=null;for(let w=0;w<_.length;w++){let S=f0[w];S!=null&&P0(S,-10,-10,J,C)}gt&&T0(null,Mt,!0,o==null&&Ae.setSeries),X.live&&(fe.fill(u),u0=!0)}else{let w,S,T;r==1&&(w=A.ori==0?ge:ve,S=M0(w,R),u=N.idx=v0(S,t[0],$e,De),T=O(t[0][u],A,b,0));let M=-10,P=-10,q=0,ie=0,oe=!0,ee="",H="";for(let F=r==2?1:0;F<_.length;F++){let ye=_[F],_e=fe[F],je=_e==null?null:r==1?t[F][_e]:t[F][1][_e],pe=N.dataIdx(l,F,u,S),Ee=pe==null?null:r==1?t[F][pe]:t[F][1][pe];if(u0=u0||Ee!=je||pe!=_e,fe[F]=pe,F>0&&ye.show){let l0=pe==null?-10:pe==u?T:O(r==1?t[0][pe]:t[F][0][pe],A,b,0),Ue=Ee==null?-10:U(Ee,r==1?E[ye.scale]:E[ye.facets[1].scale],x,0);if(gt&&Ee!=null){let p0=A.ori==1?ge:ve,x0=Pe(A0.dist(l,F,pe,Ue,p0));if(x0<N0){let L0=A0.bias;if(L0!=0){let n0=M0(p0,ye.scale),d0=Ee>=0?1:-1,w0=n0>=0?1:-1;w0==d0&&(w0==1?L0==1?Ee>=n0:Ee<=n0:L0==1?Ee<=n0:Ee>=n0)&&(N0=x0,H0=F)}else N0=x0,H0=F}}if(u0||bt){let p0,x0;A.ori==0?(p0=l0,x0=Ue):(p0=Ue,x0=l0);let L0,n0,d0,w0,C0,qe,r0=!0,nt=We.bbox;if(nt!=null){r0=!1;let Be=nt(l,F);d0=Be.left,w0=Be.top,L0=Be.width,n0=Be.height}else d0=p0,w0=x0,L0=n0=We.size(l,F);if(qe=We.fill(l,F),C0=We.stroke(l,F),bt)F==H0&&N0<=A0.prox&&(M=d0,P=w0,q=L0,ie=n0,oe=r0,ee=qe,H=C0);else{let Be=f0[F];Be!=null&&(yt[F]=d0,xt[F]=w0,oo(Be,L0,n0,r0),no(Be,qe,C0),P0(Be,m0(d0),m0(w0),J,C))}}}}if(bt){let F=A0.prox,ye=tt==null?N0<=F:N0>F||H0!=tt;if(u0||ye){let _e=f0[0];_e!=null&&(yt[0]=M,xt[0]=P,oo(_e,q,ie,oe),no(_e,ee,H),P0(_e,m0(M),m0(P),J,C))}}}if(be.show&&V0)if(o!=null){let[w,S]=Ae.scales,[T,M]=Ae.match,[P,q]=o.cursor.sync.scales,ie=o.cursor.drag;if(Oe=ie._x,Ne=ie._y,Oe||Ne){let{left:oe,top:ee,width:H,height:F}=o.select,ye=o.scales[P].ori,_e=o.posToVal,je,pe,Ee,l0,Ue,p0=w!=null&&T(w,P),x0=S!=null&&M(S,q);p0&&Oe?(ye==0?(je=oe,pe=H):(je=ee,pe=F),Ee=E[w],l0=O(_e(je,P),Ee,b,0),Ue=O(_e(je+pe,P),Ee,b,0),Jt(k0(l0,Ue),Pe(Ue-l0))):Jt(0,b),x0&&Ne?(ye==1?(je=oe,pe=H):(je=ee,pe=F),Ee=E[S],l0=U(_e(je,q),Ee,x,0),Ue=U(_e(je+pe,q),Ee,x,0),Kt(k0(l0,Ue),Pe(Ue-l0))):Kt(0,x)}else pn()}else{let w=Pe(vr-wr),S=Pe(kr-Sr);if(A.ori==1){let q=w;w=S,S=q}Oe=Ve.x&&w>=Ve.dist,Ne=Ve.y&&S>=Ve.dist;let T=Ve.uni;T!=null?Oe&&Ne&&(Oe=w>=T,Ne=S>=T,!Oe&&!Ne&&(S>w?Ne=!0:Oe=!0)):Ve.x&&Ve.y&&(Oe||Ne)&&(Oe=Ne=!0);let M,P;Oe&&(A.ori==0?(M=Et,P=ge):(M=At,P=ve),Jt(k0(M,P),Pe(P-M)),Ne||Kt(0,x)),Ne&&(A.ori==1?(M=Et,P=ge):(M=At,P=ve),Kt(k0(M,P),Pe(P-M)),Oe||Jt(0,b)),!Oe&&!Ne&&(Jt(0,0),Kt(0,0))}if(Ve._x=Oe,Ve._y=Ne,o==null){if(c){if(Nr!=null){let[w,S]=Ae.scales;Ae.values[0]=w!=null?M0(A.ori==0?ge:ve,w):null,Ae.values[1]=S!=null?M0(A.ori==1?ge:ve,S):null}Qt(gn,l,ge,ve,J,C,u)}if(gt){let w=c&&Ae.setSeries,S=A0.prox;tt==null?N0<=S&&T0(H0,Mt,!0,w):N0>S?T0(null,Mt,!0,w):H0!=tt&&T0(H0,Mt,!0,w)}}u0&&(X.idx=u,cn()),s!==!1&&Fe("setCursor")}let G0=null;Object.defineProperty(l,"rect",{get(){return G0==null&&Zt(!1),G0}});function Zt(o=!1){o?G0=null:(G0=v.getBoundingClientRect(),Fe("syncRect",G0))}function Ar(o,s,c,u,d,b,x){N._lock||V0&&o!=null&&o.movementX==0&&o.movementY==0||(un(o,s,c,u,d,b,x,!1,o!=null),o!=null?lt(null,!0,!0):lt(s,!0,!1))}function un(o,s,c,u,d,b,x,w,S){if(G0==null&&Zt(!1),X0(o),o!=null)c=o.clientX-G0.left,u=o.clientY-G0.top;else{if(c<0||u<0){ge=-10,ve=-10;return}let[T,M]=Ae.scales,P=s.cursor.sync,[q,ie]=P.values,[oe,ee]=P.scales,[H,F]=Ae.match,ye=s.axes[0].side%2==1,_e=A.ori==0?J:C,je=A.ori==1?J:C,pe=ye?b:d,Ee=ye?d:b,l0=ye?u:c,Ue=ye?c:u;if(oe!=null?c=H(T,oe)?f(q,E[T],_e,0):-10:c=_e*(l0/pe),ee!=null?u=F(M,ee)?f(ie,E[M],je,0):-10:u=je*(Ue/Ee),A.ori==1){let p0=c;c=u,u=p0}}S&&(s==null||s.cursor.event.type==gn)&&((c<=1||c>=J-1)&&(c=ot(c,J)),(u<=1||u>=C-1)&&(u=ot(u,C))),w?(wr=c,Sr=u,[Et,At]=N.move(l,c,u)):(ge=c,ve=u)}let fn={width:0,height:0,left:0,top:0};function pn(){xl(fn,!1)}let Tr,Mr,Lr,Cr;function Pr(o,s,c,u,d,b,x){V0=!0,Oe=Ne=Ve._x=Ve._y=!1,un(o,s,c,u,d,b,x,!0,!1),o!=null&&(Ge(bn,vn,Rr,!1),Qt(Kr,l,Et,At,J,C,null));let{left:w,top:S,width:T,height:M}=be;Tr=w,Mr=S,Lr=T,Cr=M}function Rr(o,s,c,u,d,b,x){V0=Ve._x=Ve._y=!1,un(o,s,c,u,d,b,x,!1,!0);let{left:w,top:S,width:T,height:M}=be,P=T>0||M>0,q=Tr!=w||Mr!=S||Lr!=T||Cr!=M;if(P&&q&&xl(be),Ve.setScale&&P&&q){let ie=w,oe=T,ee=S,H=M;if(A.ori==1&&(ie=S,oe=M,ee=w,H=T),Oe&&W0(R,M0(ie,R),M0(ie+oe,R)),Ne)for(let F in E){let ye=E[F];F!=R&&ye.from==null&&ye.min!=de&&W0(F,M0(ee+H,F),M0(ee,F))}pn()}else N.lock&&(N._lock=!N._lock,lt(s,!0,o!=null));o!=null&&(dt(bn,vn),Qt(bn,l,ge,ve,J,C,null))}function Ai(o,s,c,u,d,b,x){if(N._lock)return;X0(o);let w=V0;if(V0){let S=!0,T=!0,M=10,P,q;A.ori==0?(P=Oe,q=Ne):(P=Ne,q=Oe),P&&q&&(S=ge<=M||ge>=J-M,T=ve<=M||ve>=C-M),P&&S&&(ge=ge<Et?0:J),q&&T&&(ve=ve<At?0:C),lt(null,!0,!0),V0=!1}ge=-10,ve=-10,fe.fill(null),lt(null,!0,!0),w&&(V0=w)}function $r(o,s,c,u,d,b,x){N._lock||(X0(o),Bl(),pn(),o!=null&&Qt(Xr,l,ge,ve,J,C,null))}function Dr(){I.forEach(Cc),ql(l.width,l.height,!0)}at(Ll,$t,Dr);let Lt={};Lt.mousedown=Pr,Lt.mousemove=Ar,Lt.mouseup=Rr,Lt.dblclick=$r,Lt.setSeries=(o,s,c,u)=>{let d=Ae.match[2];c=d(l,s,c),c!=-1&&T0(c,u,!0,!1)},He&&(Ge(Kr,v,Pr),Ge(gn,v,Ar),Ge(Zr,v,o=>{X0(o),Zt(!1)}),Ge(Qr,v,Ai),Ge(Xr,v,$r),Cn.add(l),l.syncRect=Zt);let wl=l.hooks=e.hooks||{};function Fe(o,s,c){rn?Yt.push([o,s,c]):o in wl&&wl[o].forEach(u=>{u.call(null,l,s,c)})}(e.plugins||[]).forEach(o=>{for(let s in o.hooks)wl[s]=(wl[s]||[]).concat(o.hooks[s])});let Or=(o,s,c)=>c,Ae=Te({key:null,setSeries:!1,filters:{pub:uo,sub:uo},scales:[R,_[1]?_[1].scale:null],match:[fo,fo,Or],values:[null,null]},N.sync);Ae.match.length==2&&Ae.match.push(Or),N.sync=Ae;let Nr=Ae.key,dn=as(Nr);function Qt(o,s,c,u,d,b,x){Ae.filters.pub(o,s,c,u,d,b,x)&&dn.pub(o,s,c,u,d,b,x)}dn.sub(l);function Ti(o,s,c,u,d,b,x){Ae.filters.sub(o,s,c,u,d,b,x)&&Lt[o](null,s,c,u,d,b,x)}l.pub=Ti;function Mi(){dn.unsub(l),Cn.delete(l),Y0.clear(),En(Ll,$t,Dr),h.remove(),ce?.remove(),Fe("destroy")}l.destroy=Mi;function hn(){Fe("init",e,t),pr(t||e.data,!1),z[R]?on(R,z[R]):Bl(),dl=be.show&&(be.width>0||be.height>0),Q0=u0=!0,ql(e.width,e.height)}return _.forEach(ur),I.forEach(si),n?n instanceof HTMLElement?(n.appendChild(h),hn()):n(l,hn):hn(),l}Re.assign=Te;Re.fmtNum=Fn;Re.rangeNum=Cl;Re.rangeLog=$l;Re.rangeAsinh=On;Re.orient=ut;Re.pxRatio=ae;Re.join=Sa;Re.fmtDate=zn,Re.tzDate=Ra;Re.sync=as;{Re.addGap=hc,Re.clipGaps=Nl;let e=Re.paths={points:hs};e.linear=gs,e.stepped=bc,e.bars=yc,e.spline=wc}var Je=["#0072B2","#D55E00","#009E73","#CC79A7","#E69F00","#56B4E9","#000000","#F0E442"],qn={full:[0,1],le:[0,.05],midchord:[.05,.8],te:[.8,1]},R0=new Map,ws=new Set,Ss=qn.full,Bn=!1;function Yn(e,t){return t.map(n=>{if(n==null)return"";let l=Math.abs(n);return l!==0&&(l<.001||l>=1e4)?n.toExponential(1):String(Number(n.toPrecision(4)))})}function Jn(e){return Math.max(300,Math.floor(e.clientWidth||600)-8)}function vs(e,t){Ss=[e,t],Bn=!0;try{for(let n of ws){let l=R0.get(n);l&&l.setScale("x",{min:e,max:t})}}finally{Bn=!1}}function ks(e){let t=qn[e]||qn.full;vs(t[0],t[1])}function Pc(e){let t=e.map(n=>[Float64Array.from(n.x),n.y.map(l=>l===null||!Number.isFinite(l)?null:l)]);return t.length?Re.join(t):[[]]}function Rc(e,t){let n={label:e.label,stroke:e.color||Je[t%Je.length],width:e.width||1.5,spanGaps:!0,dash:e.dash||void 0,points:{show:!!e.points,size:5}};return(e.points==="only"||e.points==="hollow")&&(n.paths=()=>null,n.points={show:!0,size:7,width:1.5,fill:e.points==="only"?n.stroke:"#ffffff"}),n}function $0(e,t,n,l={}){let r=R0.get(e);r&&(r.destroy(),R0.delete(e)),t.replaceChildren();let i=l.link!==!1,a={setScale:[(p,h)=>{if(h!=="x"||Bn||!i)return;let{min:y,max:g}=p.scales.x;y!=null&&g!=null&&vs(y,g)}]};l.onSelect&&(a.setSelect=[p=>{if(p.select.width<2)return;let h=p.posToVal(p.select.left,"x"),y=p.posToVal(p.select.left+p.select.width,"x");p.setSelect({left:0,top:0,width:0,height:0},!1),l.onSelect(Math.max(0,h),Math.min(1,y))}]);let f=new Re({title:l.title,width:Jn(t),height:l.height||260,cursor:{sync:{key:"chord"},drag:{x:!0,y:!1,setScale:!l.onSelect}},scales:{x:{time:!1,range:(p,h,y)=>i?Ss:[h,y]},y:l.symlog?{distr:4,asinh:1}:{}},axes:[{label:"x / chord"},{label:l.ylabel||"",size:70,values:Yn}],legend:{live:!0},series:[{label:"x"},...n.map(Rc)],hooks:a},Pc(n),t);return R0.set(e,f),i&&ws.add(e),f}function _s(e,t,n,l={}){let r=R0.get(e);r&&(r.destroy(),R0.delete(e)),t.replaceChildren();let i=n.map((p,h)=>h).filter(p=>Number.isFinite(n[p].x)&&Number.isFinite(n[p].y)).sort((p,h)=>n[p].x-n[h].x),a=[i.map(p=>n[p].x),i.map(p=>n[p].y)],f=new Re({title:l.title,width:Jn(t),height:l.height||260,cursor:{drag:{x:!1,y:!1},points:{size:10}},scales:{x:{time:!1}},axes:[{label:l.xlabel||"",values:Yn},{label:l.ylabel||"",size:70,values:Yn}],series:[{label:l.xlabel||"x"},{label:l.ylabel||"y",stroke:Je[0],paths:()=>null,points:{show:!0,size:8,fill:Je[0]}}]},a,t);return l.onPick&&f.over.addEventListener("click",()=>{let p=f.cursor.idx;p!=null&&p>=0&&p<i.length&&l.onPick(i[p])}),R0.set(e,f),f}function Kn(){for(let e of R0.values()){let t=e.root.parentElement;t&&e.setSize({width:Jn(t),height:e.height})}}function Es(e){let t=R0.get(e);if(!t)return null;let n=[];for(let l=1;l<t.series.length;l++){let r=[],i=[];t.data[l].forEach((a,f)=>{a!=null&&(r.push(t.data[0][f]),i.push(a))}),n.push({label:t.series[l].label,x:r,y:i})}return n}function As(e){let t=R0.get(e);return t?[t.scales.x.min,t.scales.x.max]:null}var Zn=["upper","lower","le"],Ts=["cfacs","smoothing_spline","cdisc"];function Vt(e="upper"){return e==="le"?{surface:"le",epsilon:.001}:{surface:e,epsilon:e==="upper"?.001:.01,segment:[0,1]}}var $c={le:["surface","epsilon","fix_le_point","beta","delta"],cfacs:["surface","method","epsilon","segment","thickness","knot_reduction","alpha_bar","tau0","tau"],smoothing_spline:["surface","method","epsilon","segment","thickness","alpha_bar"],cdisc:["surface","method","epsilon","segment","thickness","alpha_bar","lambda","sweeps","param","rescale_thickness"]};function Il(e){return e.surface==="le"?"le":e.method||"cfacs"}function Dc(e){let t={};for(let n of $c[Il(e)])e[n]!==void 0&&(t[n]=e[n]);if(t.method==="cfacs"&&delete t.method,t.thickness){let n={...t.thickness},l=Il(e);l!=="cfacs"&&delete n.mode,l!=="smoothing_spline"&&delete n.hold,t.thickness=n}return t}function Vl(e){return{steps:e.map(Dc)}}function Ms(e){let t=new URLSearchParams((e.hash||"").replace(/^#/,"")),n=new URLSearchParams(e.search||""),l=f=>t.get(f)??n.get(f),r=null,i=l("recipe");if(i)try{let f=JSON.parse(i);f&&Array.isArray(f.steps)&&f.steps.length&&f.steps.every(p=>p&&typeof p=="object"&&Zn.includes(p.surface))&&(r=f.steps)}catch{r=null}let a=l("job");return{steps:r,example:l("example"),job:a&&/^[A-Za-z0-9-]{1,64}$/.test(a)?a:null}}function Ls(e,t,n){let l=new URLSearchParams;return l.set("recipe",JSON.stringify(Vl(e))),t&&l.set("example",t),n&&l.set("job",n),"#"+l.toString()}function al(e){return e.split(/[\s,;]+/).filter(t=>t!=="").map(Number)}function Cs(e,t){let n=Math.cos(t.rotation_rad),l=Math.sin(t.rotation_rad);return e.map(([r,i])=>{let a=r+t.dx,f=i+t.dy;return[(n*a-l*f)*t.scale,(l*a+n*f)*t.scale]})}function Oc(e,t){let n=e.length;if(n<4)return null;let l=[];for(let m=0;m<n-1;m++)if(l.push(e[m+1]-e[m]),!(l[m]>0))return null;let r=n-2,i=new Float64Array(r),a=new Float64Array(r),f=new Float64Array(r),p=new Float64Array(r);for(let m=0;m<r;m++){let k=m+1;i[m]=l[k-1],a[m]=2*(l[k-1]+l[k]),f[m]=l[k],p[m]=6*((t[k+1]-t[k])/l[k]-(t[k]-t[k-1])/l[k-1])}a[0]=(l[0]+l[1])*(l[0]+2*l[1])/l[1],f[0]=(l[1]-l[0])*(l[1]+l[0])/l[1];let h=l[n-3],y=l[n-2];i[r-1]=(h-y)*(h+y)/h,a[r-1]=(h+y)*(2*h+y)/h;for(let m=1;m<r;m++){let k=i[m]/a[m-1];a[m]-=k*f[m-1],p[m]-=k*p[m-1]}let g=new Float64Array(n);g[r]=p[r-1]/a[r-1];for(let m=r-2;m>=0;m--)g[m+1]=(p[m]-f[m]*g[m+2])/a[m];return g[0]=((l[0]+l[1])*g[1]-l[0]*g[2])/l[1],g[n-1]=((y+h)*g[n-2]-y*g[n-3])/h,{M:g,h:l}}function Ps(e,t){let n=e.map(p=>Math.pow(Math.max(0,p[0]),t)),l=e.map(p=>p[1]),r=Oc(n,l);if(!r)return null;let i=[];for(let p=0;p<n.length-1;p++)i.push((r.M[p+1]-r.M[p])/r.h[p]);let a=[],f=[];for(let p=2;p<=n.length-3;p++)a.push(e[p][0]),f.push(i[p]-i[p-1]);return{x:a,j:f}}function Rs(e,t){let n=[];for(let l of["upper","lower"]){let r=(t.steps||[]).filter(m=>m.surface===l&&typeof m.alpha_bar=="number");if(!r.length)continue;let i=r[r.length-1].alpha_bar,a=Cs(t.airfoil[l],t.airfoil.transform),f=Cs(e.airfoil[l],e.airfoil.transform),p=t.curvature[l].x;if(!(a.length===p.length&&f.length===a.length&&a.every((m,k)=>Math.abs(m[0]-p[k])<=1e-9)))continue;let y=Ps(f,i),g=Ps(a,i);y&&g&&n.push({surface:l,x:g.x,before:y.j,after:g.j})}return n}var Qn=Je[0],Xn=Je[1];function $s(e){return{x:e.map(t=>t[0]),y:e.map(t=>t[1])}}function Ds(e,t,n,l){let r=e.curvature[t],i=n==="analytic"?`analytic_${l}`:l;return{x:r.x,y:r[i]}}function Os(e,t,n){let l=[],r=[];for(let[a,f]of[["upper",Qn],["lower",Xn]])l.push({label:`${a} before`,color:f,dash:[6,4],...Ds(e,a,n.kind,"before")}),r.push({label:`${a} before`,color:f,dash:[6,4],...$s(e.airfoil[a])}),t&&(l.push({label:`${a} after`,color:f,width:2,...Ds(t,a,n.kind,"after")}),r.push({label:`${a} after`,color:f,width:2,...$s(t.airfoil[a])}));$0("curvature",L("#plot-curvature"),l,{title:"Curvature",ylabel:"curvature",symlog:n.symlog,onSelect:n.onSelect}),$0("geometry",L("#plot-geometry"),r,{title:"Geometry",ylabel:"y / chord",height:220});let i=[];if(t)for(let[a,f]of[["upper",Qn],["lower",Xn]]){let p=t.airfoil[a],h=e.airfoil[a];p.length===h.length&&i.push({label:`${a} Δy`,color:f,width:2,x:p.map(y=>y[0]),y:p.map((y,g)=>y[1]-h[g][1])})}$0("change",L("#plot-change"),i,{title:"Change (smoothed − input)",ylabel:"Δy / chord",height:200}),Nc(e,t)}function Nc(e,t){let n=t?Rs(e,t):[];for(let[l,r]of[["upper",Qn],["lower",Xn]]){let i=L(`#plot-jumps-${l}`),a=n.find(p=>p.surface===l);if(!a){$0(`jumps-${l}`,i,[],{link:!1}),i.replaceChildren(Object.assign(document.createElement("p"),{className:"note",textContent:`No ${l} jumps: no ${l} step in the recipe.`}));continue}let f=a.before.map(Math.abs);$0(`jumps-${l}`,i,[{label:"bound +|before|",color:Je[6],width:1,x:a.x,y:f},{label:"bound −|before|",color:Je[6],width:1,x:a.x,y:f.map(p=>-p)},{label:"before",color:r,points:"hollow",x:a.x,y:a.before},{label:"after",color:r,points:"only",x:a.x,y:a.after}],{title:`Third-derivative jumps, ${l}`,ylabel:"jump",symlog:!0,height:240})}}function Fc(e){return!e.thickness||!e.thickness.length?"–":e.thickness.map(t=>`x=${ze(t.station,3)}: ${ze(t.before)} → ${ze(t.after)}`).join("; ")}var jc=[{key:"k",label:"#",render:e=>String(e.k+1)},{key:"surface",label:"surface",render:e=>e.surface},{key:"method",label:"method",render:e=>e.method},{key:"outcome",label:"outcome",render:e=>V("span",{class:e.reached?"ok":"bad"},e.outcome)},{key:"epsilon_target",label:"ε target"},{key:"epsilon_achieved",label:"ε achieved"},{key:"theta",label:"θ"},{key:"n0",label:"n0"},{key:"max_abs_change",label:"max change"},{key:"roughness_before",label:"roughness before"},{key:"roughness_after",label:"roughness after"},{key:"curvature_extrema_before",label:"extrema before"},{key:"curvature_extrema_after",label:"extrema after"},{key:"thickness",label:"thickness at stations",render:Fc},{key:"warnings",label:"warnings",render:e=>(e.warnings||[]).join(" ")||"–"}],zc=[["max_thickness","max thickness"],["max_thickness_x","at x"],["max_camber","max camber"],["max_camber_x","at x"],["le_radius","LE radius"],["te_thickness","TE thickness"],["te_angle_deg","TE angle (deg)"],["area","area"]];function Ns(e){Xt(L("#diagnostics"),jc,(e.steps||[]).map((t,n)=>({...t,k:n}))),Xt(L("#summary"),[{key:"label",label:"quantity",render:t=>t.label},{key:"before",label:"before"},{key:"after",label:"after"},{key:"change",label:"change"}],zc.map(([t,n])=>{let l=e.summary.before[t],r=e.summary.after[t];return{label:n,before:l,after:r,change:typeof r=="number"&&typeof l=="number"?r-l:null}})),L("#warnings").replaceChildren(...e.warnings.map(t=>V("li",{},t)))}function Fs(e){let t={surface:e.surface,epsilon:e.epsilon};return e.segment&&(t.segment=e.segment),e.thickness&&(t.thickness={...e.thickness.at?{at:e.thickness.at}:{},...e.thickness.max?{max:!0}:{}}),e.knot_reduction!==void 0&&(t.knot_reduction=e.knot_reduction),t}function er(e,t){let n=(e.curvature_bias||[]).find(l=>l.region===t);return n?n.mean_change:null}function tr(e,t){let n=[{label:"before",color:Je[6],dash:[6,4],x:e.airfoil.x,y:e.airfoil.curvature}];e.methods.forEach((l,r)=>{n.push({label:l.method,color:Je[[0,1,2][r]??3],width:2,x:e.airfoil.x,y:l.curvature})}),$0("compare",L("#plot-compare"),n,{title:`Curvature of the ${e.airfoil.surface} surface, ε = ${e.step.epsilon}`,ylabel:"curvature",symlog:t.symlog}),Xt(L("#compare-table"),[{key:"method",label:"method",render:l=>l.method},{key:"outcome",label:"outcome",render:l=>V("span",{class:l.step.reached?"ok":"bad"},l.step.outcome)},{key:"eps",label:"ε achieved",render:l=>ze(l.step.epsilon_achieved)},{key:"chg",label:"max change",render:l=>ze(l.geometry.max_abs_change)},{key:"le",label:"bias LE",render:l=>ze(er(l,"le"))},{key:"mid",label:"bias midchord",render:l=>ze(er(l,"midchord"))},{key:"te",label:"bias TE",render:l=>ze(er(l,"te"))},{key:"ext",label:"extrema before → after",render:l=>`${l.curvature_extrema.surface_before} → ${l.curvature_extrema.surface_after}`},{key:"blend",label:"blending at segment ends",render:l=>(l.blending||[]).map(r=>`${r.end} x=${ze(r.x,3)}: ${ze(r.before)} → ${ze(r.after)}`).join("; ")||"–"},{key:"thk",label:"max thickness change",render:l=>ze(l.max_thickness.change)},{key:"ms",label:"time (ms)",render:l=>ze(l.elapsed_ms,3)}],e.methods)}var Ic=250;function zs(e,t,n,l){let r={[`/steps/${e}/epsilon`]:al(t)},i=n.split(";").map(a=>al(a)).filter(a=>a.length);return i.length&&l.surface!=="le"&&(r[`/steps/${e}/segment`]=i),r}function Is(e,t){return e.steps?e.steps[t]:null}function js(e){let t=n=>Is(n,e)||{};return[{key:"variant",label:"variant",value:n=>n.variant},{key:"epsilon",label:"ε",value:n=>n.parameters[`/steps/${e}/epsilon`]},{key:"segment",label:"segment",value:n=>{let l=n.parameters[`/steps/${e}/segment`];return l?l.join("–"):null}},{key:"state",label:"state",value:n=>n.state},{key:"outcome",label:"outcome",value:n=>t(n).outcome},{key:"max_change",label:"max change",value:n=>n.max_change},{key:"eps_ach",label:"ε achieved",value:n=>t(n).epsilon_achieved},{key:"rough_before",label:"roughness before",value:n=>t(n).roughness_before},{key:"rough_after",label:"roughness after",value:n=>t(n).roughness_after},{key:"reduction",label:"roughness reduction",value:n=>Vs(t(n))}]}function Vs(e){return e&&e.roughness_after>0?e.roughness_before/e.roughness_after:null}function Vc(e,t){return e===t?0:e==null?1:t==null?-1:typeof e=="number"&&typeof t=="number"?e-t:String(e).localeCompare(String(t))}var Wl=class{constructor(t,n){this.api=t,this.hooks=n,this.job=null,this.rows=[],this.stepIndex=0,this.sort={key:"variant",dir:1},this.overlay=new Map,this.timer=null,this.epoch=0}async launch(t,n){this.stop(),this.epoch++,this.stepIndex=n,this.rows=[],this.overlay.clear(),this.surface=t.recipe.steps[n].surface==="lower"?"lower":"upper";let l=await this.api.submitJob(t);this.job=l.body,L("#study-cancel").disabled=!1,this.render(),this.poll()}resume(t){this.stop(),this.epoch++,this.job={id:t,state:"queued",progress:{total:0,done:0,succeeded:0,failed:0}},this.rows=[],this.overlay.clear(),this.stepIndex=null,this.poll()}stop(){this.timer&&clearTimeout(this.timer),this.timer=null}async poll(){if(!this.job)return;let t=this.job.id,n=this.epoch;try{let i=await this.api.jobResult(t);if(!this.job||this.job.id!==t)return;if(n!==this.epoch){this.timer=setTimeout(()=>this.poll(),0);return}if(this.job=i.body.job,this.rows=i.body.rows,this.stepIndex===null){let a=Object.keys((this.rows[0]||{}).parameters||{})[0]||"/steps/0/";this.stepIndex=Number((/^\/steps\/(\d+)\//.exec(a)||[0,0])[1])}this.render()}catch(i){if(this.hooks.error(i),i.status===404){this.job=null;return}}let l=this.job&&this.job.state,r=l==="queued"||l==="running";L("#study-cancel").disabled=!r,r&&(this.timer=setTimeout(()=>this.poll(),Ic))}async cancel(){if(this.job){this.epoch++;try{let t=await this.api.cancelJob(this.job.id);this.epoch++,this.job=t.body}catch(t){t.status!==409&&this.hooks.error(t)}this.render()}}async toggleOverlay(t){if(this.overlay.has(t)){this.overlay.delete(t),this.drawOverlay();return}let n=this.rows.find(l=>l.variant===t);if(!(!n||n.state!=="succeeded"))try{let l=await this.api.variant(this.job.id,t),r=l.body.steps[this.stepIndex];this.surface=r&&r.surface==="lower"?"lower":"upper";let i=l.body.curvature[this.surface];this.overlay.set(t,{x:i.x,y:i.analytic_after}),this.drawOverlay()}catch(l){this.hooks.error(l)}}drawOverlay(){let t=this.hooks.input();if(!t)return;let n=t.curvature[this.surface],l=[{label:`${this.surface} input`,color:Je[6],dash:[6,4],x:n.x,y:n.analytic_before}],r=0;for(let[i,a]of this.overlay)l.push({label:`variant ${i}`,color:Je[r++%6],width:2,...a});$0("variants",L("#plot-variants"),l,{title:"Variants’ curvature",ylabel:"curvature",symlog:!0});for(let i of document.querySelectorAll("#variants tbody tr"))i.setAttribute("aria-selected",String(this.overlay.has(Number(i.dataset.variant))))}sorted(){let t=js(this.stepIndex).find(n=>n.key===this.sort.key);return[...this.rows].sort((n,l)=>this.sort.dir*Vc(t.value(n),t.value(l))||n.variant-l.variant)}render(){let t=this.job;if(!t)return;let n=t.progress,l=L("#study-progress");l.max=n.total||1,l.value=n.done,L("#study-state").textContent=`job ${t.id}: ${t.state}, ${n.done} of ${n.total} variants done (${n.succeeded} succeeded, ${n.failed} failed)`,this.renderTable();let r=this.rows.map(i=>({x:i.max_change,y:Vs(Is(i,this.stepIndex)),variant:i.variant}));_s("scatter",L("#plot-scatter"),r,{title:"Variants",xlabel:"max geometry change",ylabel:"roughness reduction",onPick:i=>this.toggleOverlay(r[i].variant)})}renderTable(){let t=js(this.stepIndex),n=L("#variants"),l=n.querySelector("caption"),r=V("tr",{},t.map(a=>{let f=this.sort.key===a.key;return V("th",{scope:"col","aria-sort":f?this.sort.dir>0?"ascending":"descending":"none"},V("button",{type:"button",class:"sort",dataset:{key:a.key},onclick:()=>{this.sort={key:a.key,dir:f?-this.sort.dir:1},this.renderTable()}},a.label,f?this.sort.dir>0?" ▲":" ▼":""))})),i=V("tbody",{},this.sorted().map(a=>V("tr",{dataset:{variant:String(a.variant)},tabindex:"0","aria-selected":String(this.overlay.has(a.variant)),onclick:()=>this.toggleOverlay(a.variant),onkeydown:f=>{(f.key==="Enter"||f.key===" ")&&(f.preventDefault(),this.toggleOverlay(a.variant))}},t.map(f=>{let p=f.value(a);return V("td",{dataset:{key:f.key,...typeof p=="number"?{value:String(p)}:{}}},typeof p=="number"?ze(p):p??"–")}))));n.replaceChildren(...l?[l]:[],V("thead",{},r),i)}};var Us=0;function Wt(e,t,n,l){let r=n.id||(n.id=`f${++Us}`);return V("div",{class:"field",dataset:{pointer:e}},V("label",{for:r},t),V("span",{class:"ctl"},n,l||null),V("span",{class:"field-error",role:"alert",id:r+"-err"}))}function Wc(e,t,n){let l=V("input",{type:"number",step:"any",min:"0",max:"100",value:String(e.epsilon??""),"aria-label":"epsilon value",size:8}),r=V("input",{type:"range",min:String(-5),max:String(0),step:"0.05","aria-label":"epsilon, log scale",value:String(Math.log10(e.epsilon>0?e.epsilon:.001))});r.addEventListener("input",()=>{let a=Number(Math.pow(10,Number(r.value)).toPrecision(3));l.value=String(a),e.epsilon=a,n()}),l.addEventListener("input",()=>{let a=l.value===""?void 0:Number(l.value);e.epsilon=a,a>0&&(r.value=String(Math.min(0,Math.max(-5,Math.log10(a))))),n()});let i=Wt(`${t}/epsilon`,"epsilon (% chord)",r,l);return i.classList.add("eps"),i}function Hc(e,t,n){let l=e.segment||[0,1],r=(p,h)=>{let y=V("input",{type:"number",step:"any",min:"0",max:"1",size:6,value:String(l[p]),"aria-label":h,dataset:{seg:String(p)}});return y.addEventListener("input",()=>{e.segment=[...e.segment||[0,1]],e.segment[p]=Number(y.value),n()}),y},i=r(0,"segment start x"),a=V("span",{},i," to ",r(1,"segment end x")),f=Wt(`${t}/segment`,"segment",a);return f.querySelector("label").htmlFor=i.id||(i.id=`f${++Us}`),f}function Gc(e,t,n){let l=e.thickness||{},r=V("input",{type:"text",size:12,value:(l.at||[]).join(", "),placeholder:"e.g. 0.3, 0.6"}),i=V("input",{type:"checkbox",checked:!!l.max,"aria-label":"also at maximum thickness"}),a=()=>{let f=al(r.value),p={};f.length&&(p.at=f),i.checked&&(p.max=!0),e.thickness&&e.thickness.mode&&(p.mode=e.thickness.mode),e.thickness=Object.keys(p).length?p:void 0,n()};return r.addEventListener("change",a),i.addEventListener("change",a),Wt(`${t}/thickness`,"thickness stations x",r,V("label",{},i," max"))}function Uc(e,t,n){let l=e.knot_reduction??"auto",r=V("select",{},["auto","off","fixed"].map(f=>V("option",{value:f,selected:(typeof l=="number"?"fixed":l)===f},f))),i=V("input",{type:"number",min:"1",step:"1",size:5,"aria-label":"n0",value:typeof l=="number"?String(l):"",hidden:typeof l!="number"}),a=()=>{i.hidden=r.value!=="fixed",r.value==="fixed"?e.knot_reduction=i.value===""?void 0:Number(i.value):e.knot_reduction=r.value==="auto"?void 0:"off",n()};return r.addEventListener("change",a),i.addEventListener("input",a),Wt(`${t}/knot_reduction`,"knot reduction",r,i)}function Gs(e,t,n,l,r,i,a){let f=V("select",{},r.map(p=>V("option",{value:p,selected:(e[t]??r[0])===p},p)));return f.addEventListener("change",()=>{e[t]=f.value,a?a():i()}),Wt(`${n}/${t}`,l,f)}function lr(e,t,n){let l=()=>{lr(e,t,n),n.onChange()};e.replaceChildren(),t.forEach((r,i)=>{let a=`/recipe/steps/${i}`,f=()=>n.onChange(),p=Il(r),y=[Gs(r,"surface",a,"surface",Zn,f,()=>{let v=Vt(r.surface);for(let $ of Object.keys(r))delete r[$];Object.assign(r,v),l()})];if(p!=="le"&&y.push(Gs(r,"method",a,"method",Ts,f,l)),y.push(Wc(r,a,f)),p!=="le")y.push(Hc(r,a,f),Gc(r,a,f)),p==="cfacs"&&y.push(Uc(r,a,f));else{let v=V("input",{type:"checkbox",checked:!!r.fix_le_point});v.addEventListener("change",()=>{r.fix_le_point=v.checked||void 0,f()}),y.push(Wt(`${a}/fix_le_point`,"keep the LE point",v))}let g=v=>{let $=i+v;$<0||$>=t.length||([t[i],t[$]]=[t[$],t[i]],n.selected()===i&&n.onSelect($,!1),l())},m=n.selected()===i,k=V("div",{class:"row step-tools"},V("button",{type:"button","aria-pressed":String(m),onclick:()=>{n.onSelect(i,!0)}},m?"Selected":"Select"),V("button",{type:"button",disabled:i===0,"aria-label":`Move step ${i+1} up`,onclick:()=>g(-1)},"↑"),V("button",{type:"button",disabled:i===t.length-1,"aria-label":`Move step ${i+1} down`,onclick:()=>g(1)},"↓"),V("button",{type:"button",disabled:t.length===1,"aria-label":`Remove step ${i+1}`,onclick:()=>{t.splice(i,1),n.selected()>=t.length&&n.onSelect(t.length-1,!1),l()}},"Remove"));e.append(V("li",{class:m?"step selected":"step",dataset:{pointer:a}},V("fieldset",{},V("legend",{},`Step ${i+1}`),k,y),V("span",{class:"field-error",role:"alert"})))})}function qs(e,t,n,l,r){let i=t[n];if(!i||i.surface==="le")return!1;i.segment=[Number(l.toFixed(4)),Number(r.toFixed(4))];let a=e.children[n];for(let f of a.querySelectorAll("input[data-seg]"))f.value=String(i.segment[Number(f.dataset.seg)]);return!0}var qc=250,Bc=new URLSearchParams(location.search),B0=new Sl(Bc.get("api")||"",(e,t)=>rr(e>0?`The daemon is busy; trying again in ${e} s (attempt ${t}).`:`Connected to ${B0.base||location.origin} (answered after ${t} polite ${t===1?"retry":"retries"}).`)),D={airfoil:null,example:null,steps:[Vt("upper")],selected:0,input:null,result:null,resultRecipe:null,presets:[],seq:0,compare:null},Xe=window.cfacs={state:D,plotSeries:Es,plotRange:As,renders:0,runs:0,errors:0,compares:0,last:null,firstResultMs:null,study:null};function rr(e){L("#status").textContent=e}function nr(e){L("#run-status").textContent=e}function Gt(e,t,n){if(!(e instanceof rt))throw e;let l=jr(e.fieldErrors,n),r=L(t);r.textContent=[e.message,...l].join(" ")}function Ht(e){Xe.renders++,Xe.last=e,e==="error"?Xe.errors++:e==="compare"&&Xe.compares++,document.dispatchEvent(new CustomEvent("cfacs:rendered",{detail:{kind:e}}))}function sr(){D.input&&Os(D.input,D.result,{kind:L("#kappa-kind").value,symlog:L("#symlog").checked,onSelect:L("#drag-segment").checked?(e,t)=>{qs(L("#steps"),D.steps,D.selected,e,t)&&ul()}:null})}function Js(){let e=Xe.study&&Xe.study.job?Xe.study.job.id:null;history.replaceState(null,"",location.pathname+location.search+Ls(D.steps,D.example,e))}function ul(){Js(),L("#auto-run").checked&&Yc()}var or=null;function Yc(){clearTimeout(or),or=setTimeout(ir,qc)}async function ir(){if(clearTimeout(or),!D.airfoil)return;let e=++D.seq,t=Vl(D.steps);nr(D.result?"Running… (the last result stays on screen)":"Running…");let n=performance.now();try{let l=await B0.smooth(D.airfoil,t);if(e!==D.seq)return;Ct(L("aside")),L("#run-error").textContent="",D.result=l.body,D.resultRecipe=t,Xe.runs++,sr(),Ns(l.body);for(let i of document.querySelectorAll('[id^="dl-"]'))i.disabled=!1;let r=performance.now()-n;nr(`Result of ${t.steps.length} step(s) in ${r.toFixed(0)} ms.`),Xe.firstResultMs===null&&(Xe.firstResultMs=performance.now()),Ht("result")}catch(l){if(e!==D.seq)return;Ct(L("aside")),Gt(l,"#run-error"),nr(D.result?"The last run failed; the plots show the result before it.":"The run failed."),Ht("error")}}async function Ks(e,t,n){Ct(L("aside")),L("#run-error").textContent="";try{let l=await B0.curvature(e);D.airfoil=e,D.example=n||null,D.input=l.body,D.result=null,D.compare=null;let r=l.body.airfoil.upper.length+l.body.airfoil.lower.length-1;L("#airfoil-name").textContent=`${l.body.airfoil.name||t||"(no name)"}: ${r} points`+(l.body.warnings.length?` (${l.body.warnings.join(" ")})`:""),sr(),Ht("input"),ul(),await ir()}catch(l){Gt(l,'[data-error-for="/airfoil"]',r=>r.startsWith("/airfoil")?"/airfoil":r),Ht("error")}}function Zs(e,t,n){return Ks({text:e,format:n||"auto"},t)}function Qs(e){let t=vl.find(n=>n.name===e);return t?(L("#example").value=e,Ks({text:t.text},e,e)):null}async function Bs(e){if(e.size>16*1024*1024){L('[data-error-for="/airfoil"]').textContent=`${e.name} is larger than 16 MiB.`;return}await Zs(await e.text(),e.name,L("#format").value)}function Gl(){lr(L("#steps"),D.steps,{onChange:ul,selected:()=>D.selected,onSelect:(e,t)=>{D.selected=e,t&&Gl()}})}function Jc(e){if(e==="(one step)")D.steps=[Vt("upper")];else{let t=D.presets.find(n=>n.name===e);if(!t)return;D.steps=t.steps.map(n=>JSON.parse(JSON.stringify(n)))}D.selected=0,Gl(),ul()}function Hl(){return(D.result&&D.result.airfoil.name||D.example||"airfoil").replace(/\.dat$/i,"").replace(/[^A-Za-z0-9._-]+/g,"_")+"_smoothed"}async function Ys(e){try{let t=await B0.smoothSelig(D.airfoil,D.resultRecipe);if(!e){el(`${Hl()}.dat`,t.body,"text/plain");return}let n=D.result.airfoil.name?t.body.slice(0,t.body.indexOf(`
+`)):null;el(`${Hl()}_lednicer.dat`,Ur(D.result,n),"text/plain")}catch(t){Gt(t,"#run-error")}}function cl(e){for(let t of document.querySelectorAll('[role="tab"]')){let n=t===e;t.setAttribute("aria-selected",String(n)),t.tabIndex=n?0:-1,L("#"+t.getAttribute("aria-controls")).hidden=!n}e.focus(),Kn()}function Kc(){let e=[...document.querySelectorAll('[role="tab"]')];e.forEach((t,n)=>{t.addEventListener("click",()=>cl(t)),t.addEventListener("keydown",l=>{let r={ArrowRight:1,ArrowLeft:-1}[l.key];r?cl(e[(n+r+e.length)%e.length]):l.key==="Home"?cl(e[0]):l.key==="End"&&cl(e[e.length-1])})})}async function Zc(){let e=D.steps[D.selected];if(L("#compare-error").textContent="",L('[data-error-for="/methods"]').textContent="",Ct(L("aside")),!D.airfoil)return;if(!e||e.surface==="le"){L("#compare-error").textContent="Select an upper or lower step to compare.";return}let t=[...document.querySelectorAll('input[name="cmp-method"]:checked')].map(n=>n.value);try{let n=await B0.compare(D.airfoil,Fs(e),t);D.compare=n.body,tr(n.body,{symlog:L("#symlog").checked}),Ht("compare")}catch(n){Gt(n,"#compare-error",l=>l.startsWith("/step/")?`/recipe/steps/${D.selected}/${l.slice(6)}`:l),Ht("error")}}async function Qc(){if(L("#study-error").textContent="",Ct(L("aside")),!D.airfoil)return;let e=D.selected,t={airfoil:D.airfoil,recipe:Vl(D.steps),sweep:zs(e,L("#study-eps").value,L("#study-seg").value,D.steps[e]),name:`dashboard study of ${D.example||"an airfoil"}`};try{await Xe.study.launch(t,e),Js()}catch(n){Gt(n,"#study-error",l=>l.startsWith("/sweep")?"/sweep":l)}}function Xc(){for(let e of vl)L("#example").append(V("option",{value:e.name},`${e.name} (${e.label})`));L("#example").addEventListener("change",e=>Qs(e.target.value)),L("#file").addEventListener("change",e=>e.target.files[0]&&Bs(e.target.files[0])),L("#use-paste").addEventListener("click",()=>Zs(L("#paste").value,"pasted",L("#format").value)),document.addEventListener("dragover",e=>e.preventDefault()),document.addEventListener("drop",e=>{e.preventDefault();let t=e.dataTransfer&&e.dataTransfer.files[0];t&&Bs(t)}),L("#add-step").addEventListener("click",()=>{let e=D.steps[D.steps.length-1];D.steps.push(Vt(e&&e.surface==="upper"?"lower":"upper")),D.selected=D.steps.length-1,Gl(),ul()}),L("#run").addEventListener("click",ir),L("#apply-preset").addEventListener("click",()=>Jc(L("#preset").value));for(let e of document.querySelectorAll("[data-region]"))e.addEventListener("click",()=>ks(e.dataset.region));for(let e of["#symlog","#kappa-kind","#drag-segment"])L(e).addEventListener("change",()=>{sr(),D.compare&&tr(D.compare,{symlog:L("#symlog").checked})});L("#dl-selig").addEventListener("click",()=>Ys(!1)),L("#dl-lednicer").addEventListener("click",()=>Ys(!0)),L("#dl-json").addEventListener("click",()=>el(`${Hl()}.json`,JSON.stringify(D.result),"application/json")),L("#dl-report").addEventListener("click",()=>el(`${Hl()}_report.md`,qr(D.result,D.resultRecipe),"text/markdown")),L("#compare-run").addEventListener("click",Zc),L("#study-run").addEventListener("click",Qc),L("#study-cancel").addEventListener("click",()=>Xe.study.cancel()),window.addEventListener("resize",Kn),Kc()}async function eu(){Xc(),Xe.study=new Wl(B0,{input:()=>D.input,error:n=>Gt(n,"#study-error")});let e=Ms(location);e.steps&&(D.steps=e.steps),Gl();try{let n=await B0.presets();D.presets=n.body.presets,rr(`Connected to ${B0.base||location.origin}.`)}catch(n){rr(`The daemon does not answer: ${n.message}`)}L("#preset").replaceChildren(V("option",{value:"(one step)"},"one upper step"),...D.presets.map(n=>V("option",{value:n.name},`${n.name}: ${n.description}`)));let t=e.example&&vl.some(n=>n.name===e.example)?e.example:null;t&&await Qs(t),e.job&&(cl(L("#tab-study")),Xe.study.resume(e.job))}eu();})();
