@@ -3133,16 +3133,23 @@ components:
         const: 600
 
   responses:
-    Unauthorized:
-      description: >-
-        No `Authorization: Bearer` token, or one that no line of the
-        --tokens file matches (unauthorized). Only with --tokens.
-      x-req: R-AUTH-002
     NotModified:
       description: >-
         If-None-Match named the file's ETag (or was "*"): no body; the
         client's copy is current.
       x-req: R-WEB-005
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Cache-Control:
+          $ref: '#/components/headers/Cache-Control-Static'
+        ETag:
+          $ref: '#/components/headers/ETag'
+    Unauthorized:
+      description: >-
+        No `Authorization: Bearer` token, or one that no line of the
+        --tokens file matches (unauthorized). Only with --tokens.
+      x-req: R-AUTH-002
       headers:
         X-Request-Id:
           $ref: '#/components/headers/X-Request-Id'
@@ -3204,9 +3211,6 @@ components:
                     const: urn:cfacs:problem:misdirected-request
                   status:
                     const: 421
-          $ref: '#/components/headers/Cache-Control-Static'
-        ETag:
-          $ref: '#/components/headers/ETag'
     Preflight:
       description: >-
         A CORS preflight: OPTIONS on any path listed here answers 204 with

@@ -6,7 +6,9 @@
 //
 // The base URL is the page's own origin, or the one named by ?api=URL, so
 // that a page served elsewhere can use a daemon started with
-// --cors-origins listing that page's origin.
+// --cors-origins listing that page's origin. A daemon started with
+// --tokens asks for `Authorization: Bearer`: the token is typed into the
+// page and kept in sessionStorage (this tab only, never in the URL).
 
 const MAX_RETRIES = 4;
 const MAX_WAIT_S = 30;
@@ -58,6 +60,12 @@ export class Api {
     constructor(base, onWait) {
         this.base = (base || '').replace(/\/+$/, '');
         this.onWait = onWait || (() => {});
+        this.token = '';
+    }
+
+    // The bearer token sent with every request ('' for none).
+    setToken(token) {
+        this.token = (token || '').trim();
     }
 
     // One request: returns {status, headers, body} where body is parsed
@@ -65,6 +73,8 @@ export class Api {
     // status >= 400 (after the retries of a 503).
     async request(method, path, { body, accept, headers, signal } = {}) {
         const init = { method, headers: { ...(headers || {}) }, signal };
+        if (this.token)
+            init.headers.Authorization = `Bearer ${this.token}`;
         if (body !== undefined) {
             init.headers['Content-Type'] = 'application/json';
             init.body = typeof body === 'string' ? body : JSON.stringify(body);

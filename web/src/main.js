@@ -26,6 +26,22 @@ const api = new Api(params.get('api') || '', (s, attempt) =>
         : `Connected to ${api.base || location.origin} (answered after ${attempt} ` +
           `polite ${attempt === 1 ? 'retry' : 'retries'}).`));
 
+// The access token: typed in, kept in sessionStorage for this tab only
+// (never in the URL, which may be shared).
+const TOKEN_KEY = 'cfacs-token';
+api.setToken(sessionStorage.getItem(TOKEN_KEY) || '');
+document.getElementById('token-form').addEventListener('submit', (ev) => {
+    ev.preventDefault();
+    const t = document.getElementById('token').value;
+    api.setToken(t);
+    if (t.trim())
+        sessionStorage.setItem(TOKEN_KEY, t.trim());
+    else
+        sessionStorage.removeItem(TOKEN_KEY);
+    document.getElementById('token').value = '';
+    location.reload(); // every request again, with the token
+});
+
 const state = {
     airfoil: null,      // AirfoilInput sent with every request
     example: null,      // its example name, when it is one
@@ -57,7 +73,10 @@ function showError(e, slot, rewrite) {
         throw e;
     const left = placeErrors(e.fieldErrors, rewrite);
     const where = $(slot);
-    where.textContent = [e.message, ...left].join(' ');
+    const hint = e.status === 401
+        ? ['The daemon asks for an access token: enter one at the top.']
+        : e.status === 403 ? ['The token lacks the scope this needs.'] : [];
+    where.textContent = [e.message, ...hint, ...left].join(' ');
 }
 
 function rendered(kind) {

@@ -60,7 +60,10 @@ function startDaemon(name, flags = []) {
     const dir = fs.mkdtempSync(path.join(tmp, name + '-'));
     const log = fs.openSync(path.join(dir, 'cfacsd.log'), 'w');
     const child = spawn(path.join(BUILD, 'cfacsd'), ['--listen', '127.0.0.1:0', '--db',
-        path.join(dir, 'x.db'), '--log-requests', 'off', ...flags],
+        path.join(dir, 'x.db'), '--log-requests', 'off',
+        // cfacsd refuses uid 0 unless told (CI runs as root)
+        ...(process.getuid && process.getuid() === 0 ? ['--allow-root'] : []),
+        ...flags],
     { stdio: ['ignore', 'pipe', log] });
     daemons.push({ child, log: path.join(dir, 'cfacsd.log') });
     return new Promise((resolve, reject) => {
@@ -592,6 +595,39 @@ async function cors(ctx, A, B, C) {
     await refused.close();
 }
 
+// A daemon started with --tokens: the page's requests get 401 until a
+// token is typed in; then it works, and the token is in sessionStorage,
+// never in the URL.
+async function auth(ctx, D) {
+    const page = await ctx.newPage();
+    await page.goto(`${D.origin}/#example=rae2822.dat`);
+    const slot = '[data-error-for="/airfoil"]';
+    await waitFor(page, (s) => /access token/.test(document.querySelector(s).textContent),
+        slot, 'the 401 hint without a token');
+    check(await page.evaluate(() => window.cfacs.runs) === 0, 'no result without a token');
+    await page.fill('#token', D.token);
+    await Promise.all([page.waitForNavigation(), page.click('#use-token')]);
+    if (await waitFor(page, () => window.cfacs && window.cfacs.runs > 0, null,
+        'a result with the token'))
+        check(true, 'the token opens the daemon');
+    check(!page.url().includes(D.token), 'the token is not in the URL');
+    check(await page.evaluate(() => sessionStorage.getItem('cfacs-token')) === D.token,
+        'the token is kept in sessionStorage');
+    await page.close();
+}
+
+// A daemon with a tokens file of one principal holding the smooth scope.
+async function startAuthDaemon() {
+    const r = spawnSync(path.join(BUILD, 'cfacsd'), ['token', 'new', 'dash', '--scopes', 'smooth']);
+    const out = String(r.stdout);
+    const token = (out.match(/^token: (\S+)/m) || [])[1];
+    const line = (out.match(/^line: +(.+)$/m) || [])[1];
+    const file = path.join(fs.mkdtempSync(path.join(tmp, 'tokens-')), 'tokens');
+    fs.writeFileSync(file, line + '\n');
+    const d = await startDaemon('d', ['--workers', '1', '--tokens', file]);
+    return { ...d, token };
+}
+
 async function main() {
     if (!fs.existsSync(CHROMIUM)) {
         check(false, `no Chromium at ${CHROMIUM} (scripts/deps.sh test installs Debian's chromium)`);
@@ -600,13 +636,14 @@ async function main() {
     const A = await startDaemon('a', ['--workers', '2', '--job-workers', '1']);
     const B = await startDaemon('b', ['--workers', '1', '--cors-origins', A.origin]);
     const C = await startDaemon('c', ['--workers', '1']);
+    const D = await startAuthDaemon();
     const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true,
         args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage'] });
     try {
         const ctx = await browser.newContext({ viewport: { width: 1400, height: 1000 },
             acceptDownloads: true });
         const foreign = [];
-        const allowed = [A.origin, B.origin, C.origin];
+        const allowed = [A.origin, B.origin, C.origin, D.origin];
         ctx.on('request', (r) => {
             const u = new URL(r.url());
             if (!['blob:', 'data:'].includes(u.protocol) && !allowed.includes(u.origin))
@@ -632,6 +669,7 @@ async function main() {
         await study(page, A);
         await recipeEditing(page);
         await cors(ctx, A, B, C);
+        await auth(ctx, D);
         check(foreign.length === 0, `the page asked only its daemons (${foreign.slice(0, 3)})`);
         check(pageErrors.length === 0, `no script error on the page (${pageErrors.slice(0, 3)})`);
     } finally {
