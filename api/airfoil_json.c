@@ -549,8 +549,9 @@ pick_form(const cJSON *const f[F_COUNT], const char *prefix, struct ctx *c)
     for (k = 1; k < 4; k++) {
         if (!has[k])
             continue;
-        strcat(list, seen == 0 ? "" : seen == n - 1 ? " and " : ", ");
-        strcat(list, names[k]);
+        size_t used = strlen(list);
+        snprintf(list + used, sizeof list - used, "%s%s",
+                 seen == 0 ? "" : seen == n - 1 ? " and " : ", ", names[k]);
         seen++;
     }
     add_error(c, false, prefix,

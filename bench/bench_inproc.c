@@ -462,8 +462,12 @@ main(int argc, char **argv)
             preset = argv[++i];
         else if (!strcmp(a, "--threads") && v)
             threads_list = argv[++i];
-        else if (!strcmp(a, "--seconds") && v)
-            seconds = atof(argv[++i]);
+        else if (!strcmp(a, "--seconds") && v) {
+            char *end;
+            seconds = strtod(argv[++i], &end);
+            if (*end != '\0' || !(seconds > 0.0))
+                return usage();
+        }
         else if (!strcmp(a, "--process-loop") && v)
             cfacs = argv[++i];
         else if (!strcmp(a, "--airfoil") && v)
