@@ -11,6 +11,7 @@
 #include "document.h"
 
 #include "api/jsonw.h"
+#include "api/outcome.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -246,6 +247,94 @@ write_step_params(struct jsonw *w, const struct cf_step_info *in, bool cdisc)
         in->epsilon_target > 0.0 ? in->epsilon_target : NAN);
 }
 
+static const char *
+epsilon_kind_name(enum recipe_epsilon_kind kind)
+{
+    switch (kind) {
+    case RECIPE_EPS_EXACT:
+        return "exact";
+    case RECIPE_EPS_LIMIT:
+        return "limit";
+    case RECIPE_EPS_SEARCH:
+        return "search";
+    }
+    return "unknown";
+}
+
+/* The "target" object of a goal step: the target, the search range, the
+ * outcome and every evaluation in the order run. */
+static void
+write_goal(struct jsonw *w, const struct recipe_target *t,
+           const struct goal_result *g)
+{
+    jsonw_key(w, "target");
+    jsonw_begin_object(w);
+    jsonw_key(w, "max_extrema");
+    if (t->max_extrema >= 0)
+        jsonw_int(w, t->max_extrema);
+    else
+        jsonw_null(w);
+    jsonw_key(w, "monotone");
+    jsonw_begin_array(w);
+    for (int i = 0; i < t->n_monotone; i++)
+        jsonw_doubles(w, t->monotone[i], 2);
+    jsonw_end_array(w);
+    num(w, "epsilon_min", t->eps_min);
+    num(w, "epsilon_max", t->eps_max);
+    jsonw_key(w, "outcome");
+    jsonw_string(w, g->met ? "target_met" : "target_unreachable");
+    jsonw_key(w, "epsilon");
+    if (g->n_evals > 0)
+        jsonw_number(w, g->epsilon);
+    else
+        jsonw_null(w);
+    jsonw_key(w, "bracket_low");
+    if (g->bracket_low > 0.0)
+        jsonw_number(w, g->bracket_low);
+    else
+        jsonw_null(w);
+    jsonw_key(w, "evaluations");
+    jsonw_begin_array(w);
+    for (int i = 0; i < g->n_evals; i++) {
+        const struct goal_eval *e = &g->eval[i];
+        jsonw_begin_object(w);
+        num(w, "epsilon", e->epsilon);
+        jsonw_key(w, "outcome");
+        jsonw_string(w, document_outcome_name(e->outcome));
+        num(w, "epsilon_achieved", e->epsilon_achieved);
+        integer(w, "curvature_extrema", e->extrema);
+        integer(w, "monotone_extrema", e->monotone_extrema);
+        jsonw_key(w, "meets");
+        jsonw_bool(w, e->meets);
+        jsonw_end_object(w);
+    }
+    jsonw_end_array(w);
+    jsonw_end_object(w);
+}
+
+/* "epsilon_kind", "met", "remedy" (when not met) and, for a goal step,
+ * "target". */
+static void
+write_step_verdict(struct jsonw *w, const struct run_result *r, int k,
+                   const struct recipe_step *step)
+{
+    const struct goal_result *g =
+        r->goal && step && step->has_target ? &r->goal[k] : NULL;
+    char remedy[OUTCOME_REMEDY_SIZE];
+    jsonw_key(w, "epsilon_kind");
+    jsonw_string(w, epsilon_kind_name(r->step_eps_kind[k]));
+    jsonw_key(w, "met");
+    jsonw_bool(w, r->step_met[k]);
+    if (!r->step_met[k]) {
+        jsonw_key(w, "remedy");
+        jsonw_string(w, outcome_remedy(r->step_eps_kind[k], r->step_surface[k],
+                                       &r->step[k], g, g ? &step->target : NULL,
+                                       remedy));
+    }
+    if (g)
+        write_goal(w, &step->target, g);
+}
+
 void
 document_write_step(struct jsonw *w, const struct run_result *r, int k,
                     const struct recipe_step *step)
@@ -261,6 +350,7 @@ document_write_step(struct jsonw *w, const struct run_result *r, int k,
     jsonw_string(w, document_outcome_name(in->outcome));
     jsonw_key(w, "reached");
     jsonw_bool(w, in->reached);
+    write_step_verdict(w, r, k, step);
     write_step_params(w, in, method == RECIPE_CDISC);
     num(w, "epsilon_achieved", in->epsilon_achieved);
     num(w, "max_abs_change", in->max_abs_change);
@@ -357,8 +447,9 @@ write_run_warnings(struct jsonw *w, const struct run_result *r)
         jsonw_string(w, "the LE section step left x non-increasing next to "
                         "the LE (points closer than the change); the "
                         "result's analytic curvature and summary are null.");
-    if (r->n_steps > 0 && !r->all_reached)
-        jsonw_string(w, "at least one step did not reach its epsilon.");
+    if (r->n_steps > 0 && !r->all_met)
+        jsonw_string(w, "at least one step did not do what its recipe "
+                        "asked: see the step's \"remedy\".");
     jsonw_end_array(w);
 }
 

@@ -45,6 +45,12 @@ struct step_draft {
     enum cf_cdisc_param param;       /* CDISC: "param" */
     bool rescale;                    /* CDISC: "rescale_thickness" */
     unsigned allow;                  /* the step's FOR_* bits */
+    bool eps_number;                 /* "epsilon" was a valid number */
+    bool eps_object;                 /* "epsilon" was a valid object */
+    bool has_eps_min, has_eps_max;   /* its "min" / "max" were valid */
+    double eps_min, eps_max;         /* their values */
+    bool has_target;                 /* "target" was valid */
+    struct recipe_target target;     /* its value */
     char kind[KIND_SIZE];            /* the step's kind phrase, for messages */
 };
 
@@ -111,15 +117,139 @@ parse_surface(const cJSON *v, const char *ptr, const char *name, void *target,
 }
 
 static void
+parse_eps_min(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
+{
+    struct step_draft *d = target;
+    d->has_eps_min = recipe__get_epsilon(v, ptr, name, errs, &d->eps_min);
+}
+
+static void
+parse_eps_max(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
+{
+    struct step_draft *d = target;
+    d->has_eps_max = recipe__get_epsilon(v, ptr, name, errs, &d->eps_max);
+}
+
+static const struct field_spec epsilon_fields[] = {
+    {"min", FOR_ANY, parse_eps_min},
+    {"max", FOR_ANY, parse_eps_max},
+};
+
+/* "epsilon": a number (exact), or {"max": x} (an upper limit), or with a
+ * target the search range {"min", "max"}; check_step judges the form
+ * against the rest of the step. */
+static void
 parse_epsilon(const cJSON *v, const char *ptr, const char *name, void *target,
               struct recipe_errors *errs)
 {
     struct step_draft *d = target;
     double x;
+    if (cJSON_IsObject(v)) {
+        int before = recipe_errors_total(errs);
+        recipe__walk_object(v, ptr, epsilon_fields, 2, FOR_ANY, "\"epsilon\"",
+                            d, errs);
+        d->eps_object = recipe_errors_total(errs) == before;
+        if (d->eps_object && !d->has_eps_min && !d->has_eps_max) {
+            recipe_errors_add(errs, ptr,
+                              "\"%s\" as an object needs \"max\" (an upper "
+                              "limit) or, with a \"target\", \"min\" and "
+                              "\"max\" (the search range).",
+                              name);
+            d->eps_object = false;
+        }
+        return;
+    }
+    if (!cJSON_IsNumber(v)) {
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be a number (percent of chord) or "
+                          "an object {\"max\": x}, not %s.",
+                          name, recipe__type_name(v));
+        return;
+    }
     if (recipe__get_epsilon(v, ptr, name, errs, &x)) {
         d->surf.epsilon = x;
         d->le.epsilon = x;
+        d->eps_number = true;
     }
+}
+
+/* --------------------------------------------------------- target */
+
+static void
+parse_max_extrema(const cJSON *v, const char *ptr, const char *name,
+                  void *target, struct recipe_errors *errs)
+{
+    struct step_draft *d = target;
+    recipe__get_int(v, ptr, name, 0, RECIPE_MAX_EXTREMA, errs,
+                    &d->target.max_extrema);
+}
+
+/* "monotone": [[x_a, x_b], ...], each a segment of the chord. */
+static void
+parse_monotone(const cJSON *v, const char *ptr, const char *name, void *target,
+               struct recipe_errors *errs)
+{
+    struct step_draft *d = target;
+    char p[RECIPE_POINTER_SIZE];
+    if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) == 0) {
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be a non-empty array of [x_a, x_b] "
+                          "ranges, not %s.",
+                          name, recipe__type_name(v));
+        return;
+    }
+    int n = cJSON_GetArraySize(v), i = 0;
+    if (n > RECIPE_MAX_MONOTONE) {
+        recipe__add_limit(errs, ptr,
+                          "\"%s\" holds %d ranges; at most %d are allowed.",
+                          name, n, RECIPE_MAX_MONOTONE);
+        return;
+    }
+    for (const cJSON *it = v->child; it; it = it->next, i++) {
+        double a = -1.0, b = -1.0;
+        recipe__ptr_index(p, ptr, i);
+        recipe__get_segment(it, p, "monotone range", errs, &a, &b);
+        if (a >= 0.0) {
+            d->target.monotone[d->target.n_monotone][0] = a;
+            d->target.monotone[d->target.n_monotone][1] = b;
+            d->target.n_monotone++;
+        }
+    }
+}
+
+static const struct field_spec target_fields[] = {
+    {"max_extrema", FOR_CFACS, parse_max_extrema},
+    {"monotone", FOR_CFACS, parse_monotone},
+};
+
+static void
+parse_target(const cJSON *v, const char *ptr, const char *name, void *target,
+             struct recipe_errors *errs)
+{
+    struct step_draft *d = target;
+    if (!cJSON_IsObject(v)) {
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be an object with \"max_extrema\" "
+                          "and/or \"monotone\", not %s.",
+                          name, recipe__type_name(v));
+        return;
+    }
+    int before = recipe_errors_total(errs);
+    unsigned seen = recipe__walk_object(v, ptr, target_fields, 2, FOR_CFACS,
+                                        "a \"target\"", d, errs);
+    if (recipe_errors_total(errs) != before)
+        return;
+    if (seen == 0u) {
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" holds no goal: give \"max_extrema\" "
+                          "(most curvature extrema in the segment) or "
+                          "\"monotone\" ranges.",
+                          name);
+        return;
+    }
+    d->has_target = true;
 }
 
 static void
@@ -280,13 +410,20 @@ parse_rescale(const cJSON *v, const char *ptr, const char *name, void *target,
 }
 
 /* Table indices the step parser refers to. */
-enum { F_SURFACE = 0, F_EPSILON = 1, F_METHOD = 2, F_RESCALE = 3 };
+enum {
+    F_SURFACE = 0,
+    F_EPSILON = 1,
+    F_METHOD = 2,
+    F_RESCALE = 3,
+    F_TARGET = 4
+};
 
 static const struct field_spec step_fields[] = {
     [F_SURFACE] = {"surface", FOR_ANY, parse_surface},
     [F_EPSILON] = {"epsilon", FOR_ANY, parse_epsilon},
     [F_METHOD] = {"method", FOR_ANY, parse_method},
     [F_RESCALE] = {"rescale_thickness", FOR_CDISC, parse_rescale},
+    [F_TARGET] = {"target", FOR_CFACS, parse_target},
     {"segment", FOR_SURF, parse_segment},
     {"thickness", FOR_SURF, parse_thickness},
     {"knot_reduction", FOR_CFACS, parse_knots},
@@ -352,6 +489,64 @@ step_kind(const cJSON *step, struct step_draft *d)
                  articles[s], surfaces[s], method_words[k]);
 }
 
+/* The form of "epsilon" against the rest of the step: a number or
+ * {"max"} without a target, a range (or nothing) with one. */
+static void
+check_epsilon_form(const struct step_draft *d, const char *ptr,
+                   struct recipe_errors *errs)
+{
+    char p[RECIPE_POINTER_SIZE];
+    recipe__ptr_key(p, ptr, "epsilon");
+    if (d->has_target && d->eps_number)
+        recipe_errors_add(errs, p,
+                          "With a \"target\", \"epsilon\" is the search "
+                          "range {\"min\": a, \"max\": b}, not a number.");
+    if (!d->has_target && d->eps_object && d->has_eps_min)
+        recipe_errors_add(errs, p,
+                          "\"min\" of \"epsilon\" applies to a step with a "
+                          "\"target\" (the search range); an upper limit "
+                          "is {\"max\": x}.");
+    if (d->has_target && d->eps_object) {
+        double lo = d->has_eps_min ? d->eps_min : RECIPE_TARGET_EPS_MIN;
+        double hi = d->has_eps_max ? d->eps_max : RECIPE_TARGET_EPS_MAX;
+        if (!(lo < hi))
+            recipe_errors_add(errs, p,
+                              "The search range needs \"min\" < \"max\" "
+                              "(got %g and %g).",
+                              lo, hi);
+    }
+}
+
+/* How the draft's epsilon is meant, and the target with its range, into
+ * out (after the settings were copied). */
+static void
+apply_epsilon_form(const struct step_draft *d, struct recipe_step *out)
+{
+    out->eps_kind = RECIPE_EPS_EXACT;
+    if (d->has_target) {
+        out->eps_kind = RECIPE_EPS_SEARCH;
+        out->has_target = true;
+        out->target = d->target;
+        out->target.eps_min =
+            d->has_eps_min ? d->eps_min : RECIPE_TARGET_EPS_MIN;
+        out->target.eps_max =
+            d->has_eps_max ? d->eps_max : RECIPE_TARGET_EPS_MAX;
+        out->surf.epsilon = out->target.eps_max;
+        return;
+    }
+    if (!d->eps_object)
+        return;
+    out->eps_kind = RECIPE_EPS_LIMIT;
+    if (out->surface == RECIPE_LE)
+        out->le.epsilon = d->eps_max;
+    else if (out->method == RECIPE_CFACS)
+        out->surf.epsilon = d->eps_max;
+    else if (out->method == RECIPE_SMOOTHING_SPLINE)
+        out->spline.epsilon = d->eps_max;
+    else
+        out->cdisc.epsilon = d->eps_max;
+}
+
 /* The checks that need the whole step: required fields, a baseline on an
  * LE step, rescaling without a station. */
 static void
@@ -366,12 +561,14 @@ check_step(const struct step_draft *d, unsigned seen, const char *ptr,
                           "Field \"surface\" is required: \"upper\", "
                           "\"lower\" or \"le\".");
     }
-    if (!(seen & (1u << F_EPSILON)) && !cdisc) {
+    if (!(seen & (1u << F_EPSILON)) && !cdisc && !d->has_target) {
         recipe__ptr_key(p, ptr, "epsilon");
         recipe_errors_add(errs, p,
                           "Field \"epsilon\" is required: the target "
-                          "change in percent of chord.");
+                          "change in percent of chord (or a \"target\" "
+                          "for the step to find it).");
     }
+    check_epsilon_form(d, ptr, errs);
     if (d->allow == FOR_LE && (seen & (1u << F_METHOD)) &&
         d->method != RECIPE_CFACS) {
         recipe__ptr_key(p, ptr, "method");
@@ -439,6 +636,7 @@ parse_step(const cJSON *step, const char *ptr, struct recipe_step *out,
     d.lambda = cd.lambda;
     d.sweeps = cd.sweeps;
     d.param = cd.param;
+    d.target.max_extrema = -1;
     memset(out, 0, sizeof *out);
     if (!cJSON_IsObject(step)) {
         recipe_errors_add(errs, ptr, "A step must be an object, not %s.",
@@ -460,6 +658,7 @@ parse_step(const cJSON *step, const char *ptr, struct recipe_step *out,
     } else {
         baseline_settings(&d, sf, out);
     }
+    apply_epsilon_form(&d, out);
 }
 
 /* --------------------------------------------------------- top level */
@@ -498,10 +697,10 @@ static void
 parse_preset(const cJSON *v, const char *ptr, const char *name, void *target,
              struct recipe_errors *errs)
 {
-    static const char *const words[] = {"cleanup", NULL};
+    static const char *const words[] = {"cleanup", "auto", NULL};
     struct recipe *r = target;
     int w = recipe__get_word(v, ptr, name, words,
-                             "a known preset (\"cleanup\")", errs);
+                             "a known preset (\"cleanup\" or \"auto\")", errs);
     if (w >= 0)
         snprintf(r->preset, sizeof r->preset, "%s", words[w]);
 }
@@ -540,7 +739,7 @@ recipe_parse(const cJSON *json, const char *prefix, struct recipe *out,
     else if (seen == 0u)
         recipe_errors_add(errs, prefix,
                           "A recipe needs \"steps\" (a list of "
-                          "steps) or \"preset\" (\"cleanup\").");
+                          "steps) or \"preset\" (\"cleanup\" or \"auto\").");
     if (recipe_errors_total(errs) == before && out->preset[0]) {
         char name[RECIPE_PRESET_SIZE]; /* out is reset by the expansion */
         struct cf_error e;             /* cannot fail: name was checked */
@@ -558,14 +757,31 @@ recipe_parse(const cJSON *json, const char *prefix, struct recipe *out,
 
 /* ----------------------------------------------------------- presets */
 
+/* The auto preset's curvature targets (see preset_table): at most this
+ * many three-point curvature extrema on the upper and lower surface,
+ * searched over epsilon in [AUTO_EPS_MIN, AUTO_EPS_MAX]. */
+#define AUTO_UPPER_EXTREMA 6
+#define AUTO_LOWER_EXTREMA 8
+#define AUTO_EPS_MIN 0.001
+#define AUTO_EPS_MAX 0.25
+/* Its LE section step: an upper limit. */
+#define AUTO_LE_EPS 0.001
+
 /* The presets recipe_preset expands, for listing (GET /v1/presets). */
 static const struct {
     const char *name;        /* as recipe_preset takes it */
     const char *description; /* one sentence */
 } preset_table[] = {
     {"cleanup", "The paper's final clean-up: an upper full-chord step with "
-                "epsilon 0.001, a lower full-chord step with 0.01 and an LE "
-                "section step with 0.001, all else default."},
+                "epsilon at most 0.001, a lower full-chord step with at most "
+                "0.01 and an LE section step with at most 0.001 (upper "
+                "limits: a step its bounds stop short of did all it may), "
+                "all else default."},
+    {"auto", "The paper's Step 3 automated: on each surface (full chord) "
+             "the smallest epsilon in [0.001, 0.25] whose result has at "
+             "most 6 curvature extrema on the upper surface and 8 on the "
+             "lower one, then an LE section step with epsilon at most "
+             "0.001."},
 };
 
 int
@@ -587,14 +803,16 @@ recipe_preset_description(int i)
                                                : NULL;
 }
 
-/* Appends a full-chord step with default settings. */
-static void
+/* Appends a full-chord step with default settings whose epsilon is an
+ * upper limit. */
+static struct recipe_step *
 add_step(struct recipe *r, enum recipe_surface surface, double epsilon)
 {
     struct recipe_step *s = &r->steps[r->n_steps++];
     memset(s, 0, sizeof *s);
     s->surface = surface;
     s->method = RECIPE_CFACS;
+    s->eps_kind = RECIPE_EPS_LIMIT;
     if (surface == RECIPE_LE) {
         cf_le_settings_default(&s->le);
         s->le.epsilon = epsilon;
@@ -603,22 +821,50 @@ add_step(struct recipe *r, enum recipe_surface surface, double epsilon)
         s->surf.surface = surface == RECIPE_LOWER ? CF_LOWER : CF_UPPER;
         s->surf.epsilon = epsilon;
     }
+    return s;
+}
+
+/* Appends a full-chord surface step searching for at most k extrema. */
+static void
+add_goal_step(struct recipe *r, enum recipe_surface surface, int k)
+{
+    struct recipe_step *s = add_step(r, surface, AUTO_EPS_MAX);
+    s->eps_kind = RECIPE_EPS_SEARCH;
+    s->has_target = true;
+    s->target.max_extrema = k;
+    s->target.n_monotone = 0;
+    s->target.eps_min = AUTO_EPS_MIN;
+    s->target.eps_max = AUTO_EPS_MAX;
 }
 
 enum cf_status
 recipe_preset(const char *name, struct recipe *out, struct cf_error *err)
 {
-    if (!name || strcmp(name, "cleanup") != 0) {
+    bool cleanup = name && strcmp(name, "cleanup") == 0;
+    bool automatic = name && strcmp(name, "auto") == 0;
+    memset(out, 0, sizeof *out);
+    if (!cleanup && !automatic) {
         char q[QUOTE_MAX + 4];
-        memset(out, 0, sizeof *out);
         return CF_ERROR(err, CF_EINVAL, "unknown preset \"%s\"",
                         recipe__quote(q, sizeof q, name ? name : "(null)"));
     }
-    memset(out, 0, sizeof *out);
-    /* The paper's final clean-up (method.md 5). */
-    add_step(out, RECIPE_UPPER, 0.001);
-    add_step(out, RECIPE_LOWER, 0.01);
-    add_step(out, RECIPE_LE, 0.001);
+    if (cleanup) {
+        /* The paper's final clean-up (method.md 5), its epsilons taken as
+         * upper limits: at 0.001 the jump bounds often leave the nose
+         * less room than that, which is then all the step may do. */
+        add_step(out, RECIPE_UPPER, 0.001);
+        add_step(out, RECIPE_LOWER, 0.01);
+        add_step(out, RECIPE_LE, 0.001);
+    } else {
+        /* Step 3 of the paper (raise epsilon until the curvature is
+         * clean) as a search per surface, then the LE section. The
+         * counts suit transonic sections: a clean upper surface turns
+         * its curvature a few times (nose, crest, roof, aft), the
+         * aft-loaded lower one a couple more (the cusp). */
+        add_goal_step(out, RECIPE_UPPER, AUTO_UPPER_EXTREMA);
+        add_goal_step(out, RECIPE_LOWER, AUTO_LOWER_EXTREMA);
+        add_step(out, RECIPE_LE, AUTO_LE_EPS);
+    }
     snprintf(out->preset, sizeof out->preset, "%s", name);
     return CF_OK;
 }

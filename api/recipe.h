@@ -48,11 +48,44 @@ enum recipe_method {
 /* Number of methods (enum recipe_method runs 0 .. RECIPE_N_METHODS - 1). */
 #define RECIPE_N_METHODS 3
 
+/* Most monotone sub-ranges of a curvature target. */
+#define RECIPE_MAX_MONOTONE 8
+/* The search range a target takes when its step gives no "min" or no
+ * "max" in "epsilon" (percent of chord). */
+#define RECIPE_TARGET_EPS_MIN 0.0005
+#define RECIPE_TARGET_EPS_MAX 0.5
+/* Largest "max_extrema" accepted. */
+#define RECIPE_MAX_EXTREMA 100000
+
+/* How a step's "epsilon" is meant. */
+enum recipe_epsilon_kind {
+    RECIPE_EPS_EXACT = 0,  /* a number: the step is to reach it */
+    RECIPE_EPS_LIMIT = 1,  /* {"max": x}: a change of at most x; a step
+                            * the bounds stop short of x (epsilon_too_large,
+                            * no_free_point) did all it may */
+    RECIPE_EPS_SEARCH = 2, /* with a "target": the range searched */
+};
+
+/* A curvature target of a CFACS upper or lower step ("target"): met by a
+ * result with at most max_extrema local extrema of the three-point
+ * curvature in the segment (the step's curvature_extrema_after) and no
+ * extremum inside any monotone range. */
+struct recipe_target {
+    int max_extrema; /* -1: no count limit */
+    int n_monotone;  /* ranges in use, 0..RECIPE_MAX_MONOTONE */
+    double monotone[RECIPE_MAX_MONOTONE][2]; /* [x_a, x_b], chord */
+    double eps_min, eps_max;                 /* search range, 0 < min < max */
+};
+
 /* One validated step. surface and method select the member of the union:
  * le for RECIPE_LE (always CFACS), else surf, spline or cdisc by method. */
 struct recipe_step {
-    enum recipe_surface surface; /* what the step treats */
-    enum recipe_method method;   /* smoothing method */
+    enum recipe_surface surface;       /* what the step treats */
+    enum recipe_method method;         /* smoothing method */
+    enum recipe_epsilon_kind eps_kind; /* how "epsilon" is meant */
+    bool has_target;                   /* a "target" (CFACS surface only;
+                                        * eps_kind RECIPE_EPS_SEARCH) */
+    struct recipe_target target;       /* valid when has_target */
     union {
         struct cf_surface_settings surf;            /* upper/lower CFACS */
         struct cf_le_settings le;                   /* RECIPE_LE */
@@ -105,10 +138,17 @@ int recipe_errors_total(const struct recipe_errors *errs);
  * that do not apply to the step's surface or method, the step limit and
  * presets; the n0 upper bound and geometry-dependent checks are left to
  * the core.
+ * "epsilon" is a number (exact: the step is to reach it) or {"max": x}
+ * (an upper limit: the step changes the surface by x, or by as much as
+ * its bounds allow when that is less). A CFACS upper or lower step may
+ * give "target" {"max_extrema": K, "monotone": [[x_a, x_b], ...]} (at
+ * least one of the two) instead of a number: then "epsilon" is optional
+ * and, when given, the search range {"min": a, "max": b} (either may be
+ * omitted: RECIPE_TARGET_EPS_MIN / _MAX; a < b); see goal_seek.h.
  * Fields by method of an upper or lower step (all take "surface",
  * "method", "segment" and "alpha_bar"):
- *   cfacs: "epsilon" (required), "thickness" {"at", "max", "mode"},
- *     "knot_reduction", "tau0", "tau";
+ *   cfacs: "epsilon" (required unless "target"), "target", "thickness"
+ *     {"at", "max", "mode"}, "knot_reduction", "tau0", "tau";
  *   smoothing_spline: "epsilon" (required), "thickness" {"at", "max",
  *     "hold"} ("hold", default true, holds the point nearest each station
  *     as CFACS's nearest mode; false only reports the thickness there);
@@ -129,7 +169,9 @@ enum cf_status recipe_parse(const cJSON *json, const char *prefix,
                             struct recipe_errors *errs) CF_WARN_UNUSED;
 
 /* Expands the named preset into out ("cleanup": upper full chord epsilon
- * 0.001, lower full chord 0.01, LE section 0.001; all else default).
+ * at most 0.001, lower full chord at most 0.01, LE section at most 0.001,
+ * all as upper limits; "auto": a curvature target on each surface, then
+ * the LE section; all else default; see recipe.c for the figures).
  * CF_EINVAL for an unknown name (out then holds no steps). */
 enum cf_status recipe_preset(const char *name, struct recipe *out,
                              struct cf_error *err) CF_WARN_UNUSED;

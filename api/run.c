@@ -10,6 +10,7 @@
  */
 #include "run.h"
 
+#include "api/outcome.h"
 #include "core/baseline.h"
 #include "core/curvature.h"
 
@@ -47,6 +48,7 @@ run_result_clear(struct run_result *r)
     surface_free(&r->caller_lower);
     free(r->changed_upper);
     free(r->changed_lower);
+    free(r->goal);
     free(r->curv_upper.three_before); /* one block holds all curvature */
     run_result_init(r);
 }
@@ -190,18 +192,68 @@ mark_changed(const double *before, const double *after, int n,
             changed[i] = 1;
 }
 
-/* One upper or lower step by its method into y_out. */
+/* Index of the point of s nearest chord position xs (x - x_0), the
+ * first of equals: the rule the core maps segment ends with. */
+static int
+nearest_index(const struct run_surface *s, double xs)
+{
+    int best = 0;
+    double bd = fabs(xs); /* point 0 is at chord position 0 */
+    for (int i = 1; i < s->n; i++) {
+        double d = fabs(s->x[i] - s->x[0] - xs);
+        if (d < bd) {
+            bd = d;
+            best = i;
+        }
+    }
+    return best;
+}
+
+/* A segment that maps to no free point of s (its ends the same or
+ * neighbouring points): an outcome, no_free_point, with the surface
+ * kept, filled into info. False when the step can run. */
+static bool
+no_free_point(const struct run_surface *s, const struct recipe_step *step,
+              struct cf_step_info *info)
+{
+    double a = step->surf.x_start, b = step->surf.x_end,
+           eps = step->surf.epsilon;
+    if (step->method == RECIPE_SMOOTHING_SPLINE) {
+        a = step->spline.x_start, b = step->spline.x_end;
+        eps = step->spline.epsilon;
+    } else if (step->method == RECIPE_CDISC) {
+        a = step->cdisc.x_start, b = step->cdisc.x_end;
+        eps = step->cdisc.epsilon;
+    }
+    int n1 = a <= 0.0 ? 1 : nearest_index(s, a) + 1;
+    int n2 = b >= 1.0 ? s->n : nearest_index(s, b) + 1;
+    if (n1 < n2 - 1)
+        return false;
+    memset(info, 0, sizeof *info);
+    info->outcome = CF_NO_FREE_POINT;
+    info->n = s->n;
+    info->n1 = n1;
+    info->n2 = n2;
+    info->epsilon_target = eps;
+    return true;
+}
+
+/* One upper or lower step by its method into y_out; a CFACS step with a
+ * target searches its epsilon (goal). */
 static enum cf_status
 surface_step(cf_smoother *sm, const struct cf_airfoil *af,
              const struct recipe_step *step, double caller_slope, double *y_out,
              struct cf_step_info *info, struct cf_cdisc_info *cinfo,
-             struct cf_error *err)
+             struct goal_result *goal, struct cf_error *err)
 {
     memset(cinfo, 0, sizeof *cinfo);
     switch (step->method) {
     case RECIPE_CFACS: {
         struct cf_surface_settings surf = step->surf;
         surf.caller_slope = caller_slope;
+        if (step->has_target && goal)
+            return goal_seek_surface(sm, af, &surf, &step->target, y_out, info,
+                                     goal, err);
         return cf_smoother_surface(sm, af, &surf, y_out, info, err);
     }
     case RECIPE_SMOOTHING_SPLINE:
@@ -227,6 +279,15 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
         st = sm ? CF_ERROR(err, CF_ENOMEM, "cannot allocate the run")
                 : (err ? err->code : CF_ENOMEM);
     r->all_reached = true;
+    r->all_met = true;
+    bool goals = false;
+    for (int k = 0; k < recipe->n_steps; k++)
+        goals = goals || recipe->steps[k].has_target;
+    if (st == CF_OK && goals) {
+        r->goal = calloc((size_t)recipe->n_steps, sizeof *r->goal);
+        if (!r->goal)
+            st = CF_ERROR(err, CF_ENOMEM, "cannot allocate the searches");
+    }
     /* the caller's frame, where the result is read back, is the normalized
      * one rotated: its slope goes to every CFACS step (core/smoother.h) */
     double slope = r->transform.rotated && r->transform.axis_x > 0.0
@@ -258,8 +319,13 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
             bool upper = step->surface == RECIPE_UPPER;
             struct run_surface *s = upper ? u : l;
             double *tmp = upper ? tmp_u : tmp_l;
-            st = surface_step(sm, &af, step, slope, tmp, info, &r->cdisc[k],
-                              err);
+            if (no_free_point(s, step, info)) {
+                memset(&r->cdisc[k], 0, sizeof r->cdisc[k]);
+                memcpy(tmp, s->y, sizeof(double) * (size_t)s->n);
+            } else {
+                st = surface_step(sm, &af, step, slope, tmp, info, &r->cdisc[k],
+                                  r->goal ? &r->goal[k] : NULL, err);
+            }
             if (st != CF_OK)
                 break;
             if (obs && obs->step_done) {
@@ -275,8 +341,13 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
             memcpy(s->y, tmp, sizeof(double) * (size_t)s->n);
         }
         r->n_steps = k + 1;
+        r->step_eps_kind[k] = step->eps_kind;
+        r->step_met[k] =
+            outcome_is_met(step->eps_kind, info, r->goal ? &r->goal[k] : NULL);
         if (!info->reached)
             r->all_reached = false;
+        if (!r->step_met[k])
+            r->all_met = false;
     }
     if (st != CF_OK && err && r->n_steps < recipe->n_steps) {
         char msg[CF_ERROR_MSG_SIZE];

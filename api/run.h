@@ -10,6 +10,7 @@
 #define CFACS_API_RUN_H
 
 #include "api/airfoil_io.h"
+#include "api/goal_seek.h"
 #include "api/recipe.h"
 #include "api/summary.h"
 #include "core/normalize.h"
@@ -55,8 +56,16 @@ struct run_result {
     struct cf_step_info step[RECIPE_MAX_STEPS];   /* per-step diagnostics */
     struct cf_cdisc_info cdisc[RECIPE_MAX_STEPS]; /* CDISC steps only:
                                                    * sweeps, scaling */
-    unsigned warnings;                            /* RUN_WARN_* bits */
-    bool all_reached; /* every step reached its epsilon */
+    enum recipe_epsilon_kind step_eps_kind[RECIPE_MAX_STEPS]; /* per step */
+    bool step_met[RECIPE_MAX_STEPS]; /* the step did what its recipe asked
+                                      * (outcome.h) */
+    struct goal_result *goal;        /* [RECIPE_MAX_STEPS], allocated when the
+                               * recipe has a target step (NULL: none);
+                               * entry k valid when step k has one */
+    unsigned warnings;               /* RUN_WARN_* bits */
+    bool all_reached;                /* every step reached its epsilon */
+    bool all_met; /* every step did what its recipe asked: the run is
+                       * a success (exit 0) */
     struct run_curvature curv_upper, curv_lower;  /* analysis */
     struct summary summary_before, summary_after; /* geometry summaries */
     double max_change; /* largest point displacement (normalized) */
@@ -78,7 +87,11 @@ void run_result_clear(struct run_result *r);
  * use, message names surface and point: non-increasing x, crossed
  * surfaces; or a step's settings), CF_ENOMEM,
  * CF_ENUMERIC. A step whose epsilon is not reached is an outcome
- * (r->all_reached false), not an error. Cost: the steps' cost. */
+ * (r->all_reached false), not an error, and so is a segment that maps to
+ * no free point (outcome no_free_point, the surface kept); whether each
+ * step did what it was asked is in r->step_met and r->all_met. A CFACS
+ * step with a target runs goal_seek_surface (r->goal). Cost: the steps'
+ * cost. */
 enum cf_status run_recipe(const struct airfoil_io_data *af, bool normalize,
                           const struct recipe *recipe, struct run_result *r,
                           struct cf_error *err) CF_WARN_UNUSED;

@@ -11,12 +11,15 @@
  *
  * INPUT is a file or "-" (stdin) holding an airfoil coordinate file or a
  * JSON airfoil document (recognised by its leading '{'). Exit status: 0
- * success, 1 a step did not reach its epsilon (the result is still
- * written), 2 bad input (message on stderr), 3 internal error.
+ * success (every step did what it was asked: an exact epsilon reached,
+ * an upper limit kept, a target met; api/outcome.h), 1 a step did not
+ * (the result is still written, and stderr names what to change per
+ * step), 2 bad input (message on stderr), 3 internal error.
  */
 #include "api/airfoil_io.h"
 #include "api/airfoil_json.h"
 #include "api/document.h"
+#include "api/outcome.h"
 #include "api/recipe.h"
 #include "api/run.h"
 #include "check_cmd.h"
@@ -41,7 +44,10 @@ static const char usage_smooth[] =
     "given as JSON, e.g. '{\"surface\":\"upper\",\"epsilon\":0.01}'.\n"
     "--format json (default) writes the result document; selig or lednicer\n"
     "writes coordinates (--decimals N rounds them) and --report the\n"
-    "document beside them. Exit 0 ok, 1 epsilon not reached, 2 bad input,\n"
+    "document beside them. Presets: cleanup (the paper's clean-up, upper\n"
+    "limits) and auto (each surface's epsilon searched for a clean\n"
+    "curvature, then the LE). Exit 0 ok (every step did what it was\n"
+    "asked), 1 a step did not (stderr names what to change), 2 bad input,\n"
     "3 internal error.\n";
 static const char usage_curvature[] =
     "usage: cfacs curvature [-o OUT] INPUT\n"
@@ -299,6 +305,24 @@ write_outputs(const struct options *o, const struct run_result *r,
     return rc;
 }
 
+/* One line on stderr per step that did not do what it was asked,
+ * naming what to change. */
+static void
+print_remedies(const struct run_result *r, const struct recipe *recipe)
+{
+    char buf[OUTCOME_REMEDY_SIZE];
+    for (int k = 0; k < r->n_steps; k++) {
+        if (r->step_met[k])
+            continue;
+        const struct recipe_step *st = &recipe->steps[k];
+        const struct goal_result *g =
+            r->goal && st->has_target ? &r->goal[k] : NULL;
+        fprintf(stderr, "cfacs: step %d: %s\n", k + 1,
+                outcome_remedy(r->step_eps_kind[k], r->step_surface[k],
+                               &r->step[k], g, g ? &st->target : NULL, buf));
+    }
+}
+
 static int
 cmd_run(int argc, char **argv, bool smooth)
 {
@@ -332,8 +356,10 @@ cmd_run(int argc, char **argv, bool smooth)
     } else {
         const char *name = af.data.name ? af.data.name : "";
         rc = write_outputs(&o, &r, smooth ? &recipe : NULL, name);
-        if (!rc && smooth && !r.all_reached)
+        if (!rc && smooth && !r.all_met) {
+            print_remedies(&r, &recipe);
             rc = EXIT_NOT_REACHED;
+        }
     }
     run_result_clear(&r);
     airfoil_json_clear(&af);

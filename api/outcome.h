@@ -1,0 +1,40 @@
+/*
+ * outcome.h - whether a step did what its recipe asked, and for one that
+ * did not, the sentence telling the user what to change. One place for
+ * the exit semantics of the command line, the result document and jobs:
+ * an exact epsilon is to be reached; an upper limit ({"max": x}) is met
+ * by any result that stays within it, including a step the jump bounds
+ * stop short of it (epsilon_too_large) or one with nothing to move
+ * (no_free_point); a target step by target_met. Pure functions, static
+ * strings; reentrant.
+ */
+#ifndef CFACS_API_OUTCOME_H
+#define CFACS_API_OUTCOME_H
+
+#include "api/goal_seek.h"
+#include "api/recipe.h"
+#include "core/smoother.h"
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* Bytes of a remedy sentence. */
+#define OUTCOME_REMEDY_SIZE 320
+
+/* Whether a step whose epsilon is meant as kind, with diagnostics info
+ * (and goal, for RECIPE_EPS_SEARCH; else may be NULL), did what it was
+ * asked. */
+bool outcome_is_met(enum recipe_epsilon_kind kind,
+                    const struct cf_step_info *info,
+                    const struct goal_result *goal);
+
+/* Writes into buf (OUTCOME_REMEDY_SIZE bytes) one sentence naming what
+ * the user can change for a step on surface that was not met; "" for a
+ * met one. Returns buf. */
+const char *outcome_remedy(enum recipe_epsilon_kind kind,
+                           enum recipe_surface surface,
+                           const struct cf_step_info *info,
+                           const struct goal_result *goal,
+                           const struct recipe_target *target, char *buf);
+
+#endif /* CFACS_API_OUTCOME_H */
