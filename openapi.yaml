@@ -849,8 +849,14 @@ components:
       description: >-
         A smoothing recipe: either a list of steps, run in order, or a
         named preset. The preset "cleanup" is the paper's final clean-up:
-        an upper full-chord step with epsilon 0.001, a lower full-chord
-        step with 0.01 and an LE section step with 0.001, all else default.
+        an upper full-chord step with epsilon at most 0.001, a lower
+        full-chord step with at most 0.01 and an LE section step with at
+        most 0.001 (upper limits: a step the jump bounds stop short of its
+        epsilon did all it may), all else default. The preset "auto" is
+        the paper's Step 3 automated: on each surface (full chord) the
+        smallest epsilon in [0.001, 0.25] whose result has at most 6
+        curvature extrema (upper) or 8 (lower), then an LE section step
+        with epsilon at most 0.001. GET /v1/presets lists their steps.
         Unknown and repeated fields are rejected.
       type: object
       properties:
@@ -862,7 +868,7 @@ components:
             $ref: '#/components/schemas/RecipeStep'
         preset:
           type: string
-          enum: [cleanup]
+          enum: [cleanup, auto]
       additionalProperties: false
       oneOf:
         - required: [steps]
@@ -880,7 +886,8 @@ components:
         "beta", "delta" and "fix_le_point". A field that does not apply to
         the step's kind is a field error, as are unknown and repeated
         fields. "epsilon" is required except for CDISC, where it is the
-        optional early-stop target.
+        optional early-stop target, and for a CFACS upper/lower step with
+        a "target", which searches it.
       x-req: R-RECIPE-001
       type: object
       required: [surface]
@@ -891,13 +898,35 @@ components:
           enum: [upper, lower, le]
         epsilon:
           description: >-
-            The target change E, in percent of chord. CFACS and the
-            smoothing spline search their parameter so that E equals it;
-            CDISC stops at the first sweep whose E reaches it (without it,
-            CDISC runs all its sweeps).
-          type: number
-          exclusiveMinimum: 0
-          maximum: 100
+            The target change E, in percent of chord. A number is exact:
+            CFACS and the smoothing spline search their parameter so that
+            E equals it, and a step that does not reach it is not met
+            (CLI exit 1); CDISC stops at the first sweep whose E reaches
+            it (without it, CDISC runs all its sweeps). {"max": x} is an
+            upper limit: the same step, but a result the jump bounds stop
+            short of x (epsilon_too_large) or a segment with nothing to
+            move (no_free_point) is met. With a "target", {"min": a,
+            "max": b} is the search range (defaults 0.0005 and 0.5; a <
+            b; a number is then an error).
+          x-req: R-RECIPE-003
+          oneOf:
+            - type: number
+              exclusiveMinimum: 0
+              maximum: 100
+            - type: object
+              properties:
+                min:
+                  type: number
+                  exclusiveMinimum: 0
+                  maximum: 100
+                max:
+                  type: number
+                  exclusiveMinimum: 0
+                  maximum: 100
+              additionalProperties: false
+              minProperties: 1
+        target:
+          $ref: '#/components/schemas/RecipeTarget'
         method:
           description: >-
             The smoothing method: "cfacs" (method.md 2), or a baseline of
@@ -1077,6 +1106,50 @@ components:
               thickness:
                 properties:
                   hold: false
+
+    RecipeTarget:
+      description: >-
+        A curvature goal for a CFACS upper or lower step: the step finds
+        the smallest epsilon in its search range whose result meets it
+        (Step.target reports the search). Met by a result with at most
+        "max_extrema" local extrema of the three-point curvature inside
+        the segment (the step's curvature_extrema_after) and no extremum
+        inside any "monotone" range [x_a, x_b] (chord positions, at most
+        8 ranges). At least one of the two. The search: a geometric scan
+        of the range upward (at most 7 points, neighbours at most a
+        factor 4 apart when the range allows) that stops at the first
+        point meeting the target, or at an epsilon_too_large step (a
+        larger epsilon runs to the same result), then 4 bisections in log
+        epsilon of the bracket [last failing, first meeting]: at most 11
+        steps, deterministic. "Smallest" in this sense: every scan point
+        below the chosen epsilon fails, and so does bracket_low, at most
+        a factor 4^(1/16) = 1.09 below it; the count is not monotone in
+        epsilon, so a smaller meeting epsilon between scan points is not
+        excluded.
+      x-req: R-RECIPE-004
+      type: object
+      properties:
+        max_extrema:
+          type: integer
+          minimum: 0
+          maximum: 100000
+        monotone:
+          type: array
+          minItems: 1
+          maxItems: 8
+          items:
+            type: array
+            prefixItems:
+              - type: number
+                minimum: 0
+                maximum: 1
+              - type: number
+                minimum: 0
+                maximum: 1
+            minItems: 2
+            maxItems: 2
+      additionalProperties: false
+      minProperties: 1
 
     RecipeThickness:
       description: >-
@@ -1273,7 +1346,9 @@ components:
             epsilon_too_small (knot reduction alone exceeds epsilon; for
             the smoothing spline: the least-squares limit, rho -> infinity,
             still exceeds it), no_free_point (LE step: the section has no
-            free point), search_limit (QP budget or time limit hit first),
+            free point; upper/lower step: the segment maps to no free
+            point, the surface is kept), search_limit (QP budget or time
+            limit hit first),
             accuracy_limit (E could not be resolved to 1e-6 on this data:
             its QPs, with nearly every jump bound binding, are solved to
             about 1e-4 of E; the closest checked solution is returned).
@@ -1284,6 +1359,28 @@ components:
         reached:
           description: outcome is "reached".
           type: boolean
+        epsilon_kind:
+          description: >-
+            How the recipe meant the step's epsilon: exact (a number),
+            limit ({"max": x}) or search (a target).
+          type: string
+          enum: [exact, limit, search]
+        met:
+          description: >-
+            The step did what its recipe asked: an exact epsilon reached;
+            an upper limit kept (reached, epsilon_too_large,
+            no_free_point, or accuracy_limit with E within 1e-3 of the
+            limit); a target met. A run whose steps are all met is a
+            success (CLI exit 0).
+          x-req: R-RECIPE-005
+          type: boolean
+        remedy:
+          description: >-
+            Present when met is false: one sentence naming what the user
+            can change (the CLI prints it on stderr with exit 1).
+          type: string
+        target:
+          $ref: '#/components/schemas/GoalSearch'
         n:
           description: Points in the smoothed data set.
           type: integer
@@ -1412,6 +1509,70 @@ components:
         - properties:
             method:
               enum: [cfacs, smoothing_spline]
+
+    GoalSearch:
+      description: >-
+        The search of a step with a target (RecipeTarget): the target,
+        the range, the outcome, the epsilon chosen (the step's other
+        members describe the evaluation at it) and every evaluation in
+        the order run.
+      type: object
+      required: [max_extrema, monotone, epsilon_min, epsilon_max, outcome, epsilon, bracket_low, evaluations]
+      properties:
+        max_extrema:
+          type: [integer, 'null']
+        monotone:
+          type: array
+          items:
+            type: array
+            items:
+              type: number
+        epsilon_min:
+          type: number
+        epsilon_max:
+          type: number
+        outcome:
+          description: >-
+            target_met, or target_unreachable (no epsilon tried meets the
+            target; epsilon is then the best one: fewest extrema above the
+            count plus extrema in monotone ranges, then the smallest).
+          type: string
+          enum: [target_met, target_unreachable]
+        epsilon:
+          description: The epsilon chosen (null when nothing ran).
+          type: [number, 'null']
+        bracket_low:
+          description: >-
+            When met above epsilon_min: the largest epsilon tried below
+            the chosen one, which fails (the resolution); else null.
+          type: [number, 'null']
+        evaluations:
+          type: array
+          items:
+            $ref: '#/components/schemas/GoalEvaluation'
+
+    GoalEvaluation:
+      description: >-
+        One step of a search: the step run at one epsilon, with the
+        counts the target is judged by.
+      type: object
+      required: [epsilon, outcome, epsilon_achieved, curvature_extrema, monotone_extrema, meets]
+      properties:
+        epsilon:
+          type: number
+        outcome:
+          type: string
+          enum: [reached, epsilon_too_large, epsilon_too_small, no_free_point, search_limit, accuracy_limit]
+        epsilon_achieved:
+          type: [number, 'null']
+        curvature_extrema:
+          description: Curvature extrema in the segment (as the step counts them).
+          type: integer
+        monotone_extrema:
+          description: Curvature extrema inside the target's monotone ranges.
+          type: integer
+        meets:
+          type: boolean
 
     CdiscStep:
       description: >-
@@ -2355,6 +2516,11 @@ components:
         all_reached:
           description: Every step reached its epsilon.
           type: boolean
+        all_met:
+          description: >-
+            Every step did what its recipe asked (Step.met): the variant is
+            a success in the sense of the CLI's exit 0.
+          type: boolean
         max_change:
           description: Largest point displacement (normalized frame).
           type: [number, 'null']
@@ -2378,7 +2544,7 @@ components:
           state:
             const: succeeded
       then:
-        required: [all_reached, max_change, steps]
+        required: [all_reached, all_met, max_change, steps]
         properties:
           error:
             type: 'null'
@@ -2386,6 +2552,7 @@ components:
         not:
           anyOf:
             - required: [all_reached]
+            - required: [all_met]
             - required: [max_change]
             - required: [steps]
         if:
@@ -2424,6 +2591,15 @@ components:
         outcome:
           type: string
           enum: [reached, epsilon_too_large, epsilon_too_small, no_free_point, search_limit, accuracy_limit]
+        met:
+          description: The step did what its recipe asked (Step.met).
+          type: boolean
+        target_outcome:
+          description: >-
+            Steps with a target only: GoalSearch.outcome (epsilon_target is
+            then the epsilon the search chose).
+          type: string
+          enum: [target_met, target_unreachable]
         epsilon_target:
           type: [number, 'null']
         epsilon_achieved:

@@ -957,16 +957,22 @@ num(struct jsonw *w, const char *key, double v)
 }
 
 static void
-write_row_step(struct jsonw *w, const struct cf_step_info *in,
-               enum recipe_surface surface, enum recipe_method method)
+write_row_step(struct jsonw *w, const struct run_result *r, int ks)
 {
+    const struct cf_step_info *in = &r->step[ks];
     jsonw_begin_object(w);
     jsonw_key(w, "surface");
-    jsonw_string(w, recipe_surface_name(surface));
+    jsonw_string(w, recipe_surface_name(r->step_surface[ks]));
     jsonw_key(w, "method");
-    jsonw_string(w, recipe_method_name(method));
+    jsonw_string(w, recipe_method_name(r->step_method[ks]));
     jsonw_key(w, "outcome");
     jsonw_string(w, document_outcome_name(in->outcome));
+    jsonw_key(w, "met");
+    jsonw_bool(w, r->step_met[ks]);
+    if (r->step_eps_kind[ks] == RECIPE_EPS_SEARCH && r->goal) {
+        jsonw_key(w, "target_outcome");
+        jsonw_string(w, r->goal[ks].met ? "target_met" : "target_unreachable");
+    }
     num(w, "epsilon_target", in->epsilon_target);
     num(w, "epsilon_achieved", in->epsilon_achieved);
     num(w, "max_abs_change", in->max_abs_change);
@@ -1011,11 +1017,13 @@ jobspec_summary_row(const struct run_result *r, const struct recipe *recipe,
     jsonw_begin_object(&w);
     jsonw_key(&w, "all_reached");
     jsonw_bool(&w, r->all_reached);
+    jsonw_key(&w, "all_met");
+    jsonw_bool(&w, r->all_met);
     num(&w, "max_change", r->max_change);
     jsonw_key(&w, "steps");
     jsonw_begin_array(&w);
     for (int i = 0; i < r->n_steps; i++)
-        write_row_step(&w, &r->step[i], r->step_surface[i], r->step_method[i]);
+        write_row_step(&w, r, i);
     jsonw_end_array(&w);
     jsonw_end_object(&w);
     return jsonw_take(&w, out, len, err);
@@ -1059,6 +1067,41 @@ write_surface_members(struct jsonw *w, const struct cf_surface_settings *s)
         num(w, "alpha_bar", s->alpha_bar);
 }
 
+/* Writes "epsilon" as the step means it (a number, {"max": x}, or the
+ * search range) and the step's "target". */
+static void
+write_epsilon(struct jsonw *w, const struct recipe_step *s, double eps)
+{
+    jsonw_key(w, "epsilon");
+    if (s->eps_kind == RECIPE_EPS_EXACT) {
+        jsonw_number_or_null(w, eps);
+        return;
+    }
+    jsonw_begin_object(w);
+    if (s->eps_kind == RECIPE_EPS_SEARCH && s->has_target)
+        num(w, "min", s->target.eps_min);
+    num(w, "max",
+        s->eps_kind == RECIPE_EPS_SEARCH && s->has_target ? s->target.eps_max
+                                                          : eps);
+    jsonw_end_object(w);
+    if (!s->has_target)
+        return;
+    jsonw_key(w, "target");
+    jsonw_begin_object(w);
+    if (s->target.max_extrema >= 0) {
+        jsonw_key(w, "max_extrema");
+        jsonw_int(w, s->target.max_extrema);
+    }
+    if (s->target.n_monotone > 0) {
+        jsonw_key(w, "monotone");
+        jsonw_begin_array(w);
+        for (int k = 0; k < s->target.n_monotone; k++)
+            jsonw_doubles_or_null(w, s->target.monotone[k], 2);
+        jsonw_end_array(w);
+    }
+    jsonw_end_object(w);
+}
+
 /* Writes the steps of one preset recipe, every member written. */
 static void
 write_preset_steps(struct jsonw *w, const struct recipe *r)
@@ -1073,13 +1116,13 @@ write_preset_steps(struct jsonw *w, const struct recipe *r)
         jsonw_key(w, "method");
         jsonw_string(w, recipe_method_name(s->method));
         if (s->surface == RECIPE_LE) {
-            num(w, "epsilon", s->le.epsilon);
+            write_epsilon(w, s, s->le.epsilon);
             num(w, "beta", s->le.beta);
             num(w, "delta", s->le.delta);
             jsonw_key(w, "fix_le_point");
             jsonw_bool(w, s->le.fix_le_point);
         } else {
-            num(w, "epsilon", s->surf.epsilon);
+            write_epsilon(w, s, s->surf.epsilon);
             write_surface_members(w, &s->surf);
         }
         jsonw_end_object(w);

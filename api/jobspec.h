@@ -102,8 +102,9 @@ enum cf_status jobspec_compact(const cJSON *v, char **out, size_t *len,
                                struct cf_error *err) CF_WARN_UNUSED;
 
 /* Writes the numeric part of one result-table row of a succeeded variant
- * as a compact JSON object: {"all_reached", "max_change", "steps":
- * [{"surface", "method", "outcome", "epsilon_target", "epsilon_achieved",
+ * as a compact JSON object: {"all_reached", "all_met", "max_change",
+ * "steps": [{"surface", "method", "outcome", "met", "target_outcome"
+ * (steps with a target only), "epsilon_target", "epsilon_achieved",
  * "max_abs_change", "roughness_before", "roughness_after", "thickness":
  * [{"x", "before", "after"}]}]}, one step per step run, non-finite
  * numbers as null. r comes from run_recipe (borrowed); recipe is the one

@@ -163,8 +163,8 @@ parse_epsilon(const cJSON *v, const char *ptr, const char *name, void *target,
     }
     if (!cJSON_IsNumber(v)) {
         recipe_errors_add(errs, ptr,
-                          "\"%s\" must be a number (percent of chord) or "
-                          "an object {\"max\": x}, not %s.",
+                          "\"%s\" must be a number, not %s (or an "
+                          "object {\"max\": x}: an upper limit).",
                           name, recipe__type_name(v));
         return;
     }

@@ -898,8 +898,12 @@ test_presets(void)
             const cJSON *seg = cJSON_GetObjectItemCaseSensitive(s, "segment");
             CHECK(cJSON_IsString(sf) && strcmp(sf->valuestring, surf[i]) == 0,
                   "step %d surface", i);
-            CHECK(cJSON_IsNumber(e) && e->valuedouble == eps[i],
-                  "step %d epsilon", i);
+            /* the clean-up's epsilons are upper limits (issue 12) */
+            const cJSON *mx = cJSON_GetObjectItemCaseSensitive(e, "max");
+            CHECK(cJSON_IsObject(e) && cJSON_IsNumber(mx) &&
+                      mx->valuedouble == eps[i] &&
+                      cJSON_GetArraySize(e) == 1,
+                  "step %d epsilon {\"max\": %g}", i, eps[i]);
             if (i < 2)
                 CHECK(cJSON_GetArraySize(seg) == 2 &&
                           cJSON_GetArrayItem(seg, 0)->valuedouble == 0 &&
@@ -944,6 +948,43 @@ test_presets(void)
         }
         cJSON_Delete(again);
     }
+    /* every preset's listed steps read back to the preset, epsilon kinds
+     * and targets included */
+    int n_presets = 0;
+    for (const cJSON *p = list ? list->child : NULL; p; p = p->next) {
+        const cJSON *nm = cJSON_GetObjectItemCaseSensitive(p, "name");
+        struct recipe r, back;
+        struct recipe_errors errs;
+        recipe_errors_init(&errs);
+        if (!cJSON_IsString(nm) ||
+            recipe_preset(nm->valuestring, &r, &err) != CF_OK) {
+            CHECK(false, "listed preset expands: %s", err.msg);
+            continue;
+        }
+        n_presets++;
+        cJSON *again = cJSON_CreateObject();
+        cJSON_AddItemToObject(
+            again, "steps",
+            cJSON_Duplicate(cJSON_GetObjectItemCaseSensitive(p, "steps"), 1));
+        enum cf_status sb = recipe_parse(again, "", &back, &errs);
+        CHECK(sb == CF_OK && back.n_steps == r.n_steps,
+              "preset %s reads back: %s", nm->valuestring,
+              errs.count ? errs.e[0].message : "");
+        for (int k = 0; sb == CF_OK && k < r.n_steps; k++) {
+            const struct recipe_step *x = &back.steps[k], *y = &r.steps[k];
+            CHECK(x->eps_kind == y->eps_kind &&
+                      x->has_target == y->has_target &&
+                      (!y->has_target ||
+                       (x->target.max_extrema == y->target.max_extrema &&
+                        x->target.n_monotone == y->target.n_monotone &&
+                        x->target.eps_min == y->target.eps_min &&
+                        x->target.eps_max == y->target.eps_max)),
+                  "preset %s step %d: epsilon kind and target", nm->valuestring,
+                  k);
+        }
+        cJSON_Delete(again);
+    }
+    CHECK(n_presets == 2, "cleanup and auto listed (%d)", n_presets);
     CHECK(recipe_preset_name(-1) == NULL &&
               recipe_preset_name(recipe_preset_count()) == NULL &&
               recipe_preset_description(recipe_preset_count()) == NULL,

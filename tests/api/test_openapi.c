@@ -45,6 +45,7 @@ static const char *const result_schemas[] = {
     "ResultDocument", "ResultAirfoil",    "Transform", "Step",
     "ThicknessStation", "N0Try",          "Curvature", "SurfaceCurvature",
     "Summary",        "GeometrySummary",  "CdiscStep", "CdiscScale",
+    "GoalSearch",     "GoalEvaluation",
     /* the comparison document (api/compare_doc.c) */
     "CompareDocument", "CompareAirfoil",  "CompareStep", "CompareStations",
     "CompareCdisc",   "CompareRegion",    "CompareMethod", "CompareGeometry",
@@ -524,6 +525,31 @@ main(void)
     doc = run_doc(cmd);
     if (doc)
         CHECK(check_le_only(doc) == 1, "%s", "cleanup has one le step");
+    cJSON_Delete(doc);
+
+    /* 1b. the auto preset (R-RECIPE-004): its surface steps write the
+     * search ("target"), met and epsilon_kind; and an unreachable target
+     * (no extremum on [0.1, 0.9] below epsilon 0.002) writes "remedy" */
+    snprintf(cmd, sizeof cmd,
+             "'%s' smooth --preset auto --step '{\"surface\": \"upper\", "
+             "\"target\": {\"max_extrema\": 0, \"monotone\": [[0.1, "
+             "0.9]]}, \"epsilon\": {\"min\": 0.001, \"max\": 0.002}}' %s",
+             bin, AIRFOIL);
+    doc = run_doc(cmd);
+    if (doc) {
+        const cJSON *st = cJSON_GetObjectItemCaseSensitive(doc, "steps");
+        const cJSON *s0 = cJSON_GetArrayItem(st, 0), *s3 = cJSON_GetArrayItem(st, 3);
+        const cJSON *t0 = cJSON_GetObjectItemCaseSensitive(s0, "target");
+        const cJSON *t3 = cJSON_GetObjectItemCaseSensitive(s3, "target");
+        const cJSON *o0 = cJSON_GetObjectItemCaseSensitive(t0, "outcome");
+        const cJSON *o3 = cJSON_GetObjectItemCaseSensitive(t3, "outcome");
+        CHECK(cJSON_IsString(o0) && strcmp(o0->valuestring, "target_met") == 0,
+              "%s", "auto upper step: target_met");
+        CHECK(cJSON_IsString(o3) &&
+                  strcmp(o3->valuestring, "target_unreachable") == 0 &&
+                  cJSON_IsString(cJSON_GetObjectItemCaseSensitive(s3, "remedy")),
+              "%s", "unreachable target: outcome and remedy");
+    }
     cJSON_Delete(doc);
 
     /* 2. a recipe with thickness stations, so "thickness" has entries */
