@@ -561,7 +561,8 @@ check_step(const struct step_draft *d, unsigned seen, const char *ptr,
                           "Field \"surface\" is required: \"upper\", "
                           "\"lower\" or \"le\".");
     }
-    if (!(seen & (1u << F_EPSILON)) && !cdisc && !d->has_target) {
+    bool target = (seen & (1u << F_TARGET)) && (d->allow & FOR_CFACS);
+    if (!(seen & (1u << F_EPSILON)) && !cdisc && !target) {
         recipe__ptr_key(p, ptr, "epsilon");
         recipe_errors_add(errs, p,
                           "Field \"epsilon\" is required: the target "

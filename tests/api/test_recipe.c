@@ -197,6 +197,37 @@ static const struct bad_case bad_cases[] = {
     /* An unknown surface: surface-specific fields are not judged. */
     {STEP("\"surface\":\"top\",\"epsilon\":0.01,\"beta\":2,\"tau\":\"paper\""),
      1, {{"/recipe/steps/0/surface", "not \"top\""}}},
+    /* Targets and epsilon forms (issue 12, R-RECIPE-003/004). */
+    {STEP("\"surface\":\"upper\",\"target\":{\"max_extrema\":4},"
+          "\"epsilon\":0.01"),
+     1, {{"/recipe/steps/0/epsilon", "search range"}}},
+    {STEP("\"surface\":\"upper\",\"epsilon\":{\"min\":0.01,"
+          "\"max\":0.1}"),
+     1, {{"/recipe/steps/0/epsilon", "applies to a step with a"}}},
+    {STEP("\"surface\":\"upper\",\"epsilon\":{}"), 1,
+     {{"/recipe/steps/0/epsilon", "needs \"max\""}}},
+    {STEP("\"surface\":\"upper\",\"epsilon\":{\"max\":0,"
+          "\"tol\":1}"),
+     2,
+     {{"/recipe/steps/0/epsilon/max", "greater than 0"},
+      {"/recipe/steps/0/epsilon/tol", "Unknown field"}}},
+    {STEP("\"surface\":\"upper\",\"target\":{\"max_extrema\":4},"
+          "\"epsilon\":{\"min\":0.2,\"max\":0.1}"),
+     1, {{"/recipe/steps/0/epsilon", "\"min\" < \"max\""}}},
+    {STEP("\"surface\":\"upper\",\"target\":{}"), 1,
+     {{"/recipe/steps/0/target", "holds no goal"}}},
+    {STEP("\"surface\":\"upper\",\"target\":{\"max_extrema\":-1,"
+          "\"monotone\":[[0.5,0.2]],\"x\":1}"),
+     3,
+     {{"/recipe/steps/0/target/max_extrema", ""},
+      {"/recipe/steps/0/target/monotone/0", "less than"},
+      {"/recipe/steps/0/target/x", "Unknown field"}}},
+    {STEP("\"surface\":\"le\",\"target\":{\"max_extrema\":4}"), 2,
+     {{"/recipe/steps/0/target", ""},
+      {"/recipe/steps/0/epsilon", "is required"}}},
+    {STEP("\"surface\":\"upper\",\"method\":\"cdisc\","
+          "\"target\":{\"max_extrema\":4}"),
+     1, {{"/recipe/steps/0/target", ""}}},
     /* Several errors at once, across steps and levels. */
     {"{\"steps\":[{\"surface\":\"upper\",\"epsilon\":-1,\"segment\":[0.9,0.1]},"
      "{\"surface\":\"le\",\"epsilon\":0.001},"
@@ -499,6 +530,62 @@ test_preset(void)
           "names");
 }
 
+/* Targets, ranges and upper limits map onto the step (R-RECIPE-003,
+ * R-RECIPE-004); the auto preset holds two searches and an LE limit. */
+static void
+test_targets(void)
+{
+    static struct recipe r;
+    static struct recipe_errors errs;
+    struct cf_error err;
+    recipe_errors_init(&errs);
+    enum cf_status st = parse_text(
+        "{\"steps\":[{\"surface\":\"lower\",\"target\":{\"max_extrema\":"
+        "3,\"monotone\":[[0.2,0.45],[0.6,0.8]]},\"epsilon\":{\"min\":"
+        "0.00238}},{\"surface\":\"upper\",\"target\":{\"monotone\":[[0.1,"
+        "0.3]]}},{\"surface\":\"le\",\"epsilon\":{\"max\":0.0021}},"
+        "{\"surface\":\"upper\",\"epsilon\":0.0137}]}",
+        "/recipe", &r, &errs);
+    dump_errors("targets", &errs);
+    CHECK(st == CF_OK && r.n_steps == 4, "targets parse: %d", st);
+    const struct recipe_step *a = &r.steps[0], *b = &r.steps[1];
+    CHECK(a->has_target && a->eps_kind == RECIPE_EPS_SEARCH &&
+              a->target.max_extrema == 3 && a->target.n_monotone == 2 &&
+              a->target.monotone[1][0] == 0.6 &&
+              a->target.monotone[1][1] == 0.8 &&
+              a->target.eps_min == 0.00238 &&
+              a->target.eps_max == RECIPE_TARGET_EPS_MAX &&
+              a->surf.surface == CF_LOWER,
+          "lower target, range min given");
+    CHECK(b->has_target && b->target.max_extrema == -1 &&
+              b->target.n_monotone == 1 &&
+              b->target.eps_min == RECIPE_TARGET_EPS_MIN &&
+              b->target.eps_max == RECIPE_TARGET_EPS_MAX,
+          "monotone-only target, default range");
+    CHECK(r.steps[2].eps_kind == RECIPE_EPS_LIMIT &&
+              r.steps[2].le.epsilon == 0.0021 && !r.steps[2].has_target,
+          "LE upper limit");
+    CHECK(r.steps[3].eps_kind == RECIPE_EPS_EXACT &&
+              r.steps[3].surf.epsilon == 0.0137,
+          "a number stays exact");
+    recipe_errors_init(&errs);
+    st = parse_text("{\"preset\":\"auto\"}", "/recipe", &r, &errs);
+    CHECK(st == CF_OK && r.n_steps == 3 && strcmp(r.preset, "auto") == 0,
+          "auto preset parses: %d", st);
+    CHECK(r.steps[0].has_target && r.steps[0].surface == RECIPE_UPPER &&
+              r.steps[1].has_target && r.steps[1].surface == RECIPE_LOWER &&
+              r.steps[0].target.max_extrema > 0 &&
+              r.steps[0].target.eps_min < r.steps[0].target.eps_max &&
+              r.steps[2].surface == RECIPE_LE &&
+              r.steps[2].eps_kind == RECIPE_EPS_LIMIT,
+          "auto: two searches, then the LE section");
+    CHECK(recipe_preset("cleanup", &r, &err) == CF_OK &&
+              r.steps[0].eps_kind == RECIPE_EPS_LIMIT &&
+              r.steps[1].eps_kind == RECIPE_EPS_LIMIT &&
+              r.steps[2].eps_kind == RECIPE_EPS_LIMIT,
+          "cleanup's epsilons are upper limits");
+}
+
 /* Appends s to buf (capacity cap). */
 static void
 append(char *buf, size_t cap, const char *s)
@@ -647,6 +734,7 @@ main(void)
     test_valid_le();
     test_valid_baselines();
     test_preset();
+    test_targets();
     test_limits();
     test_pointers();
     return check_summary("test_recipe");

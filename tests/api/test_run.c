@@ -6,10 +6,12 @@
  * legitimate outcome (epsilon too large or too small, never a search
  * failure); on the files MANIFEST.md marks noisy, the paper's Step 3
  * (raise epsilon until the curvature is satisfactory) brings the upper
- * surface's mid-chord curvature extrema to a quarter (or 6). Also: the
- * normalize = false contract.
+ * surface's mid-chord curvature extrema to a quarter (or 6), and so does
+ * the auto preset on its own, within its epsilon and its jump bounds
+ * (issue 12's proof). Also: the normalize = false contract.
  */
 #include "../check.h"
+#include "../core/testutil.h"
 #include "api/run.h"
 #include "core/curvature.h"
 
@@ -189,6 +191,104 @@ check_noisy_tailoring(void)
     }
 }
 
+/* What the auto preset's upper step did, seen by the observer. */
+struct upper_seen {
+    int rows;         /* jump rows compared */
+    int broken;       /* rows whose jump grew beyond the original's */
+    double e, eps;    /* E and the epsilon the step ran with */
+    bool seen;        /* the upper step ran */
+};
+
+/* Observer: for the first step (the upper surface's search), the
+ * third-derivative jumps of the independent dense not-a-knot spline on
+ * t = x^abar, before and after, row by row (bound (12)). */
+static void
+upper_step_done(void *ctx, int k, const struct recipe_step *step,
+                const struct cf_airfoil *before,
+                const struct cf_airfoil *after,
+                const struct cf_step_info *info)
+{
+    struct upper_seen *u = ctx;
+    (void)step;
+    if (k != 0)
+        return;
+    int n = before->n_upper;
+    double *t = malloc(sizeof(double) * (size_t)n);
+    double *jy = malloc(sizeof(double) * (size_t)n);
+    double *jv = malloc(sizeof(double) * (size_t)n);
+    u->seen = true;
+    u->e = info->epsilon_achieved;
+    u->eps = info->epsilon_target;
+    for (int i = 0; t && i < n; i++)
+        t[i] = pow(before->xu[i] - before->xu[0], info->alpha_bar);
+    if (t && jy && jv && tu_jumps(t, before->yu, n, jy) == 0 &&
+        tu_jumps(t, after->yu, n, jv) == 0) {
+        double big = 0.0;
+        for (int r = 0; r < n - 4; r++)
+            big = fmax(big, fabs(jy[r]));
+        for (int r = 0; r < n - 4; r++, u->rows++)
+            if (fabs(jv[r]) > fabs(jy[r]) * (1.0 + 1e-6) + 1e-6 * big)
+                u->broken++;
+    } else {
+        u->broken = -1;
+    }
+    free(t);
+    free(jy);
+    free(jv);
+}
+
+/* The issue's proof of the auto preset on the noisy files: the upper
+ * surface's mid-chord curvature extrema (0.05 < x < 0.95, counted as
+ * the result document counts them) at most max(6, a quarter of the
+ * input's), every step met (exit 0), E of the upper step within the
+ * epsilon it chose, and no jump of the result larger than the
+ * original's (checked on an independent spline). du84132v is one of
+ * them. */
+static void
+check_noisy_auto(void)
+{
+    struct recipe r;
+    struct cf_error err;
+    cf_error_init(&err);
+    CHECK(recipe_preset("auto", &r, &err) == CF_OK, "auto preset: %s",
+          err.msg);
+    for (size_t f = 0; f < sizeof noisy / sizeof noisy[0]; f++) {
+        char path[160];
+        snprintf(path, sizeof path, "tests/data/airfoils/%.100s", noisy[f]);
+        struct airfoil_io_data af;
+        airfoil_io_init(&af);
+        if (airfoil_io_load(path, AIRFOIL_IO_AUTO, &af, &err) != CF_OK) {
+            CHECK(0, "%s: %s", noisy[f], err.msg);
+            continue;
+        }
+        struct upper_seen u = {0, 0, 0.0, 0.0, false};
+        struct run_observer obs = {upper_step_done, &u};
+        struct run_result res;
+        run_result_init(&res);
+        if (run_recipe_observed(&af, true, &r, &obs, &res, &err) != CF_OK) {
+            CHECK(0, "%s: %s", noisy[f], err.msg);
+            airfoil_io_clear(&af);
+            continue;
+        }
+        int before = mid_extrema(&res.in_upper);
+        int after = mid_extrema(&res.out_upper);
+        int limit = before / 4 > 6 ? before / 4 : 6;
+        CHECK(after <= limit, "%s: auto: upper mid extrema %d -> %d (limit %d)",
+              noisy[f], before, after, limit);
+        CHECK(res.all_met && res.goal && res.goal[0].met && res.goal[1].met,
+              "%s: auto: every step met", noisy[f]);
+        CHECK(u.seen && u.eps == res.goal[0].epsilon &&
+                  u.e <= u.eps * (1.0 + 1e-6),
+              "%s: auto: E %g within the chosen epsilon %g", noisy[f], u.e,
+              u.eps);
+        CHECK(u.broken == 0 && u.rows > 0,
+              "%s: auto: %d of %d jumps larger than the original's", noisy[f],
+              u.broken, u.rows);
+        run_result_clear(&res);
+        airfoil_io_clear(&af);
+    }
+}
+
 static void
 check_no_normalize(void)
 {
@@ -247,5 +347,6 @@ main(void)
     CHECK(files == 35, "%d airfoil files", files);
     check_no_normalize();
     check_noisy_tailoring();
+    check_noisy_auto();
     return check_summary("test_run");
 }
