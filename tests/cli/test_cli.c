@@ -81,8 +81,11 @@ check_smooth(void)
 {
     char *out, *err;
     int rc = run("smooth tests/data/airfoils/sc20714.dat", &out, &err);
-    /* the cleanup preset's LE step cannot move sc20714's nose: exit 1 */
-    CHECK(rc == 0 || rc == 1, "smooth default: exit %d (%s)", rc, err);
+    /* the cleanup preset's LE step cannot move sc20714's nose as far as
+     * 0.001, which its upper limit accepts: exit 0 (issue 12; exit 1
+     * before) */
+    CHECK(rc == 0 && err[0] == '\0', "smooth default: exit %d (%s)", rc,
+          err);
     check_document("smooth default", out, true, 3);
     free(out);
     free(err);
@@ -92,6 +95,86 @@ check_smooth(void)
              &out, &err);
     CHECK(rc == 0, "two --step: exit %d (%s)", rc, err);
     check_document("two --step", out, true, 2);
+    free(out);
+    free(err);
+}
+
+/* The value of member key of step k of a result document (borrowed). */
+static const cJSON *
+step_member(const cJSON *doc, int k, const char *key)
+{
+    const cJSON *steps = cJSON_GetObjectItemCaseSensitive(doc, "steps");
+    return cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(steps, k), key);
+}
+
+static bool
+is_string(const cJSON *v, const char *s)
+{
+    return cJSON_IsString(v) && strcmp(v->valuestring, s) == 0;
+}
+
+/* Exit semantics (R-RECIPE-005): an upper limit the bounds stop short
+ * of is a success, an exact epsilon not reached is exit 1 naming the
+ * remedy, and so is a segment without a free point (an outcome, not bad
+ * input); the auto preset succeeds and reports its search. */
+static void
+check_exit_semantics(void)
+{
+    char *out, *err;
+    int rc = run("smooth tests/data/airfoils/sc20714.dat", &out, &err);
+    cJSON *d = cJSON_Parse(out);
+    CHECK(is_string(step_member(d, 2, "outcome"), "epsilon_too_large") &&
+              cJSON_IsTrue(step_member(d, 2, "met")) &&
+              is_string(step_member(d, 2, "epsilon_kind"), "limit") &&
+              !step_member(d, 2, "remedy"),
+          "default: the LE limit met though epsilon_too_large");
+    cJSON_Delete(d);
+    free(out);
+    free(err);
+    rc = run("smooth --step '{\"surface\":\"le\",\"epsilon\":0.001}' "
+             "tests/data/airfoils/sc20714.dat",
+             &out, &err);
+    d = cJSON_Parse(out);
+    CHECK(rc == 1 && strstr(err, "step 1: le step") &&
+              strstr(err, "{\"max\": 0.001}"),
+          "exact LE epsilon not reached: exit %d, stderr '%s'", rc, err);
+    CHECK(cJSON_IsFalse(step_member(d, 0, "met")) &&
+              cJSON_IsString(step_member(d, 0, "remedy")),
+          "exact LE epsilon: met false with a remedy");
+    cJSON_Delete(d);
+    free(out);
+    free(err);
+    rc = run("smooth --step '{\"surface\":\"upper\",\"epsilon\":0.01,"
+             "\"segment\":[0.5,0.505]}' tests/data/airfoils/sc20714.dat",
+             &out, &err);
+    d = cJSON_Parse(out);
+    CHECK(rc == 1 && strstr(err, "widen \"segment\""),
+          "no free point: exit %d (was 2), stderr '%s'", rc, err);
+    CHECK(is_string(step_member(d, 0, "outcome"), "no_free_point"),
+          "no free point: the outcome");
+    cJSON_Delete(d);
+    free(out);
+    free(err);
+    rc = run("smooth --step '{\"surface\":\"upper\",\"epsilon\":"
+             "{\"max\":0.01},\"segment\":[0.5,0.505]}' "
+             "tests/data/airfoils/sc20714.dat",
+             &out, &err);
+    CHECK(rc == 0, "no free point under a limit: exit %d (%s)", rc, err);
+    free(out);
+    free(err);
+    rc = run("smooth --preset auto tests/data/airfoils/du84132v.dat", &out,
+             &err);
+    d = cJSON_Parse(out);
+    const cJSON *t = step_member(d, 0, "target");
+    CHECK(rc == 0 && is_string(cJSON_GetObjectItemCaseSensitive(t, "outcome"),
+                               "target_met"),
+          "auto on du84132v: exit %d, %s", rc, err);
+    CHECK(cJSON_GetArraySize(
+              cJSON_GetObjectItemCaseSensitive(t, "evaluations")) >= 2 &&
+              cJSON_IsNumber(step_member(d, 0, "curvature_extrema_after")) &&
+              step_member(d, 0, "curvature_extrema_after")->valueint <= 6,
+          "auto on du84132v: evaluations and at most 6 extrema");
+    cJSON_Delete(d);
     free(out);
     free(err);
 }
@@ -273,6 +356,7 @@ main(void)
     if (system(mk) != 0)
         return 3;
     check_smooth();
+    check_exit_semantics();
     check_selig_round_trip();
     check_curvature_and_check();
     check_json_input();
