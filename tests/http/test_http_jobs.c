@@ -276,6 +276,87 @@ scenario_sweep(void)
     return f;
 }
 
+/* ------------------------------------------------------ target sweep */
+
+static const int target_counts[3] = {4, 6, 10};
+
+static char *
+target_recipe(int k)
+{
+    return h_fmt("{\"steps\":[{\"surface\":\"upper\",\"target\":"
+                 "{\"max_extrema\":%d},\"epsilon\":{\"min\":0.001,"
+                 "\"max\":0.25}},{\"surface\":\"le\",\"epsilon\":"
+                 "{\"max\":0.001}}]}",
+                 target_counts[k]);
+}
+
+/* R-RECIPE-004: a sweep over a target's count on sc20714. Each variant's
+ * document is the /v1/smooth one and the in-process one (so the same
+ * answer as the CLI, which runs the same api/), its row names the
+ * target's outcome and the epsilon the search chose, and a smaller
+ * count never chooses a smaller epsilon here. */
+static unsigned
+scenario_target_sweep(void)
+{
+    unsigned f = 0;
+    char *base = target_recipe(0);
+    char *body = h_fmt("{\"airfoil\":%s,\"recipe\":%s,\"sweep\":"
+                       "{\"/steps/0/target/max_extrema\":[4,6,10]}}",
+                       sc_af, base);
+    struct posted p;
+    post_job(body, NULL, &p);
+    STEP(f, 0, p.status == 202 && hj_int(p.job, "progress/total") == 3,
+         "POST %ld", p.status);
+    cJSON *job = h_wait_job(D, p.id, 60000);
+    STEP(f, 1, is(hj_str(job, "state"), "succeeded"), "state %s",
+         h_sv(hj_str(job, "state")));
+    long st = 0;
+    cJSON *t = get_json(p.id, "/result", &st);
+    const cJSON *rows = cJSON_GetObjectItemCaseSensitive(t, "rows");
+    double last_eps = HUGE_VAL;
+    for (int k = 0; k < 3 && cJSON_GetArraySize(rows) == 3; k++) {
+        const cJSON *row = cJSON_GetArrayItem(rows, k);
+        char *recipe = target_recipe(k);
+        char *want = smooth_doc(sc_af, recipe), *got = variant_doc(p.id, k);
+        char *sbody = h_fmt("{\"airfoil\":%s,\"recipe\":%s}", sc_af, recipe);
+        char err[256] = "";
+        char *in = h_inproc_smooth(sbody, err);
+        char *min = in ? h_masked(in) : NULL;
+        STEP(f, 2, want && got && min && !strcmp(want, got) &&
+                       !strcmp(want, min),
+             "variant %d: job, /v1/smooth and in-process documents differ "
+             "(%s)", k, err);
+        cJSON *doc = got ? cJSON_Parse(got) : NULL;
+        double eps = hj_num(doc, "steps/0/target/epsilon");
+        STEP(f, 3, is(hj_str(row, "steps/0/target_outcome"), "target_met") &&
+                       is(hj_str(doc, "steps/0/target/outcome"),
+                          "target_met") &&
+                       hj_num(row, "steps/0/epsilon_target") == eps &&
+                       cJSON_IsTrue(cJSON_GetObjectItem(row, "all_met")) &&
+                       hj_int(doc, "steps/0/curvature_extrema_after") <=
+                           target_counts[k],
+             "variant %d row %.300s", k, js(row));
+        STEP(f, 4, eps <= last_eps, "variant %d: epsilon %g after %g", k, eps,
+             last_eps);
+        last_eps = eps;
+        cJSON_Delete(doc);
+        free(recipe);
+        free(want);
+        free(got);
+        free(sbody);
+        free(in);
+        free(min);
+    }
+    STEP(f, 5, st == 200 && cJSON_GetArraySize(rows) == 3, "result %ld, %d rows",
+         st, cJSON_GetArraySize(rows));
+    cJSON_Delete(t);
+    cJSON_Delete(job);
+    cJSON_Delete(p.job);
+    free(body);
+    free(base);
+    return f;
+}
+
 /* R-JOB-002, R-RESULT-003: a "variants" study on rae2822 with a name. */
 static unsigned
 scenario_variants(void)
@@ -960,6 +1041,7 @@ scenario_retention(void)
 
 static const struct h_scenario scenarios[] = {
     {"sweep", scenario_sweep, false},
+    {"target_sweep", scenario_target_sweep, false},
     {"variants", scenario_variants, false},
     {"failed_variants", scenario_failed_variants, false},
     {"idempotency", scenario_idempotency, false},
