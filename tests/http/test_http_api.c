@@ -426,7 +426,8 @@ scenario_cors_any(void)
 /* ------------------------------------------------------------ service */
 
 /* R-PRESET-001, R-PRESET-002: the presets; the cleanup steps written out
- * give the same document as the preset's name. */
+ * (their epsilons upper limits, issue 12) give the same document as the
+ * preset's name. */
 static unsigned
 scenario_presets(void)
 {
@@ -443,12 +444,12 @@ scenario_presets(void)
          "status %ld, cleanup present %d", st, cleanup != NULL);
     STEP(f, 1, hj_len(cleanup, "steps") == 3 &&
                    !strcmp(h_sv(hj_str(cleanup, "steps/0/surface")), "upper") &&
-                   hj_num(cleanup, "steps/0/epsilon") == 0.001 &&
+                   hj_num(cleanup, "steps/0/epsilon/max") == 0.001 &&
                    !strcmp(h_sv(hj_str(cleanup, "steps/1/surface")), "lower") &&
-                   hj_num(cleanup, "steps/1/epsilon") == 0.01 &&
+                   hj_num(cleanup, "steps/1/epsilon/max") == 0.01 &&
                    !strcmp(h_sv(hj_str(cleanup, "steps/2/surface")), "le") &&
-                   hj_num(cleanup, "steps/2/epsilon") == 0.001,
-         "cleanup is upper 0.001, lower 0.01, le 0.001");
+                   hj_num(cleanup, "steps/2/epsilon/max") == 0.001,
+         "cleanup is upper, lower and le at most 0.001, 0.01, 0.001");
     char *steps = cleanup ? cJSON_PrintUnformatted(cJSON_GetObjectItem(
                                 cleanup, "steps"))
                           : NULL;
