@@ -14,6 +14,7 @@
 #include "api/outcome.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -447,6 +448,15 @@ write_run_warnings(struct jsonw *w, const struct run_result *r)
         jsonw_string(w, "the LE section step left x non-increasing next to "
                         "the LE (points closer than the change); the "
                         "result's analytic curvature and summary are null.");
+    if (r->warnings & RUN_WARN_TE_CROSSING) {
+        char msg[256];
+        snprintf(msg, sizeof msg,
+                 "the surfaces cross by noise next to the closed TE (by "
+                 "%.3g chord at x = %.6g, %s point %d); smoothed as given.",
+                 r->te_cross_depth, r->te_cross_x,
+                 r->te_cross_lower ? "lower" : "upper", r->te_cross_point);
+        jsonw_string(w, msg);
+    }
     if (r->n_steps > 0 && !r->all_met)
         jsonw_string(w, "at least one step did not do what its recipe "
                         "asked: see the step's \"remedy\".");

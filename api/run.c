@@ -157,28 +157,75 @@ surface_at(const struct run_surface *s, double x)
     return s->y[lo] + w * (s->y[hi] - s->y[lo]);
 }
 
+/* Whether the TE is closed: the two surfaces end at points at most
+ * RUN_TE_NOISE_DEPTH apart (chord units). */
+static bool
+te_is_closed(const struct run_surface *u, const struct run_surface *l)
+{
+    return hypot(u->x[u->n - 1] - l->x[l->n - 1],
+                 u->y[u->n - 1] - l->y[l->n - 1]) <= RUN_TE_NOISE_DEPTH;
+}
+
 /* Rejects surfaces that cross: the upper one below the lower one at an
- * interior point of either (linear interpolation of the other). */
+ * interior point of either (linear interpolation of the other). Next to
+ * a closed TE, a crossing within the last RUN_TE_NOISE_POINTS points of
+ * a surface by at most RUN_TE_NOISE_DEPTH is the rounding of real data
+ * meeting at the TE: it is recorded (the deepest one) with a warning
+ * instead. */
 static enum cf_status
-check_not_crossed(const struct run_result *r, struct cf_error *err)
+check_not_crossed(struct run_result *r, struct cf_error *err)
 {
     const struct run_surface *u = &r->in_upper, *l = &r->in_lower;
     double x_end =
         u->x[u->n - 1] < l->x[l->n - 1] ? u->x[u->n - 1] : l->x[l->n - 1];
     double tol = 1e-12 * (x_end > 0.0 ? x_end : 1.0);
+    bool closed = te_is_closed(u, l);
     for (int k = 0; k < 2; k++) {
         const struct run_surface *s = k ? l : u, *o = k ? u : l;
         for (int i = 1; i < s->n && s->x[i] < x_end; i++) {
             double other = surface_at(o, s->x[i]);
             double t = k ? other - s->y[i] : s->y[i] - other;
-            if (t < -tol)
-                return CF_ERROR(err, CF_EINVAL,
-                                "the surfaces cross: the upper surface lies "
-                                "below the lower one at x = %.6g (%s point "
-                                "%d)",
-                                s->x[i], k ? "lower" : "upper", i + 1);
+            if (!(t < -tol))
+                continue;
+            if (closed && i >= s->n - RUN_TE_NOISE_POINTS &&
+                -t <= RUN_TE_NOISE_DEPTH) {
+                if (-t > r->te_cross_depth) {
+                    r->te_cross_depth = -t;
+                    r->te_cross_x = s->x[i];
+                    r->te_cross_point = i + 1;
+                    r->te_cross_lower = k == 1;
+                }
+                r->warnings |= RUN_WARN_TE_CROSSING;
+                continue;
+            }
+            return CF_ERROR(err, CF_EINVAL,
+                            "the surfaces cross: the upper surface lies "
+                            "below the lower one at x = %.6g (%s point "
+                            "%d)",
+                            s->x[i], k ? "lower" : "upper", i + 1);
         }
     }
+    return CF_OK;
+}
+
+/* Refuses input whose points all share one x: it has no chord to
+ * normalize by (named as such, before normalization would report the
+ * consequence, x not increasing). */
+static enum cf_status
+check_chord(const struct airfoil_io_data *af, struct cf_error *err)
+{
+    const struct airfoil_io_surface *s[2] = {&af->upper, &af->lower};
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (int k = 0; k < 2; k++)
+        for (size_t i = 0; i < s[k]->n; i++) {
+            lo = fmin(lo, s[k]->x[i]);
+            hi = fmax(hi, s[k]->x[i]);
+        }
+    if (isfinite(lo) && hi == lo)
+        return CF_ERROR(err, CF_EINVAL,
+                        "zero chord: every point has x = %.6g, so the "
+                        "coordinates span no chord",
+                        lo);
     return CF_OK;
 }
 
@@ -500,8 +547,10 @@ run_recipe_observed(const struct airfoil_io_data *af, bool normalize,
     if (!af || !recipe || !r)
         return CF_ERROR(err, CF_EINVAL, "NULL argument");
     struct frame fr = {NULL, NULL};
-    enum cf_status st = normalize ? normalize_input(af, r, &fr, err)
-                                  : take_input_as_is(af, r, err);
+    enum cf_status st = check_chord(af, err);
+    if (st == CF_OK)
+        st = normalize ? normalize_input(af, r, &fr, err)
+                       : take_input_as_is(af, r, err);
     if (st == CF_OK)
         st = check_not_crossed(r, err);
     if (st == CF_OK)

@@ -26,6 +26,16 @@
     0x4u /* a step left x non-increasing near the
                                    * LE: analytic curvature and summary of
                                    * the result are not available */
+#define RUN_WARN_TE_CROSSING 0x8u /* the surfaces cross by noise next to a
+                                   * closed TE (te_cross_*): smoothed as
+                                   * given */
+
+/* The rule for a crossing that is noise: the TE is closed (its two
+ * points at most RUN_TE_NOISE_DEPTH apart), and the crossing lies within
+ * the last RUN_TE_NOISE_POINTS points of a surface, by at most
+ * RUN_TE_NOISE_DEPTH (chord units, normalized frame). */
+#define RUN_TE_NOISE_POINTS 4
+#define RUN_TE_NOISE_DEPTH 1e-4
 
 /* One surface, LE to TE (owned arrays). */
 struct run_surface {
@@ -63,6 +73,10 @@ struct run_result {
                                * recipe has a target step (NULL: none);
                                * entry k valid when step k has one */
     unsigned warnings;               /* RUN_WARN_* bits */
+    double te_cross_depth; /* deepest noise crossing at the TE (chord) */
+    double te_cross_x;     /* its x (normalized frame) */
+    int te_cross_point;    /* its point, 1-based on its surface */
+    bool te_cross_lower;   /* that surface is the lower one */
     bool all_reached;                /* every step reached its epsilon */
     bool all_met; /* every step did what its recipe asked: the run is
                        * a success (exit 0) */
@@ -82,7 +96,11 @@ void run_result_clear(struct run_result *r);
  * borrowed). Each upper or lower step runs its method: CFACS
  * (cf_smoother_surface), the smoothing spline or CDISC (core/baseline.h);
  * LE steps run cf_smoother_le. With normalize false the surfaces are
- * used as given and must start at the same point (0, 0). Allocates r's arrays (r must be
+ * used as given and must start at the same point (0, 0). Surfaces that
+ * cross are refused (CF_EINVAL naming the place) unless the crossing is
+ * noise next to a closed TE (RUN_TE_NOISE_*: RUN_WARN_TE_CROSSING and
+ * te_cross_*); points all at one x are refused as zero chord.
+ * Allocates r's arrays (r must be
  * initialized or cleared). Errors: CF_EINVAL (geometry the method cannot
  * use, message names surface and point: non-increasing x, crossed
  * surfaces; or a step's settings), CF_ENOMEM,

@@ -289,6 +289,68 @@ check_noisy_auto(void)
     }
 }
 
+/* Messy but real input (issue 12): a crossing by noise within the last
+ * points next to a closed TE is smoothed with a warning naming the
+ * place; a deeper one, or one away from the TE, stays an error; points
+ * all at one x are reported as zero chord. */
+static void
+check_messy_input(void)
+{
+    struct airfoil_io_data af;
+    struct cf_error err;
+    struct recipe clean;
+    struct run_result r;
+    airfoil_io_init(&af);
+    cf_error_init(&err);
+    run_result_init(&r);
+    CHECK(recipe_preset("cleanup", &clean, &err) == CF_OK, "preset");
+    CHECK(airfoil_io_load("tests/data/airfoils/rae2822.dat", AIRFOIL_IO_AUTO,
+                          &af, &err) == CF_OK,
+          "load rae2822 (sharp TE)");
+    size_t nl = af.lower.n;
+    double y0 = af.lower.y[nl - 2];
+    /* the upper surface's y at the lower point's x, by its chord */
+    double xu = af.lower.x[nl - 2], yu = 0.0;
+    for (size_t i = 1; i < af.upper.n; i++)
+        if (af.upper.x[i] >= xu) {
+            double w = (xu - af.upper.x[i - 1]) /
+                       (af.upper.x[i] - af.upper.x[i - 1]);
+            yu = af.upper.y[i - 1] + w * (af.upper.y[i] - af.upper.y[i - 1]);
+            break;
+        }
+    af.lower.y[nl - 2] = yu + 4e-5;
+    enum cf_status st = run_recipe(&af, true, &clean, &r, &err);
+    /* rae2822's surfaces share their x: the deepest place is seen from
+     * the upper point there first */
+    CHECK(st == CF_OK && (r.warnings & RUN_WARN_TE_CROSSING) &&
+              r.te_cross_point == (int)nl - 1 &&
+              r.te_cross_depth > 3e-5 && r.te_cross_depth < 5e-5,
+          "noise crossing at the TE: status %d, warnings %#x, point %d, "
+          "depth %g (%s)",
+          st, r.warnings, r.te_cross_point, r.te_cross_depth, err.msg);
+    run_result_clear(&r);
+    af.lower.y[nl - 2] = yu + 3e-3;
+    CHECK(run_recipe(&af, true, &clean, &r, &err) == CF_EINVAL &&
+              strstr(err.msg, "cross"),
+          "a gross crossing at the TE stays an error: %s", err.msg);
+    af.lower.y[nl - 2] = y0;
+    size_t mid = nl / 2;
+    double ym = af.lower.y[mid];
+    af.lower.y[mid] = 0.2;
+    CHECK(run_recipe(&af, true, &clean, &r, &err) == CF_EINVAL &&
+              strstr(err.msg, "cross"),
+          "a mid-chord crossing stays an error: %s", err.msg);
+    af.lower.y[mid] = ym;
+    for (size_t i = 0; i < af.upper.n; i++)
+        af.upper.x[i] = 0.5;
+    for (size_t i = 0; i < nl; i++)
+        af.lower.x[i] = 0.5;
+    CHECK(run_recipe(&af, true, &clean, &r, &err) == CF_EINVAL &&
+              strstr(err.msg, "zero chord"),
+          "zero chord named: %s", err.msg);
+    airfoil_io_clear(&af);
+}
+
 static void
 check_no_normalize(void)
 {
@@ -346,6 +408,7 @@ main(void)
         closedir(d);
     CHECK(files == 35, "%d airfoil files", files);
     check_no_normalize();
+    check_messy_input();
     check_noisy_tailoring();
     check_noisy_auto();
     return check_summary("test_run");
