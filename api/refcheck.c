@@ -137,6 +137,8 @@ struct surface_case {
     int n;                /* points */
     double *x, *y, *ref;  /* the case's arrays (malloc'd) */
     double *v;            /* our result */
+    double *mirror;       /* y mirrored about the LE's y (thickness
+                           * cases only; malloc'd) */
     bool lower;           /* surface is "lower" */
     const cJSON *opt;     /* options object (borrowed) */
     struct cf_airfoil af; /* view with the treated surface only */
@@ -149,6 +151,35 @@ surface_case_free(struct surface_case *sc)
     free(sc->y);
     free(sc->ref);
     free(sc->v);
+    free(sc->mirror);
+}
+
+/* A case with thickness_x holds the point of the treated surface nearest
+ * each station (the format's nearest mode), which needs no other surface;
+ * the core's step reads the other surface only for the thickness it
+ * reports, so the mirror image of the treated one (y reflected about the
+ * LE point's y: same x, same LE) stands in, and the figures it gives are
+ * not compared. For the kinds whose stations are held (CFACS, the
+ * smoothing spline), not CDISC's rescaling, which needs the real one.
+ * False (with a note) when out of memory. */
+static bool
+surface_case_mirror(struct surface_case *sc, struct refcheck_result *r)
+{
+    if (!cJSON_GetObjectItemCaseSensitive(sc->opt, "thickness_x"))
+        return true;
+    sc->mirror = malloc(sizeof(double) * (size_t)(sc->n > 0 ? sc->n : 1));
+    if (!sc->mirror) {
+        snprintf(r->note, sizeof r->note, "no memory for the case");
+        return false;
+    }
+    for (int i = 0; i < sc->n; i++)
+        sc->mirror[i] = 2.0 * sc->y[0] - sc->y[i];
+    if (sc->lower) {
+        sc->af.n_upper = sc->n, sc->af.xu = sc->x, sc->af.yu = sc->mirror;
+    } else {
+        sc->af.n_lower = sc->n, sc->af.xl = sc->x, sc->af.yl = sc->mirror;
+    }
+    return true;
 }
 
 /* Reads the fields every surface kind has; false (with a note) when one
@@ -183,7 +214,7 @@ static void
 run_surface_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
 {
     struct surface_case sc;
-    if (!surface_case_load(c, &sc, r))
+    if (!surface_case_load(c, &sc, r) || !surface_case_mirror(&sc, r))
         goto done;
     struct cf_surface_settings s;
     settings_from_options(sc.opt, &s);
@@ -217,7 +248,7 @@ run_spline_case(const cJSON *c, cf_smoother *sm, struct refcheck_result *r)
 {
     struct surface_case sc;
     r->n0 = r->n0_ref = -1;
-    if (!surface_case_load(c, &sc, r))
+    if (!surface_case_load(c, &sc, r) || !surface_case_mirror(&sc, r))
         goto done;
     struct cf_smoothing_spline_settings s;
     cf_smoothing_spline_settings_default(&s);

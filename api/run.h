@@ -26,7 +26,8 @@
     0x4u /* a step left x non-increasing near the
                                    * LE: analytic curvature and summary of
                                    * the result are not available */
-#define RUN_WARN_TE_CROSSING 0x8u /* the surfaces cross by noise next to a
+#define RUN_WARN_TE_CROSSING                                                   \
+    0x8u /* the surfaces cross by noise next to a
                                    * closed TE (te_cross_*): smoothed as
                                    * given */
 
@@ -77,8 +78,8 @@ struct run_result {
     double te_cross_x;     /* its x (normalized frame) */
     int te_cross_point;    /* its point, 1-based on its surface */
     bool te_cross_lower;   /* that surface is the lower one */
-    bool all_reached;                /* every step reached its epsilon */
-    bool all_met; /* every step did what its recipe asked: the run is
+    bool all_reached;      /* every step reached its epsilon */
+    bool all_met;          /* every step did what its recipe asked: the run is
                        * a success (exit 0) */
     struct run_curvature curv_upper, curv_lower;  /* analysis */
     struct summary summary_before, summary_after; /* geometry summaries */

@@ -3,10 +3,13 @@
  * shipped one: a subset of the cases, a case whose reference solution was
  * perturbed (must fail), a case with a wrong n0 (must fail), an unknown
  * kind (skipped), a cdisc reference off at 1e-9 (must fail: rounding-level
- * rule), and malformed files (errors, not crashes).
+ * rule), malformed files (errors, not crashes), and thickness cases of
+ * a single surface (thickness_x held at the nearest point, which needs
+ * no other surface: the answer of a two-surface step).
  */
 #include "../check.h"
 #include "api/refcheck.h"
+#include "core/smoother.h"
 
 #include <cJSON.h>
 #include <stdlib.h>
@@ -45,6 +48,93 @@ run(cJSON *arr, int *n)
     CHECK(st == CF_OK, "refcheck_run: %s", err.msg);
     free(text);
     return res;
+}
+
+/* A number array of item key of c, copied into a new malloc'd array. */
+static double *
+numbers(const cJSON *c, const char *key, int *n)
+{
+    const cJSON *a = cJSON_GetObjectItemCaseSensitive(c, key);
+    *n = cJSON_GetArraySize(a);
+    double *v = malloc(sizeof(double) * (size_t)(*n > 0 ? *n : 1));
+    int i = 0;
+    const cJSON *it;
+    cJSON_ArrayForEach(it, a)
+    {
+        if (v)
+            v[i++] = it->valuedouble;
+    }
+    return v;
+}
+
+/* Issue 12: a cfacs_surface case with thickness_x and no other surface
+ * runs (it used to fail with "lower surface: no coordinates"), and its
+ * answer is the two-surface step's with a real other surface, whatever
+ * that surface is: the station's nearest point is held, and nothing else
+ * of the other surface matters. */
+static void
+test_thickness_case(const cJSON *all)
+{
+    const cJSON *c = NULL, *it;
+    cJSON_ArrayForEach(it, all)
+    {
+        const cJSON *in = cJSON_GetObjectItemCaseSensitive(it, "input");
+        if (!c && cJSON_IsString(in) &&
+            strcmp(in->valuestring, "sc20714_upper") == 0)
+            c = it;
+    }
+    CHECK(c != NULL, "the sc20714 upper case");
+    if (!c)
+        return;
+    int n = 0, ny = 0;
+    double *x = numbers(c, "x", &n), *y = numbers(c, "y", &ny);
+    double *other = malloc(sizeof(double) * (size_t)n);
+    double *v = malloc(sizeof(double) * (size_t)n);
+    struct cf_error err;
+    cf_error_init(&err);
+    cf_smoother *sm = cf_smoother_create(n, &err);
+    CHECK(x && y && other && v && sm && n == ny && n > 10, "set-up: %s",
+          err.msg);
+    if (!(x && y && other && v && sm && n == ny && n > 10))
+        goto done;
+    /* a real, different lower surface: thinner, sharing the LE */
+    for (int i = 0; i < n; i++)
+        other[i] = y[0] - 0.37 * (y[i] - y[0]) - 0.01 * x[i] * (1 - x[i]);
+    struct cf_airfoil af = {n, x, y, n, x, other};
+    struct cf_surface_settings s;
+    struct cf_step_info info;
+    cf_surface_settings_default(&s);
+    s.surface = CF_UPPER;
+    s.epsilon = 0.001;
+    s.n_stations = 1;
+    s.stations[0] = 0.4;
+    CHECK(cf_smoother_surface(sm, &af, &s, v, &info, &err) == CF_OK,
+          "two-surface step: %s", err.msg);
+    int idx = info.station_index[0] - 1;
+    CHECK(idx > 0 && idx < n && v[idx] == y[idx],
+          "the nearest point %d is held", idx + 1);
+    cJSON *arr = cJSON_CreateArray();
+    cJSON *cs = cJSON_Duplicate(c, 1);
+    cJSON *opt = cJSON_GetObjectItemCaseSensitive(cs, "options");
+    cJSON_AddItemToObject(opt, "thickness_x", cJSON_CreateNumber(0.4));
+    cJSON_ReplaceItemInObjectCaseSensitive(cs, "ybar",
+                                           cJSON_CreateDoubleArray(v, n));
+    cJSON_AddItemToArray(arr, cs);
+    int count = 0;
+    struct refcheck_result *res = run(arr, &count);
+    CHECK(res && count == 1 && res[0].ok && res[0].max_dev_rel <= 1e-9 &&
+              strstr(res[0].note, "core error") == NULL,
+          "single-surface thickness case: ok %d, dev %g, note '%s'",
+          res && count ? res[0].ok : -1, res && count ? res[0].max_dev_rel : -1,
+          res && count ? res[0].note : "");
+    refcheck_free(res);
+    cJSON_Delete(arr);
+done:
+    cf_smoother_destroy(sm);
+    free(x);
+    free(y);
+    free(other);
+    free(v);
 }
 
 int
@@ -116,6 +206,7 @@ main(void)
           "not an array: %s", err.msg);
     cJSON_Delete(sub);
     cJSON_Delete(bad);
+    test_thickness_case(all);
     cJSON_Delete(all);
     free(text);
     return check_summary("test_refcheck");
