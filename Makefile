@@ -77,7 +77,8 @@ TEST_BIN      := $(TEST_CORE_BIN) $(TEST_API_BIN) $(TEST_CLI_BIN) \
 
 CLI_BIN   := $(BUILD)/cfacs-check $(BUILD)/cfacs $(BUILD)/cfacsd
 BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw \
-             $(BUILD)/bench-document $(BUILD)/bench-inproc $(BUILD)/bench-sweep
+             $(BUILD)/bench-document $(BUILD)/bench-inproc $(BUILD)/bench-sweep \
+             $(BUILD)/bench-presets
 
 .PHONY: all deps deps-run deps-test deps-dev test bench asan clean check-layers \
         format check-format run
@@ -176,6 +177,9 @@ $(BUILD)/bench-inproc: $(BUILD)/bench/bench_inproc.o $(API_LIB) $(CORE_LIB)
 $(BUILD)/bench-sweep: $(BUILD)/bench/bench_sweep.o $(API_LIB) $(CORE_LIB)
 	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
 
+$(BUILD)/bench-presets: $(BUILD)/bench/bench_presets.o $(API_LIB) $(CORE_LIB)
+	$(CC) $(LDFLAGS_ALL) $< $(API_LINK) -o $@
+
 # The daemon with its embedded defaults: 127.0.0.1:8080, one worker per
 # core, the SQLite job store in data/ (created on first start). Flags go in
 # ARGS, e.g. make run ARGS="--listen 127.0.0.1:9000 --workers 4". Installs
@@ -194,6 +198,7 @@ bench: all
 	@$(BUILD)/bench-numfmt
 	@$(BUILD)/bench-jsonw
 	@$(BUILD)/bench-document tests/data/airfoils/sc20714.dat
+	@$(BUILD)/bench-presets tests/data/airfoils/sc20714.dat
 
 # The solver over every shipped airfoil file (x surfaces, epsilons and
 # segments): outcomes, QP solves and factorizations per case, and totals.
