@@ -93,6 +93,13 @@ void recipe__get_knots(const cJSON *v, const char *ptr, const char *name,
                        struct recipe_errors *errs, enum cf_knot_reduction *mode,
                        int *n0);
 
+/* "target": {"max_extrema": K, "monotone": [[x_a, x_b], ...]} (at least
+ * one) into *out, whose max_extrema must be preset (-1: none) and
+ * n_monotone 0; false (and errors) when invalid. The search range is
+ * the caller's. */
+bool recipe__get_target(const cJSON *v, const char *ptr, const char *name,
+                        struct recipe_errors *errs, struct recipe_target *out);
+
 /* Copies src into dst (capacity cap >= 8), shortened to QUOTE_MAX bytes at
  * a UTF-8 character boundary with "..." appended, for quoting user text
  * in a message. Returns dst. */

@@ -425,3 +425,78 @@ recipe__walk_object(const cJSON *obj, const char *ptr,
     }
     return seen;
 }
+
+/* ------------------------------------------------------------ target */
+
+static void
+parse_max_extrema(const cJSON *v, const char *ptr, const char *name,
+                  void *target, struct recipe_errors *errs)
+{
+    struct recipe_target *t = target;
+    recipe__get_int(v, ptr, name, 0, RECIPE_MAX_EXTREMA, errs, &t->max_extrema);
+}
+
+/* "monotone": [[x_a, x_b], ...], each a segment of the chord. */
+static void
+parse_monotone(const cJSON *v, const char *ptr, const char *name, void *target,
+               struct recipe_errors *errs)
+{
+    struct recipe_target *t = target;
+    char p[RECIPE_POINTER_SIZE];
+    if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) == 0) {
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be a non-empty array of [x_a, x_b] "
+                          "ranges, not %s.",
+                          name, recipe__type_name(v));
+        return;
+    }
+    int n = cJSON_GetArraySize(v), i = 0;
+    if (n > RECIPE_MAX_MONOTONE) {
+        recipe__add_limit(errs, ptr,
+                          "\"%s\" holds %d ranges; at most %d are allowed.",
+                          name, n, RECIPE_MAX_MONOTONE);
+        return;
+    }
+    for (const cJSON *it = v->child; it; it = it->next, i++) {
+        double a = -1.0, b = -1.0;
+        recipe__ptr_index(p, ptr, i);
+        recipe__get_segment(it, p, "monotone range", errs, &a, &b);
+        if (a >= 0.0) {
+            t->monotone[t->n_monotone][0] = a;
+            t->monotone[t->n_monotone][1] = b;
+            t->n_monotone++;
+        }
+    }
+}
+
+static const struct field_spec target_fields[] = {
+    {"max_extrema", 1u, parse_max_extrema},
+    {"monotone", 1u, parse_monotone},
+};
+
+bool
+recipe__get_target(const cJSON *v, const char *ptr, const char *name,
+                   struct recipe_errors *errs, struct recipe_target *out)
+{
+    if (!cJSON_IsObject(v)) {
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" must be an object with \"max_extrema\" "
+                          "and/or \"monotone\", not %s.",
+                          name, recipe__type_name(v));
+        return false;
+    }
+    int before = recipe_errors_total(errs);
+    unsigned seen = recipe__walk_object(v, ptr, target_fields, 2, 1u,
+                                        "a \"target\"", out, errs);
+    if (recipe_errors_total(errs) != before)
+        return false;
+    if (seen == 0u) {
+        recipe_errors_add(errs, ptr,
+                          "\"%s\" holds no goal: give \"max_extrema\" "
+                          "(most curvature extrema in the segment) or "
+                          "\"monotone\" ranges.",
+                          name);
+        return false;
+    }
+    return true;
+}
