@@ -909,22 +909,13 @@ components:
             "max": b} is the search range (defaults 0.0005 and 0.5; a <
             b; a number is then an error).
           x-req: R-RECIPE-003
+          type: [number, object]
           oneOf:
             - type: number
               exclusiveMinimum: 0
               maximum: 100
-            - type: object
-              properties:
-                min:
-                  type: number
-                  exclusiveMinimum: 0
-                  maximum: 100
-                max:
-                  type: number
-                  exclusiveMinimum: 0
-                  maximum: 100
-              additionalProperties: false
-              minProperties: 1
+            -
+              $ref: '#/components/schemas/EpsilonRange'
         target:
           $ref: '#/components/schemas/RecipeTarget'
         method:
@@ -1106,6 +1097,24 @@ components:
               thickness:
                 properties:
                   hold: false
+
+    EpsilonRange:
+      description: >-
+        An epsilon given as an object: {"max": x} alone is an upper limit
+        (RecipeStep.epsilon); with a target, {"min": a, "max": b} is the
+        search range (either may be left out: 0.0005 and 0.5).
+      type: object
+      properties:
+        min:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 100
+        max:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 100
+      additionalProperties: false
+      minProperties: 1
 
     RecipeTarget:
       description: >-
@@ -1843,17 +1852,27 @@ components:
         written back with every member that has a value.
       x-req: R-CMP-003
       type: object
-      required: [surface, epsilon]
+      required: [surface]
       properties:
         surface:
           description: The surface every method smooths.
           type: string
           enum: [upper, lower]
         epsilon:
-          description: The shared target E, in percent of chord.
-          type: number
-          exclusiveMinimum: 0
-          maximum: 100
+          description: >-
+            The shared target E, in percent of chord (required without a
+            "target"). With a "target", the search range {"min", "max"}
+            (RecipeStep.epsilon) of CFACS's search; every method then runs
+            at the epsilon it chose (CompareDocument.search).
+          type: [number, object]
+          oneOf:
+            - type: number
+              exclusiveMinimum: 0
+              maximum: 100
+            -
+              $ref: '#/components/schemas/EpsilonRange'
+        target:
+          $ref: '#/components/schemas/RecipeTarget'
         segment:
           description: The chord segment [x_start, x_end], as in RecipeStep.
           type: array
@@ -1955,6 +1974,8 @@ components:
           $ref: '#/components/schemas/CompareAirfoil'
         step:
           $ref: '#/components/schemas/CompareStep'
+        search:
+          $ref: '#/components/schemas/GoalSearch'
         curvature:
           description: The curvature the measures use.
           type: string

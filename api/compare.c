@@ -37,6 +37,8 @@ compare_spec_default(struct compare_spec *s)
     for (int k = 0; k < RECIPE_N_METHODS; k++)
         s->methods[k] = (enum recipe_method)k;
     s->time_limit_ms = 0.0;
+    s->has_target = false;
+    s->target.max_extrema = -1;
 }
 
 void
@@ -259,6 +261,41 @@ run_method(const struct airfoil_io_data *af, bool normalize,
     return CF_OK;
 }
 
+/* The target's search with CFACS (the recipe path, so the epsilon is
+ * the one a recipe step with this target would choose); its chosen
+ * epsilon becomes the comparison's. */
+static enum cf_status
+search_epsilon(const struct airfoil_io_data *af, bool normalize,
+               struct compare_result *r, struct recipe *scratch,
+               struct cf_error *err)
+{
+    struct run_result run;
+    memset(scratch, 0, sizeof *scratch);
+    scratch->n_steps = 1;
+    compare_step(&r->spec, RECIPE_CFACS, &scratch->steps[0]);
+    scratch->steps[0].has_target = true;
+    scratch->steps[0].eps_kind = RECIPE_EPS_SEARCH;
+    scratch->steps[0].target = r->spec.target;
+    run_result_init(&run);
+    enum cf_status st = run_recipe(af, normalize, scratch, &run, err);
+    if (st == CF_OK && run.goal && run.goal[0].n_evals > 0) {
+        r->has_goal = true;
+        r->goal = run.goal[0];
+        r->spec.epsilon = r->goal.epsilon;
+    } else if (st == CF_OK) {
+        /* the segment has no free point: nothing to search */
+        r->spec.epsilon = r->spec.target.eps_max;
+    }
+    run_result_clear(&run);
+    return st;
+}
+
+bool
+compare_is_target_met(const struct compare_result *r)
+{
+    return !r->spec.has_target || (r->has_goal && r->goal.met);
+}
+
 enum cf_status
 compare_run(const struct airfoil_io_data *af, bool normalize,
             const struct compare_spec *spec, struct compare_result *r,
@@ -280,6 +317,8 @@ compare_run(const struct airfoil_io_data *af, bool normalize,
         return CF_ERROR(err, CF_ENOMEM, "no memory for the comparison");
     }
     r->n_methods = spec->n_methods;
+    if (spec->has_target)
+        st = search_epsilon(af, normalize, r, scratch, err);
     for (int k = 0; k < r->n_methods && st == CF_OK; k++) {
         run_result_init(&r->m[k].run);
         st = run_method(af, normalize, r, k, scratch, err);

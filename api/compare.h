@@ -54,7 +54,10 @@ struct compare_spec {
     enum cf_cdisc_param param;             /* CDISC's interpolation variable */
     int n_methods;                         /* methods to run, 1..3 */
     enum recipe_method methods[RECIPE_N_METHODS]; /* in order, distinct */
-    double time_limit_ms; /* per step (not CDISC); 0 = none */
+    double time_limit_ms;        /* per step (not CDISC); 0 = none */
+    bool has_target;             /* epsilon is searched for CFACS by target
+                           * (goal_seek.h), then shared by every method */
+    struct recipe_target target; /* valid when has_target */
 };
 
 /* Curvature bias over one chord region: kappa_after - kappa_before at
@@ -94,7 +97,10 @@ struct compare_method {
 
 /* A comparison. */
 struct compare_result {
-    struct compare_spec spec; /* what was compared */
+    struct compare_spec spec; /* what was compared (with a target: epsilon
+                               * is the one the search chose) */
+    bool has_goal;            /* a target was searched */
+    struct goal_result goal;  /* the search (valid when has_goal) */
     int n_methods;            /* entries in m */
     struct compare_method *m; /* per method, spec order (owned) */
 };
@@ -125,7 +131,10 @@ void compare_result_clear(struct compare_result *r);
  * Errors: CF_EINVAL (spec invalid: surface, methods; or geometry or
  * settings a method refuses, the message naming the method),
  * CF_ENOMEM, CF_ENUMERIC; r is cleared then. A method whose epsilon is
- * not reached is an outcome in its step. Cost: the methods' runs. */
+ * not reached is an outcome in its step. With a target, CFACS's search
+ * runs first (r->goal) and every method then runs at the epsilon it
+ * chose (the best one when unreachable). Cost: the methods' runs, plus
+ * the search. */
 enum cf_status compare_run(const struct airfoil_io_data *af, bool normalize,
                            const struct compare_spec *spec,
                            struct compare_result *r,
@@ -133,6 +142,9 @@ enum cf_status compare_run(const struct airfoil_io_data *af, bool normalize,
 
 /* Whether every method's step reached its epsilon. */
 bool compare_is_all_reached(const struct compare_result *r);
+
+/* Whether the comparison's target, if any, was met. */
+bool compare_is_target_met(const struct compare_result *r);
 
 /* Writes the comparison document of r (name: the airfoil's name) into a
  * malloc'd NUL-terminated string *out of *len bytes; free with free().

@@ -56,7 +56,31 @@ write_spec(struct jsonw *w, const struct compare_spec *s)
     jsonw_begin_object(w);
     jsonw_key(w, "surface");
     jsonw_string(w, recipe_surface_name(s->surface));
-    num(w, "epsilon", s->epsilon);
+    if (s->has_target) {
+        /* the request's search, which reads back to the same one; the
+         * epsilon it chose is in "search" */
+        jsonw_key(w, "epsilon");
+        jsonw_begin_object(w);
+        num(w, "min", s->target.eps_min);
+        num(w, "max", s->target.eps_max);
+        jsonw_end_object(w);
+        jsonw_key(w, "target");
+        jsonw_begin_object(w);
+        if (s->target.max_extrema >= 0) {
+            jsonw_key(w, "max_extrema");
+            jsonw_int(w, s->target.max_extrema);
+        }
+        if (s->target.n_monotone > 0) {
+            jsonw_key(w, "monotone");
+            jsonw_begin_array(w);
+            for (int k = 0; k < s->target.n_monotone; k++)
+                jsonw_doubles(w, s->target.monotone[k], 2);
+            jsonw_end_array(w);
+        }
+        jsonw_end_object(w);
+    } else {
+        num(w, "epsilon", s->epsilon);
+    }
     jsonw_key(w, "segment");
     jsonw_begin_array(w);
     jsonw_number_or_null(w, s->x_start);
@@ -254,6 +278,9 @@ write_warnings(struct jsonw *w, const struct compare_result *r)
     if (run->warnings & RUN_WARN_ROTATED)
         jsonw_string(w, "the section was rotated to put the chord on the x "
                         "axis (twisted or drooped input).");
+    if (!compare_is_target_met(r))
+        jsonw_string(w, "the target was not met: the methods ran at the "
+                        "best epsilon found (see \"search\").");
     if (!compare_is_all_reached(r))
         jsonw_string(w, "at least one method did not reach epsilon (see "
                         "its step's outcome).");
@@ -273,6 +300,8 @@ compare_document_write(const struct compare_result *r, const char *name,
     jsonw_begin_object(&w);
     write_input(&w, r, name);
     write_spec(&w, &r->spec);
+    if (r->has_goal)
+        document_write_goal(&w, "search", &r->spec.target, &r->goal);
     jsonw_key(&w, "curvature");
     jsonw_string(&w, "analytic");
     write_regions(&w);

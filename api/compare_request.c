@@ -51,11 +51,82 @@ parse_surface(const cJSON *v, const char *ptr, const char *name, void *target,
 }
 
 static void
+parse_eps_min(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
+{
+    struct compare_spec *s = target;
+    recipe__get_epsilon(v, ptr, name, errs, &s->target.eps_min);
+}
+
+static void
+parse_eps_max(const cJSON *v, const char *ptr, const char *name, void *target,
+              struct recipe_errors *errs)
+{
+    struct compare_spec *s = target;
+    recipe__get_epsilon(v, ptr, name, errs, &s->target.eps_max);
+}
+
+static const struct field_spec range_fields[] = {
+    {"min", 1u, parse_eps_min},
+    {"max", 1u, parse_eps_max},
+};
+
+/* A number shared by every method, or with a "target" the search range
+ * {"min", "max"} (its ends kept in spec->target, 0 when absent). */
+static void
 parse_epsilon(const cJSON *v, const char *ptr, const char *name, void *target,
               struct recipe_errors *errs)
 {
     struct compare_spec *s = target;
+    if (cJSON_IsObject(v)) {
+        recipe__walk_object(v, ptr, range_fields, 2, 1u, "\"epsilon\"", s,
+                            errs);
+        return;
+    }
     recipe__get_epsilon(v, ptr, name, errs, &s->epsilon);
+}
+
+static void
+parse_target(const cJSON *v, const char *ptr, const char *name, void *target,
+             struct recipe_errors *errs)
+{
+    struct compare_spec *s = target;
+    s->has_target = recipe__get_target(v, ptr, name, errs, &s->target);
+}
+
+/* With a target, the range's defaults and its order; without one, only
+ * a number. */
+static void
+check_epsilon_form(struct compare_spec *s, unsigned seen_target,
+                   const char *ptr, struct recipe_errors *errs)
+{
+    char p[RECIPE_POINTER_SIZE];
+    recipe__ptr_key(p, ptr, "epsilon");
+    bool range = s->target.eps_min > 0.0 || s->target.eps_max > 0.0;
+    if (!seen_target && range) {
+        recipe_errors_add(errs, p,
+                          "A comparison's \"epsilon\" is a number shared "
+                          "by every method; a range {\"min\", \"max\"} "
+                          "needs a \"target\".");
+        return;
+    }
+    if (!s->has_target)
+        return;
+    if (s->epsilon > 0.0) {
+        recipe_errors_add(errs, p,
+                          "With a \"target\", \"epsilon\" is the search "
+                          "range {\"min\": a, \"max\": b}, not a number.");
+        return;
+    }
+    if (!(s->target.eps_min > 0.0))
+        s->target.eps_min = RECIPE_TARGET_EPS_MIN;
+    if (!(s->target.eps_max > 0.0))
+        s->target.eps_max = RECIPE_TARGET_EPS_MAX;
+    if (!(s->target.eps_min < s->target.eps_max))
+        recipe_errors_add(errs, p,
+                          "The search range needs \"min\" < \"max\" "
+                          "(got %g and %g).",
+                          s->target.eps_min, s->target.eps_max);
 }
 
 static void
@@ -177,11 +248,12 @@ parse_cdisc(const cJSON *v, const char *ptr, const char *name, void *target,
 }
 
 /* Table indices the step parser refers to. */
-enum { F_SURFACE = 0, F_EPSILON = 1 };
+enum { F_SURFACE = 0, F_EPSILON = 1, F_TARGET = 2 };
 
 static const struct field_spec step_fields[] = {
     [F_SURFACE] = {"surface", 1u, parse_surface},
     [F_EPSILON] = {"epsilon", 1u, parse_epsilon},
+    [F_TARGET] = {"target", 1u, parse_target},
     {"segment", 1u, parse_segment},
     {"thickness", 1u, parse_thickness},
     {"knot_reduction", 1u, parse_knots},
@@ -208,7 +280,8 @@ parse_step(const cJSON *v, const char *ptr, struct compare_spec *spec,
                           "Field \"surface\" is required: \"upper\" "
                           "or \"lower\".");
     }
-    if (!(seen & (1u << F_EPSILON))) {
+    check_epsilon_form(spec, seen & (1u << F_TARGET), ptr, errs);
+    if (!(seen & (1u << F_EPSILON)) && !(seen & (1u << F_TARGET))) {
         recipe__ptr_key(p, ptr, "epsilon");
         recipe_errors_add(errs, p,
                           "Field \"epsilon\" is required: the target "

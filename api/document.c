@@ -264,11 +264,11 @@ epsilon_kind_name(enum recipe_epsilon_kind kind)
 
 /* The "target" object of a goal step: the target, the search range, the
  * outcome and every evaluation in the order run. */
-static void
-write_goal(struct jsonw *w, const struct recipe_target *t,
-           const struct goal_result *g)
+void
+document_write_goal(struct jsonw *w, const char *key,
+                    const struct recipe_target *t, const struct goal_result *g)
 {
-    jsonw_key(w, "target");
+    jsonw_key(w, key);
     jsonw_begin_object(w);
     jsonw_key(w, "max_extrema");
     if (t->max_extrema >= 0)
@@ -333,7 +333,7 @@ write_step_verdict(struct jsonw *w, const struct run_result *r, int k,
                                        remedy));
     }
     if (g)
-        write_goal(w, &step->target, g);
+        document_write_goal(w, "target", &step->target, g);
 }
 
 void

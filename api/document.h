@@ -43,6 +43,13 @@ enum cf_status document_write(const struct run_result *r,
 void document_write_step(struct jsonw *w, const struct run_result *r, int k,
                          const struct recipe_step *step);
 
+/* Writes the member key (a GoalSearch object) of a search g for target
+ * t (both borrowed) into w: the target, the range, the outcome, the
+ * epsilon chosen and every evaluation. */
+void document_write_goal(struct jsonw *w, const char *key,
+                         const struct recipe_target *t,
+                         const struct goal_result *g);
+
 /* Name of a step outcome as it appears in the document ("reached",
  * "epsilon_too_large", ...). */
 const char *document_outcome_name(enum cf_outcome outcome);

@@ -160,8 +160,16 @@ run_compare(const struct options *o, const struct compare_request *req)
         rc = cli_status_exit(err.code);
     } else {
         rc = cli_write_text(o->out, doc, len);
-        if (!rc && !compare_is_all_reached(&r))
+        if (!rc && !compare_is_target_met(&r)) {
+            fprintf(stderr, "cfacs: the target is not met in [%g, %g]: the "
+                            "methods ran at the best epsilon, %g; raise "
+                            "\"max\" of \"epsilon\" or relax the target\n",
+                    r.spec.target.eps_min, r.spec.target.eps_max,
+                    r.spec.epsilon);
             rc = EXIT_NOT_REACHED;
+        } else if (!rc && !compare_is_all_reached(&r)) {
+            rc = EXIT_NOT_REACHED;
+        }
     }
     free(doc);
     compare_result_clear(&r);

@@ -45,7 +45,7 @@ static const char *const result_schemas[] = {
     "ResultDocument", "ResultAirfoil",    "Transform", "Step",
     "ThicknessStation", "N0Try",          "Curvature", "SurfaceCurvature",
     "Summary",        "GeometrySummary",  "CdiscStep", "CdiscScale",
-    "GoalSearch",     "GoalEvaluation",
+    "GoalSearch",     "GoalEvaluation",   "EpsilonRange", "RecipeTarget",
     /* the comparison document (api/compare_doc.c) */
     "CompareDocument", "CompareAirfoil",  "CompareStep", "CompareStations",
     "CompareCdisc",   "CompareRegion",    "CompareMethod", "CompareGeometry",
@@ -641,6 +641,28 @@ main(void)
                                                               "blending")) ==
               2,
           "%s", "both segment ends blended");
+    cJSON_Delete(doc);
+    /* a comparison with a target (R-RECIPE-004): the step reads back with
+     * its range and target, "search" holds the search, and every method
+     * ran at the epsilon it chose */
+    snprintf(cmd, sizeof cmd,
+             "'%s' compare --step '{\"surface\": \"upper\", \"target\": "
+             "{\"max_extrema\": 6, \"monotone\": [[0.3, 0.4]]}, "
+             "\"epsilon\": {\"min\": 0.001, \"max\": 0.25}}' %s",
+             bin, AIRFOIL);
+    doc = run_doc_as(cmd, "CompareDocument");
+    const cJSON *se = cJSON_GetObjectItemCaseSensitive(doc, "search");
+    const cJSON *ch = cJSON_GetObjectItemCaseSensitive(se, "epsilon");
+    int same = 0;
+    const cJSON *mm;
+    cJSON_ArrayForEach(mm, cJSON_GetObjectItemCaseSensitive(doc, "methods"))
+    {
+        const cJSON *et = cJSON_GetObjectItemCaseSensitive(
+            cJSON_GetObjectItemCaseSensitive(mm, "step"), "epsilon_target");
+        same += cJSON_IsNumber(et) && cJSON_IsNumber(ch) &&
+                et->valuedouble == ch->valuedouble;
+    }
+    CHECK(same == 3, "every method at the chosen epsilon (%d of 3)", same);
     cJSON_Delete(doc);
 
     /* every listed schema reached, every property written somewhere */
