@@ -908,7 +908,7 @@ components:
             move (no_free_point) is met. With a "target", {"min": a,
             "max": b} is the search range (defaults 0.0005 and 0.5; a <
             b; a number is then an error).
-          x-req: R-RECIPE-003
+          x-req: R-RECIPE-010
           type: [number, object]
           oneOf:
             - type: number
@@ -1135,7 +1135,7 @@ components:
         a factor 4^(1/16) = 1.09 below it; the count is not monotone in
         epsilon, so a smaller meeting epsilon between scan points is not
         excluded.
-      x-req: R-RECIPE-004
+      x-req: R-RECIPE-011
       type: object
       properties:
         max_extrema:
@@ -1374,14 +1374,26 @@ components:
             limit ({"max": x}) or search (a target).
           type: string
           enum: [exact, limit, search]
+        epsilon_limit:
+          description: >-
+            Limit steps only: the limit ({"max": x}). epsilon_target is the
+            epsilon the step ran with: the limit, or when E ended above it
+            (accuracy_limit), the first of 0.9, 0.7, 0.5 and 0.25 times the
+            limit whose result kept within it (limit_retries runs again;
+            when none did, the run at the limit is reported).
+          type: number
+        limit_retries:
+          description: Limit steps only (see epsilon_limit).
+          type: integer
         met:
           description: >-
             The step did what its recipe asked: an exact epsilon reached;
-            an upper limit kept (reached, epsilon_too_large,
-            no_free_point, or accuracy_limit with E within 1e-3 of the
-            limit); a target met. A run whose steps are all met is a
+            an upper limit kept (E at most the limit, 1e-3 relative
+            allowed for the core's resolution of E: reached,
+            epsilon_too_large, no_free_point, or any other outcome within
+            it); a target met. A run whose steps are all met is a
             success (CLI exit 0).
-          x-req: R-RECIPE-005
+          x-req: R-RECIPE-012
           type: boolean
         remedy:
           description: >-

@@ -324,13 +324,17 @@ write_step_verdict(struct jsonw *w, const struct run_result *r, int k,
     char remedy[OUTCOME_REMEDY_SIZE];
     jsonw_key(w, "epsilon_kind");
     jsonw_string(w, epsilon_kind_name(r->step_eps_kind[k]));
+    if (r->step_eps_kind[k] == RECIPE_EPS_LIMIT) {
+        num(w, "epsilon_limit", r->step_given[k]);
+        integer(w, "limit_retries", r->step_retries[k]);
+    }
     jsonw_key(w, "met");
     jsonw_bool(w, r->step_met[k]);
     if (!r->step_met[k]) {
         jsonw_key(w, "remedy");
         jsonw_string(w, outcome_remedy(r->step_eps_kind[k], r->step_surface[k],
                                        &r->step[k], g, g ? &step->target : NULL,
-                                       remedy));
+                                       r->step_given[k], remedy));
     }
     if (g)
         document_write_goal(w, "target", &step->target, g);

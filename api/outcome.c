@@ -1,32 +1,26 @@
 /*
  * outcome.c - step success and remedies (outcome.h).
  *
- * An upper limit accepts an accuracy_limit result whose E exceeds the
- * limit by at most OUTCOME_LIMIT_SLACK relatively: the core resolves E
- * only to about 1e-4 there (core/smoother.h), so that is the limit
- * itself as well as it can be resolved.
+ * An upper limit accepts any result whose E exceeds the limit by at most
+ * OUTCOME_LIMIT_SLACK relatively: the core resolves E only to about 1e-4
+ * on hard data (accuracy_limit, core/smoother.h), so that is the limit
+ * itself as well as it can be resolved; every outcome keeps the jump
+ * bounds, so E is all that is left to judge.
  */
 #include "outcome.h"
 
 #include <stdio.h>
 
-/* Relative excess of E over an upper limit taken as within it for an
- * accuracy_limit outcome. */
-#define OUTCOME_LIMIT_SLACK 1e-3
-
 bool
 outcome_is_met(enum recipe_epsilon_kind kind, const struct cf_step_info *info,
-               const struct goal_result *goal)
+               const struct goal_result *goal, double given)
 {
     switch (kind) {
     case RECIPE_EPS_EXACT:
         return info->reached;
     case RECIPE_EPS_LIMIT:
-        return info->reached || info->outcome == CF_EPSILON_TOO_LARGE ||
-               info->outcome == CF_NO_FREE_POINT ||
-               (info->outcome == CF_ACCURACY_LIMIT &&
-                info->epsilon_achieved <=
-                    info->epsilon_target * (1.0 + OUTCOME_LIMIT_SLACK));
+        return info->reached || info->outcome == CF_NO_FREE_POINT ||
+               info->epsilon_achieved <= given * (1.0 + OUTCOME_LIMIT_SLACK);
     case RECIPE_EPS_SEARCH:
         return goal && goal->met;
     }
@@ -36,11 +30,11 @@ outcome_is_met(enum recipe_epsilon_kind kind, const struct cf_step_info *info,
 /* The remedy of an epsilon step (exact or limit) by its outcome. */
 static void
 epsilon_remedy(enum recipe_epsilon_kind kind, enum recipe_surface sf,
-               const struct cf_step_info *in, char *buf)
+               const struct cf_step_info *in, double given, char *buf)
 {
     bool le = sf == RECIPE_LE;
     const char *surface = recipe_surface_name(sf);
-    double eps = in->epsilon_target;
+    double eps = kind == RECIPE_EPS_LIMIT ? given : in->epsilon_target;
     switch (in->outcome) {
     case CF_EPSILON_TOO_LARGE:
         snprintf(buf, OUTCOME_REMEDY_SIZE,
@@ -74,12 +68,20 @@ epsilon_remedy(enum recipe_epsilon_kind kind, enum recipe_surface sf,
                  surface, eps, in->epsilon_achieved);
         return;
     case CF_ACCURACY_LIMIT:
-        snprintf(buf, OUTCOME_REMEDY_SIZE,
-                 "%s step: E can be resolved only to about 1e-4 of epsilon "
-                 "%g on this data (it reached %g); give \"epsilon\": "
-                 "{\"max\": %g} to accept the closest result.",
-                 surface, eps, in->epsilon_achieved,
-                 kind == RECIPE_EPS_LIMIT ? in->epsilon_achieved : eps);
+        if (kind == RECIPE_EPS_LIMIT)
+            snprintf(buf, OUTCOME_REMEDY_SIZE,
+                     "%s step: E is resolved only roughly on this data and "
+                     "ends above the limit %g (at %g) at smaller epsilons "
+                     "too; give a larger limit, \"epsilon\": {\"max\": "
+                     "%g}, to accept it.",
+                     surface, eps, in->epsilon_achieved, in->epsilon_achieved);
+        else
+            snprintf(buf, OUTCOME_REMEDY_SIZE,
+                     "%s step: E can be resolved only to about 1e-4 of "
+                     "epsilon %g on this data (it reached %g); give "
+                     "\"epsilon\": {\"max\": %g} to accept the closest "
+                     "result.",
+                     surface, eps, in->epsilon_achieved, in->epsilon_achieved);
         return;
     case CF_REACHED:
         break;
@@ -90,13 +92,13 @@ epsilon_remedy(enum recipe_epsilon_kind kind, enum recipe_surface sf,
 const char *
 outcome_remedy(enum recipe_epsilon_kind kind, enum recipe_surface surface,
                const struct cf_step_info *info, const struct goal_result *goal,
-               const struct recipe_target *target, char *buf)
+               const struct recipe_target *target, double given, char *buf)
 {
     buf[0] = '\0';
-    if (outcome_is_met(kind, info, goal))
+    if (outcome_is_met(kind, info, goal, given))
         return buf;
-    if (kind != RECIPE_EPS_SEARCH || !goal || !target) {
-        epsilon_remedy(kind, surface, info, buf);
+    if (kind != RECIPE_EPS_SEARCH || !goal || !target || goal->n_evals == 0) {
+        epsilon_remedy(kind, surface, info, given, buf);
         return buf;
     }
     const char *name = recipe_surface_name(surface);

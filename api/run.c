@@ -312,6 +312,99 @@ surface_step(cf_smoother *sm, const struct cf_airfoil *af,
     return CF_ERROR(err, CF_EINVAL, "unknown method %d", (int)step->method);
 }
 
+/* What one step runs on and writes to. */
+struct exec {
+    cf_smoother *sm;             /* the run's workspace */
+    const struct cf_airfoil *af; /* the geometry the step receives */
+    double slope;                /* the caller frame's slope */
+    double *tmp_u, *tmp_l;       /* LE: new x of both surfaces; upper
+                                    * or lower: new y in its own one */
+    struct cf_step_info *info;   /* the step's diagnostics */
+    struct cf_cdisc_info *cinfo; /* CDISC's (cleared otherwise) */
+    struct goal_result *goal;    /* a target's search, NULL: none */
+};
+
+/* The epsilon a step was given (for a limit, the limit). */
+static double
+step_epsilon(const struct recipe_step *step)
+{
+    if (step->surface == RECIPE_LE)
+        return step->le.epsilon;
+    if (step->method == RECIPE_SMOOTHING_SPLINE)
+        return step->spline.epsilon;
+    if (step->method == RECIPE_CDISC)
+        return step->cdisc.epsilon;
+    return step->surf.epsilon;
+}
+
+static void
+set_step_epsilon(struct recipe_step *step, double eps)
+{
+    if (step->surface == RECIPE_LE)
+        step->le.epsilon = eps;
+    else if (step->method == RECIPE_SMOOTHING_SPLINE)
+        step->spline.epsilon = eps;
+    else if (step->method == RECIPE_CDISC)
+        step->cdisc.epsilon = eps;
+    else
+        step->surf.epsilon = eps;
+}
+
+/* Runs one step (LE section or surface, by its method; a segment
+ * without a free point is the outcome no_free_point) into x's buffers. */
+static enum cf_status
+exec_step(struct exec *x, const struct recipe_step *step,
+          const struct run_surface *u, const struct run_surface *l,
+          struct cf_error *err)
+{
+    if (step->surface == RECIPE_LE) {
+        /* the caller's frame, where the result is read back, must keep
+         * the LE foremost too */
+        struct cf_le_settings le = step->le;
+        le.caller_slope = x->slope;
+        memset(x->cinfo, 0, sizeof *x->cinfo);
+        return cf_smoother_le(x->sm, x->af, &le, x->tmp_u, x->tmp_l, x->info,
+                              err);
+    }
+    bool upper = step->surface == RECIPE_UPPER;
+    const struct run_surface *s = upper ? u : l;
+    double *tmp = upper ? x->tmp_u : x->tmp_l;
+    if (no_free_point(s, step, x->info)) {
+        memset(x->cinfo, 0, sizeof *x->cinfo);
+        memcpy(tmp, s->y, sizeof(double) * (size_t)s->n);
+        return CF_OK;
+    }
+    return surface_step(x->sm, x->af, step, x->slope, tmp, x->info, x->cinfo,
+                        x->goal, err);
+}
+
+/* An upper-limit step whose E ended above the limit runs again at the
+ * RUN_LIMIT_BACKOFF fractions of it and keeps the first result within
+ * the limit; when none is, the run at the limit itself is restored (the
+ * step is deterministic) so the outcome reported is the limit's. */
+static enum cf_status
+keep_within_limit(struct exec *x, const struct recipe_step *step,
+                  const struct run_surface *u, const struct run_surface *l,
+                  int *retries, struct cf_error *err)
+{
+    static const double backoff[RUN_LIMIT_RETRIES] = RUN_LIMIT_BACKOFF;
+    double limit = step_epsilon(step);
+    *retries = 0;
+    if (outcome_is_met(RECIPE_EPS_LIMIT, x->info, NULL, limit))
+        return CF_OK;
+    struct recipe_step again = *step;
+    for (int j = 0; j < RUN_LIMIT_RETRIES; j++) {
+        set_step_epsilon(&again, backoff[j] * limit);
+        (*retries)++;
+        enum cf_status st = exec_step(x, &again, u, l, err);
+        if (st != CF_OK)
+            return st;
+        if (outcome_is_met(RECIPE_EPS_LIMIT, x->info, NULL, limit))
+            return CF_OK;
+    }
+    return exec_step(x, step, u, l, err);
+}
+
 static enum cf_status
 run_steps(const struct recipe *recipe, const struct run_observer *obs,
           struct run_result *r, struct cf_error *err)
@@ -344,20 +437,31 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
         const struct recipe_step *step = &recipe->steps[k];
         struct cf_airfoil af = {u->n, u->x, u->y, l->n, l->x, l->y};
         struct cf_step_info *info = &r->step[k];
+        struct exec x = {
+            sm,    &af,  slope,        tmp_u,
+            tmp_l, info, &r->cdisc[k], r->goal ? &r->goal[k] : NULL};
         r->step_surface[k] = step->surface;
         r->step_method[k] = step->method;
-        if (step->surface == RECIPE_LE) {
-            /* the caller's frame, where the result is read back, must
-             * keep the LE foremost too */
-            struct cf_le_settings le = step->le;
-            le.caller_slope = slope;
-            st = cf_smoother_le(sm, &af, &le, tmp_u, tmp_l, info, err);
-            if (st != CF_OK)
-                break;
-            if (obs && obs->step_done) {
-                struct cf_airfoil out = {u->n, tmp_u, u->y, l->n, tmp_l, l->y};
-                obs->step_done(obs->ctx, k, step, &af, &out, info);
+        r->step_eps_kind[k] = step->eps_kind;
+        r->step_given[k] = step_epsilon(step);
+        st = exec_step(&x, step, u, l, err);
+        if (st == CF_OK && step->eps_kind == RECIPE_EPS_LIMIT)
+            st = keep_within_limit(&x, step, u, l, &r->step_retries[k], err);
+        if (st != CF_OK)
+            break;
+        if (obs && obs->step_done) {
+            struct cf_airfoil out = af;
+            if (step->surface == RECIPE_LE) {
+                out.xu = tmp_u;
+                out.xl = tmp_l;
+            } else if (step->surface == RECIPE_UPPER) {
+                out.yu = tmp_u;
+            } else {
+                out.yl = tmp_l;
             }
+            obs->step_done(obs->ctx, k, step, &af, &out, info);
+        }
+        if (step->surface == RECIPE_LE) {
             mark_changed(u->x, tmp_u, u->n, r->changed_upper);
             mark_changed(l->x, tmp_l, l->n, r->changed_lower);
             memcpy(u->x, tmp_u, sizeof(double) * (size_t)u->n);
@@ -366,31 +470,13 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
             bool upper = step->surface == RECIPE_UPPER;
             struct run_surface *s = upper ? u : l;
             double *tmp = upper ? tmp_u : tmp_l;
-            if (no_free_point(s, step, info)) {
-                memset(&r->cdisc[k], 0, sizeof r->cdisc[k]);
-                memcpy(tmp, s->y, sizeof(double) * (size_t)s->n);
-            } else {
-                st = surface_step(sm, &af, step, slope, tmp, info, &r->cdisc[k],
-                                  r->goal ? &r->goal[k] : NULL, err);
-            }
-            if (st != CF_OK)
-                break;
-            if (obs && obs->step_done) {
-                struct cf_airfoil out = af;
-                if (upper)
-                    out.yu = tmp;
-                else
-                    out.yl = tmp;
-                obs->step_done(obs->ctx, k, step, &af, &out, info);
-            }
             mark_changed(s->y, tmp, s->n,
                          upper ? r->changed_upper : r->changed_lower);
             memcpy(s->y, tmp, sizeof(double) * (size_t)s->n);
         }
         r->n_steps = k + 1;
-        r->step_eps_kind[k] = step->eps_kind;
         r->step_met[k] =
-            outcome_is_met(step->eps_kind, info, r->goal ? &r->goal[k] : NULL);
+            outcome_is_met(step->eps_kind, info, x.goal, r->step_given[k]);
         if (!info->reached)
             r->all_reached = false;
         if (!r->step_met[k])

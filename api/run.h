@@ -36,6 +36,15 @@
  * the last RUN_TE_NOISE_POINTS points of a surface, by at most
  * RUN_TE_NOISE_DEPTH (chord units, normalized frame). */
 #define RUN_TE_NOISE_POINTS 4
+/* An upper-limit step whose E ends above its limit (the core's
+ * accuracy_limit returns the closest checked iterate, which can lie
+ * above epsilon) runs again at these fractions of the limit, in order,
+ * and keeps the first result within it. */
+#define RUN_LIMIT_BACKOFF                                                      \
+    {                                                                          \
+        0.9, 0.7, 0.5, 0.25                                                    \
+    }
+#define RUN_LIMIT_RETRIES 4
 #define RUN_TE_NOISE_DEPTH 1e-4
 
 /* One surface, LE to TE (owned arrays). */
@@ -68,18 +77,22 @@ struct run_result {
     struct cf_cdisc_info cdisc[RECIPE_MAX_STEPS]; /* CDISC steps only:
                                                    * sweeps, scaling */
     enum recipe_epsilon_kind step_eps_kind[RECIPE_MAX_STEPS]; /* per step */
-    bool step_met[RECIPE_MAX_STEPS]; /* the step did what its recipe asked
+    double step_given[RECIPE_MAX_STEPS]; /* the epsilon the recipe gave
+                                          * (for a limit, the limit) */
+    int step_retries[RECIPE_MAX_STEPS];  /* limit steps: runs at a smaller
+                                          * epsilon (RUN_LIMIT_BACKOFF) */
+    bool step_met[RECIPE_MAX_STEPS];     /* the step did what its recipe asked
                                       * (outcome.h) */
-    struct goal_result *goal;        /* [RECIPE_MAX_STEPS], allocated when the
+    struct goal_result *goal; /* [RECIPE_MAX_STEPS], allocated when the
                                * recipe has a target step (NULL: none);
                                * entry k valid when step k has one */
-    unsigned warnings;               /* RUN_WARN_* bits */
-    double te_cross_depth; /* deepest noise crossing at the TE (chord) */
-    double te_cross_x;     /* its x (normalized frame) */
-    int te_cross_point;    /* its point, 1-based on its surface */
-    bool te_cross_lower;   /* that surface is the lower one */
-    bool all_reached;      /* every step reached its epsilon */
-    bool all_met;          /* every step did what its recipe asked: the run is
+    unsigned warnings;        /* RUN_WARN_* bits */
+    double te_cross_depth;    /* deepest noise crossing at the TE (chord) */
+    double te_cross_x;        /* its x (normalized frame) */
+    int te_cross_point;       /* its point, 1-based on its surface */
+    bool te_cross_lower;      /* that surface is the lower one */
+    bool all_reached;         /* every step reached its epsilon */
+    bool all_met; /* every step did what its recipe asked: the run is
                        * a success (exit 0) */
     struct run_curvature curv_upper, curv_lower;  /* analysis */
     struct summary summary_before, summary_after; /* geometry summaries */

@@ -319,7 +319,8 @@ print_remedies(const struct run_result *r, const struct recipe *recipe)
             r->goal && st->has_target ? &r->goal[k] : NULL;
         fprintf(stderr, "cfacs: step %d: %s\n", k + 1,
                 outcome_remedy(r->step_eps_kind[k], r->step_surface[k],
-                               &r->step[k], g, g ? &st->target : NULL, buf));
+                               &r->step[k], g, g ? &st->target : NULL,
+                               r->step_given[k], buf));
     }
 }
 

@@ -1,6 +1,6 @@
 /*
  * test_goal_seek.c - the search contract of goal-seeking surface steps
- * (api/goal_seek.h, R-RECIPE-004) on real shipped airfoils: the scan and
+ * (api/goal_seek.h, R-RECIPE-011) on real shipped airfoils: the scan and
  * the bisection keep their bracket (every scan point below the chosen
  * epsilon fails, bracket_low fails within the stated resolution), the
  * range is respected, an unreachable target is reported with its best
@@ -213,9 +213,9 @@ test_unreachable(cf_smoother *sm, struct foil *f)
     }
     check_is_step("unreachable", sm, f, &s, &g, y, &info);
     char buf[OUTCOME_REMEDY_SIZE];
-    CHECK(!outcome_is_met(RECIPE_EPS_SEARCH, &info, &g) &&
+    CHECK(!outcome_is_met(RECIPE_EPS_SEARCH, &info, &g, 0.002) &&
               strstr(outcome_remedy(RECIPE_EPS_SEARCH, RECIPE_UPPER, &info, &g,
-                                    &t, buf),
+                                    &t, 0.002, buf),
                      "raise \"max\""),
           "unreachable: remedy '%s'", buf);
     /* a count any result meets: the low end at once */
@@ -255,7 +255,8 @@ test_too_large(cf_smoother *sm, struct foil *f)
               g.eval[0].outcome == CF_EPSILON_TOO_LARGE,
           "too large: status %d, %d evals, outcome %d", st, g.n_evals,
           g.eval[0].outcome);
-    outcome_remedy(RECIPE_EPS_SEARCH, RECIPE_UPPER, &info, &g, &big, buf);
+    outcome_remedy(RECIPE_EPS_SEARCH, RECIPE_UPPER, &info, &g, &big, 90.0,
+                   buf);
     CHECK(strstr(buf, "jump bounds"), "too large: remedy '%s'", buf);
     free(y);
 }

@@ -527,7 +527,7 @@ main(void)
         CHECK(check_le_only(doc) == 1, "%s", "cleanup has one le step");
     cJSON_Delete(doc);
 
-    /* 1b. the auto preset (R-RECIPE-004): its surface steps write the
+    /* 1b. the auto preset (R-RECIPE-011): its surface steps write the
      * search ("target"), met and epsilon_kind; and an unreachable target
      * (no extremum on [0.1, 0.9] below epsilon 0.002) writes "remedy" */
     snprintf(cmd, sizeof cmd,
@@ -642,7 +642,7 @@ main(void)
               2,
           "%s", "both segment ends blended");
     cJSON_Delete(doc);
-    /* a comparison with a target (R-RECIPE-004): the step reads back with
+    /* a comparison with a target (R-RECIPE-011): the step reads back with
      * its range and target, "search" holds the search, and every method
      * ran at the epsilon it chose */
     snprintf(cmd, sizeof cmd,

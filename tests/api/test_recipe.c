@@ -197,7 +197,7 @@ static const struct bad_case bad_cases[] = {
     /* An unknown surface: surface-specific fields are not judged. */
     {STEP("\"surface\":\"top\",\"epsilon\":0.01,\"beta\":2,\"tau\":\"paper\""),
      1, {{"/recipe/steps/0/surface", "not \"top\""}}},
-    /* Targets and epsilon forms (issue 12, R-RECIPE-003/004). */
+    /* Targets and epsilon forms (issue 12, R-RECIPE-010, R-RECIPE-011). */
     {STEP("\"surface\":\"upper\",\"target\":{\"max_extrema\":4},"
           "\"epsilon\":0.01"),
      1, {{"/recipe/steps/0/epsilon", "search range"}}},
@@ -530,8 +530,8 @@ test_preset(void)
           "names");
 }
 
-/* Targets, ranges and upper limits map onto the step (R-RECIPE-003,
- * R-RECIPE-004); the auto preset holds two searches and an LE limit. */
+/* Targets, ranges and upper limits map onto the step (R-RECIPE-010,
+ * R-RECIPE-011); the auto preset holds two searches and an LE limit. */
 static void
 test_targets(void)
 {

@@ -351,6 +351,54 @@ check_messy_input(void)
     airfoil_io_clear(&af);
 }
 
+/* An upper limit whose step ends above it (accuracy_limit with E far
+ * above epsilon) runs again below it and keeps a result within it; the
+ * same epsilon given exactly is not met, with a remedy. */
+static void
+check_limit_backoff(void)
+{
+    struct airfoil_io_data af;
+    struct cf_error err;
+    struct recipe clean;
+    struct run_result r;
+    airfoil_io_init(&af);
+    cf_error_init(&err);
+    run_result_init(&r);
+    CHECK(recipe_preset("cleanup", &clean, &err) == CF_OK, "preset");
+    if (airfoil_io_load("tests/data/outcomes/v0141_limit_above.dat",
+                        AIRFOIL_IO_AUTO, &af, &err) != CF_OK) {
+        CHECK(0, "load v0141: %s", err.msg);
+        return;
+    }
+    enum cf_status st = run_recipe(&af, true, &clean, &r, &err);
+    CHECK(st == CF_OK && r.n_steps == 3, "cleanup on v0141: %s", err.msg);
+    if (st == CF_OK) {
+        CHECK(r.step_retries[1] >= 1 && r.step_met[1] && r.all_met &&
+                  r.step_given[1] == 0.01 &&
+                  r.step[1].epsilon_achieved <= 0.01 &&
+                  r.step[1].epsilon_target < 0.01,
+              "limit kept by a run below it: retries %d, E %g at %g",
+              r.step_retries[1], r.step[1].epsilon_achieved,
+              r.step[1].epsilon_target);
+        CHECK(r.step_retries[0] == 0 && r.step_retries[2] == 0,
+              "steps within their limit run once");
+    }
+    run_result_clear(&r);
+    /* the lower step at exactly 0.01: its accuracy_limit is not met */
+    struct recipe one;
+    memset(&one, 0, sizeof one);
+    one.n_steps = 1;
+    one.steps[0] = clean.steps[1];
+    one.steps[0].eps_kind = RECIPE_EPS_EXACT;
+    st = run_recipe(&af, true, &one, &r, &err);
+    CHECK(st == CF_OK && !r.step_met[0] && !r.all_met &&
+              r.step_retries[0] == 0 && r.step[0].epsilon_achieved > 0.01,
+          "exact 0.01: not met (E %g, outcome %d)", r.step[0].epsilon_achieved,
+          r.step[0].outcome);
+    run_result_clear(&r);
+    airfoil_io_clear(&af);
+}
+
 static void
 check_no_normalize(void)
 {
@@ -409,6 +457,7 @@ main(void)
     CHECK(files == 35, "%d airfoil files", files);
     check_no_normalize();
     check_messy_input();
+    check_limit_backoff();
     check_noisy_tailoring();
     check_noisy_auto();
     return check_summary("test_run");

@@ -113,7 +113,7 @@ is_string(const cJSON *v, const char *s)
     return cJSON_IsString(v) && strcmp(v->valuestring, s) == 0;
 }
 
-/* Exit semantics (R-RECIPE-005): an upper limit the bounds stop short
+/* Exit semantics (R-RECIPE-012): an upper limit the bounds stop short
  * of is a success, an exact epsilon not reached is exit 1 naming the
  * remedy, and so is a segment without a free point (an outcome, not bad
  * input); the auto preset succeeds and reports its search. */

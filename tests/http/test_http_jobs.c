@@ -290,7 +290,7 @@ target_recipe(int k)
                  target_counts[k]);
 }
 
-/* R-RECIPE-004: a sweep over a target's count on sc20714. Each variant's
+/* R-RECIPE-011: a sweep over a target's count on sc20714. Each variant's
  * document is the /v1/smooth one and the in-process one (so the same
  * answer as the CLI, which runs the same api/), its row names the
  * target's outcome and the epsilon the search chose, and a smaller
