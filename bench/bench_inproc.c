@@ -385,8 +385,8 @@ run_process_loop(const char *cfacs, const char *airfoil, const char *preset,
         while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
             ;
         double t1 = now_s();
-        /* 0: reached; 1: a step did not reach its epsilon (still a
-         * result, the daemon answers 200 for it too) */
+        /* 0: every step met; 1: a step did not do what its recipe
+         * asked (still a result, the daemon answers 200 for it too) */
         if (!WIFEXITED(status) || WEXITSTATUS(status) > 1) {
             free(lat);
             fprintf(stderr, "bench-inproc: %s smooth failed (status %d)\n",
