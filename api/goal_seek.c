@@ -60,7 +60,17 @@ struct seek {
     struct cf_step_info *info_keep; /* those of y_keep (caller's) */
     int n;                          /* points of the treated surface */
     struct goal_result *res;        /* the report being filled */
+    double budget_ms;               /* the step's time limit, shared by
+                                     * all evaluations (0: none) */
+    double spent_ms;                /* wall time of those run */
 };
+
+/* Whether the step's time limit leaves room for another evaluation. */
+static bool
+has_time(const struct seek *k)
+{
+    return k->budget_ms <= 0.0 || k->spent_ms < k->budget_ms;
+}
 
 /* Excess over the target: extrema above the count plus monotone breaks
  * (0 exactly when the target is met). */
@@ -78,10 +88,13 @@ static enum cf_status
 evaluate(struct seek *k, double eps, struct cf_error *err)
 {
     k->s.epsilon = eps;
+    if (k->budget_ms > 0.0)
+        k->s.time_limit_ms = k->budget_ms - k->spent_ms;
     enum cf_status st =
         cf_smoother_surface(k->sm, k->af, &k->s, k->y_try, &k->info_try, err);
     if (st != CF_OK)
         return st;
+    k->spent_ms += k->info_try.elapsed_ms;
     const double *x = k->s.surface == CF_UPPER ? k->af->xu : k->af->xl;
     struct goal_eval *e = &k->res->eval[k->res->n_evals++];
     e->epsilon = eps;
@@ -115,7 +128,7 @@ scan(struct seek *k, int *first_meet, struct cf_error *err)
     int m = (int)ceil(span / log(GOAL_SCAN_RATIO)) + 1;
     m = m < 2 ? 2 : m > GOAL_SCAN_MAX ? GOAL_SCAN_MAX : m;
     *first_meet = -1;
-    for (int j = 0; j < m; j++) {
+    for (int j = 0; j < m && has_time(k); j++) {
         double eps = j == m - 1 ? hi : lo * exp(span * j / (m - 1));
         enum cf_status st = evaluate(k, eps, err);
         if (st != CF_OK)
@@ -151,7 +164,9 @@ goal_seek_surface(cf_smoother *sm, const struct cf_airfoil *af,
                         "search range [%g, %g] needs 0 < min < max", t->eps_min,
                         t->eps_max);
     int n = s->surface == CF_UPPER ? af->n_upper : af->n_lower;
-    struct seek k = {sm, af, *s, t, NULL, NULL, y_out, {0}, info, n, res};
+    struct seek k = {sm,    af,  *s,   t, NULL, NULL,
+                     y_out, {0}, info, n, res,  s->time_limit_ms,
+                     0.0};
     size_t cells = (size_t)(n > 0 ? n : 1);
     k.y_try = malloc(sizeof(double) * cells);
     k.kappa = malloc(sizeof(double) * cells);
@@ -165,7 +180,8 @@ goal_seek_surface(cf_smoother *sm, const struct cf_airfoil *af,
     if (st == CF_OK && meet > 0) {
         /* bisection of [eval[meet - 1], eval[meet]] in log epsilon */
         double lo = res->eval[meet - 1].epsilon, hi = res->eval[meet].epsilon;
-        for (int b = 0; b < GOAL_BISECT_STEPS && st == CF_OK; b++) {
+        for (int b = 0; b < GOAL_BISECT_STEPS && st == CF_OK && has_time(&k);
+             b++) {
             double mid = sqrt(lo * hi);
             st = evaluate(&k, mid, err);
             if (st != CF_OK)

@@ -64,8 +64,11 @@ struct goal_result {
  * q the scan's neighbour ratio (at most 4^(1/16) = 1.09); the count
  * is not monotone in epsilon, so a smaller meeting epsilon between scan
  * points is not excluded. The chosen evaluation's result is written to
- * y_out and its diagnostics to info. Deterministic: the same input gives
- * the same evaluations. Allocates two surface-sized buffers for the
+ * y_out and its diagnostics to info. The step's time_limit_ms (if any)
+ * is the budget of the whole search: each evaluation gets what is left,
+ * and none starts once it is spent (those run so far are then judged as
+ * above). Deterministic without a time limit: the same input gives the
+ * same evaluations. Allocates two surface-sized buffers for the
  * call. Errors: those of cf_smoother_surface (the first evaluation that
  * fails ends the search), CF_ENOMEM, CF_EINVAL (NULL argument or a range
  * without 0 < eps_min < eps_max). Cost: at most GOAL_MAX_EVALS steps. */

@@ -378,10 +378,42 @@ exec_step(struct exec *x, const struct recipe_step *step,
                         x->goal, err);
 }
 
+/* A step's wall-time budget (ms; 0: none; CDISC has none). */
+static double
+step_time_limit(const struct recipe_step *step)
+{
+    if (step->surface == RECIPE_LE)
+        return step->le.time_limit_ms;
+    if (step->method == RECIPE_SMOOTHING_SPLINE)
+        return step->spline.time_limit_ms;
+    if (step->method == RECIPE_CDISC)
+        return 0.0;
+    return step->surf.time_limit_ms;
+}
+
+static void
+set_step_time_limit(struct recipe_step *step, double ms)
+{
+    if (step->surface == RECIPE_LE)
+        step->le.time_limit_ms = ms;
+    else if (step->method == RECIPE_SMOOTHING_SPLINE)
+        step->spline.time_limit_ms = ms;
+    else if (step->method == RECIPE_CFACS)
+        step->surf.time_limit_ms = ms;
+}
+
+/* The first run of a limit step, kept while it runs again. */
+struct first_run {
+    double *u, *l;              /* its output buffers (copies) */
+    struct cf_step_info info;   /* its diagnostics */
+    struct cf_cdisc_info cinfo; /* CDISC's */
+};
+
 /* An upper-limit step whose E ended above the limit runs again at the
- * RUN_LIMIT_BACKOFF fractions of it and keeps the first result within
- * the limit; when none is, the run at the limit itself is restored (the
- * step is deterministic) so the outcome reported is the limit's. */
+ * RUN_LIMIT_BACKOFF fractions of it (sharing the step's time limit, if
+ * any) and keeps the first result within the limit; when none is, the
+ * first run's result and figures are given back. Allocates copies of
+ * the step's output for the call. */
 static enum cf_status
 keep_within_limit(struct exec *x, const struct recipe_step *step,
                   const struct run_surface *u, const struct run_surface *l,
@@ -389,20 +421,43 @@ keep_within_limit(struct exec *x, const struct recipe_step *step,
 {
     static const double backoff[RUN_LIMIT_RETRIES] = RUN_LIMIT_BACKOFF;
     double limit = step_epsilon(step);
+    double budget = step_time_limit(step), spent = x->info->elapsed_ms;
     *retries = 0;
-    if (outcome_is_met(RECIPE_EPS_LIMIT, x->info, NULL, limit))
+    if (outcome_is_met(RECIPE_EPS_LIMIT, x->info, NULL, limit) ||
+        (budget > 0.0 && spent >= budget))
         return CF_OK;
-    struct recipe_step again = *step;
-    for (int j = 0; j < RUN_LIMIT_RETRIES; j++) {
-        set_step_epsilon(&again, backoff[j] * limit);
-        (*retries)++;
-        enum cf_status st = exec_step(x, &again, u, l, err);
-        if (st != CF_OK)
-            return st;
-        if (outcome_is_met(RECIPE_EPS_LIMIT, x->info, NULL, limit))
-            return CF_OK;
+    struct first_run f = {malloc(sizeof(double) * (size_t)u->n),
+                          malloc(sizeof(double) * (size_t)l->n), *x->info,
+                          *x->cinfo};
+    enum cf_status st = CF_OK;
+    if (!f.u || !f.l)
+        st = CF_ERROR(err, CF_ENOMEM, "cannot allocate the limit's retries");
+    if (st == CF_OK) {
+        memcpy(f.u, x->tmp_u, sizeof(double) * (size_t)u->n);
+        memcpy(f.l, x->tmp_l, sizeof(double) * (size_t)l->n);
     }
-    return exec_step(x, step, u, l, err);
+    struct recipe_step again = *step;
+    bool kept = false;
+    for (int j = 0; st == CF_OK && !kept && j < RUN_LIMIT_RETRIES; j++) {
+        if (budget > 0.0 && spent >= budget)
+            break;
+        set_step_epsilon(&again, backoff[j] * limit);
+        set_step_time_limit(&again, budget > 0.0 ? budget - spent : 0.0);
+        (*retries)++;
+        st = exec_step(x, &again, u, l, err);
+        spent += st == CF_OK ? x->info->elapsed_ms : 0.0;
+        kept = st == CF_OK &&
+               outcome_is_met(RECIPE_EPS_LIMIT, x->info, NULL, limit);
+    }
+    if (st == CF_OK && !kept) {
+        memcpy(x->tmp_u, f.u, sizeof(double) * (size_t)u->n);
+        memcpy(x->tmp_l, f.l, sizeof(double) * (size_t)l->n);
+        *x->info = f.info;
+        *x->cinfo = f.cinfo;
+    }
+    free(f.u);
+    free(f.l);
+    return st;
 }
 
 static enum cf_status

@@ -39,7 +39,8 @@
 /* An upper-limit step whose E ends above its limit (the core's
  * accuracy_limit returns the closest checked iterate, which can lie
  * above epsilon) runs again at these fractions of the limit, in order,
- * and keeps the first result within it. */
+ * and keeps the first result within it (else its first result); the
+ * runs share the step's time limit. */
 #define RUN_LIMIT_BACKOFF                                                      \
     {                                                                          \
         0.9, 0.7, 0.5, 0.25                                                    \

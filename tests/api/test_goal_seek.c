@@ -224,6 +224,15 @@ test_unreachable(cf_smoother *sm, struct foil *f)
                   CF_OK &&
               g.met && g.n_evals == 1 && g.epsilon == 0.0123,
           "easy: met at the low end");
+    /* the step's time limit bounds the whole search: with a budget the
+     * first evaluation spends, no other one starts */
+    struct cf_surface_settings quick = s;
+    quick.time_limit_ms = 1e-3;
+    struct recipe_target wide = {0, 1, {{0.1, 0.9}}, 0.001, 0.25};
+    CHECK(goal_seek_surface(sm, &f->af, &quick, &wide, y, &info, &g, &err) ==
+                  CF_OK &&
+              g.n_evals == 1,
+          "time budget shared: %d evaluations", g.n_evals);
     /* a bad range is refused */
     struct recipe_target bad = {3, 0, {{0}}, 0.2, 0.1};
     CHECK(goal_seek_surface(sm, &f->af, &s, &bad, y, &info, &g, &err) ==
