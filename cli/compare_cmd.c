@@ -14,6 +14,7 @@
 
 #include "api/airfoil_json.h"
 #include "api/compare.h"
+#include "api/document.h"
 #include "api/compare_request.h"
 #include "check_cmd.h"
 #include "cli_io.h"
@@ -137,6 +138,26 @@ build_body(const struct options *o, cJSON **body)
 }
 
 /* Runs the decoded request and writes the document. */
+
+/* One line on stderr per method whose step did not reach the shared
+ * epsilon, naming what to change. */
+static void
+print_remedies(const struct compare_result *r)
+{
+    for (int k = 0; k < r->n_methods; k++) {
+        const struct run_result *run = &r->m[k].run;
+        const struct cf_step_info *in = &run->step[0];
+        if (run->n_steps < 1 || in->reached)
+            continue;
+        fprintf(stderr,
+                "cfacs: %s did not reach epsilon %g (%s, E %g); give a "
+                "smaller epsilon%s\n",
+                recipe_method_name(r->m[k].method), r->spec.epsilon,
+                document_outcome_name(in->outcome), in->epsilon_achieved,
+                r->m[k].method == RECIPE_CDISC ? " or more \"sweeps\"" : "");
+    }
+}
+
 static int
 run_compare(const struct options *o, const struct compare_request *req)
 {
@@ -168,6 +189,7 @@ run_compare(const struct options *o, const struct compare_request *req)
                     r.spec.epsilon);
             rc = EXIT_NOT_REACHED;
         } else if (!rc && !compare_is_all_reached(&r)) {
+            print_remedies(&r);
             rc = EXIT_NOT_REACHED;
         }
     }

@@ -179,6 +179,46 @@ check_exit_semantics(void)
     free(err);
 }
 
+/* A target in compare: CFACS's search chooses the epsilon every method
+ * runs at, the same one `smooth` chooses for the same step; a method
+ * that does not reach its epsilon is named on stderr with exit 1. */
+static void
+check_compare_target(void)
+{
+    char *out, *err, *out2, *err2;
+    int rc = run("compare --step '{\"surface\":\"upper\",\"target\":"
+                 "{\"max_extrema\":6},\"epsilon\":{\"min\":0.001,"
+                 "\"max\":0.25}}' tests/data/airfoils/du84132v.dat",
+                 &out, &err);
+    int rc2 = run("smooth --step '{\"surface\":\"upper\",\"target\":"
+                  "{\"max_extrema\":6},\"epsilon\":{\"min\":0.001,"
+                  "\"max\":0.25}}' tests/data/airfoils/du84132v.dat",
+                  &out2, &err2);
+    cJSON *c = cJSON_Parse(out), *d = cJSON_Parse(out2);
+    const cJSON *ce = cJSON_GetObjectItemCaseSensitive(
+        cJSON_GetObjectItemCaseSensitive(c, "search"), "epsilon");
+    const cJSON *de = cJSON_GetObjectItemCaseSensitive(
+        step_member(d, 0, "target"), "epsilon");
+    CHECK(rc == 0 && rc2 == 0 && cJSON_IsNumber(ce) && cJSON_IsNumber(de) &&
+              ce->valuedouble == de->valuedouble,
+          "compare and smooth choose the same epsilon: exit %d/%d (%s%s)", rc,
+          rc2, err, err2);
+    cJSON_Delete(c);
+    cJSON_Delete(d);
+    free(out);
+    free(err);
+    free(out2);
+    free(err2);
+    rc = run("compare --step '{\"surface\":\"upper\",\"epsilon\":5}' "
+             "--methods cfacs tests/data/airfoils/s1223.dat",
+             &out, &err);
+    CHECK(rc == 1 && strstr(err, "cfacs did not reach epsilon 5") &&
+              strstr(err, "smaller epsilon"),
+          "compare, not reached: exit %d, stderr '%s'", rc, err);
+    free(out);
+    free(err);
+}
+
 static void
 check_selig_round_trip(void)
 {
@@ -357,6 +397,7 @@ main(void)
         return 3;
     check_smooth();
     check_exit_semantics();
+    check_compare_target();
     check_selig_round_trip();
     check_curvature_and_check();
     check_json_input();
