@@ -1138,6 +1138,15 @@ components:
       x-req: R-RECIPE-011
       type: object
       properties:
+        accept_bounds:
+          description: >-
+            A search that ends where the jump bounds stop the step
+            (epsilon_too_large: no larger epsilon changes more) did all
+            they allow and is met (Step.met) though the target is not
+            (GoalSearch.at_bounds). Default false; the auto preset sets
+            it.
+          type: boolean
+          default: false
         max_extrema:
           type: integer
           minimum: 0
@@ -1538,8 +1547,17 @@ components:
         members describe the evaluation at it) and every evaluation in
         the order run.
       type: object
-      required: [max_extrema, monotone, epsilon_min, epsilon_max, outcome, epsilon, bracket_low, evaluations]
+      required: [max_extrema, monotone, epsilon_min, epsilon_max, accept_bounds, outcome, at_bounds, epsilon, bracket_low, evaluations]
       properties:
+        accept_bounds:
+          description: The target's accept_bounds.
+          type: boolean
+        at_bounds:
+          description: >-
+            Not met, and the search ended where the jump bounds stop the
+            step (an epsilon_too_large evaluation): no larger epsilon
+            changes more.
+          type: boolean
         max_extrema:
           type: [integer, 'null']
         monotone:

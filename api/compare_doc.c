@@ -77,6 +77,8 @@ write_spec(struct jsonw *w, const struct compare_spec *s)
                 jsonw_doubles(w, s->target.monotone[k], 2);
             jsonw_end_array(w);
         }
+        jsonw_key(w, "accept_bounds");
+        jsonw_bool(w, s->target.accept_bounds);
         jsonw_end_object(w);
     } else {
         num(w, "epsilon", s->epsilon);

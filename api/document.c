@@ -282,8 +282,12 @@ document_write_goal(struct jsonw *w, const char *key,
     jsonw_end_array(w);
     num(w, "epsilon_min", t->eps_min);
     num(w, "epsilon_max", t->eps_max);
+    jsonw_key(w, "accept_bounds");
+    jsonw_bool(w, t->accept_bounds);
     jsonw_key(w, "outcome");
     jsonw_string(w, g->met ? "target_met" : "target_unreachable");
+    jsonw_key(w, "at_bounds");
+    jsonw_bool(w, g->at_bounds);
     jsonw_key(w, "epsilon");
     if (g->n_evals > 0)
         jsonw_number(w, g->epsilon);

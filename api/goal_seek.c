@@ -143,8 +143,10 @@ scan(struct seek *k, int *first_meet, struct cf_error *err)
         }
         /* the bounds already stop the step short of eps: a larger
          * epsilon runs to the same result */
-        if (e->outcome == CF_EPSILON_TOO_LARGE)
+        if (e->outcome == CF_EPSILON_TOO_LARGE) {
+            k->res->at_bounds = true;
             return CF_OK;
+        }
     }
     return CF_OK;
 }

@@ -46,6 +46,9 @@ struct goal_result {
     double bracket_low; /* met above eps_min: the largest epsilon tried
                          * below the chosen one that does not meet (the
                          * resolution is epsilon / bracket_low); else 0 */
+    bool at_bounds;     /* not met, and the search ended where the jump
+                         * bounds stop the step (epsilon_too_large): no
+                         * larger epsilon changes more */
     int n_evals;        /* evaluations run, 1..GOAL_MAX_EVALS */
     struct goal_eval eval[GOAL_MAX_EVALS]; /* in the order run */
 };

@@ -1099,6 +1099,10 @@ write_epsilon(struct jsonw *w, const struct recipe_step *s, double eps)
             jsonw_doubles_or_null(w, s->target.monotone[k], 2);
         jsonw_end_array(w);
     }
+    if (s->target.accept_bounds) {
+        jsonw_key(w, "accept_bounds");
+        jsonw_bool(w, true);
+    }
     jsonw_end_object(w);
 }
 

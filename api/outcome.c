@@ -13,7 +13,7 @@
 
 bool
 outcome_is_met(enum recipe_epsilon_kind kind, const struct cf_step_info *info,
-               const struct goal_result *goal, double given)
+               const struct goal_result *goal, double given, bool accept_bounds)
 {
     switch (kind) {
     case RECIPE_EPS_EXACT:
@@ -22,7 +22,7 @@ outcome_is_met(enum recipe_epsilon_kind kind, const struct cf_step_info *info,
         return info->reached || info->outcome == CF_NO_FREE_POINT ||
                info->epsilon_achieved <= given * (1.0 + OUTCOME_LIMIT_SLACK);
     case RECIPE_EPS_SEARCH:
-        return goal && goal->met;
+        return goal && (goal->met || (goal->at_bounds && accept_bounds));
     }
     return false;
 }
@@ -95,7 +95,8 @@ outcome_remedy(enum recipe_epsilon_kind kind, enum recipe_surface surface,
                const struct recipe_target *target, double given, char *buf)
 {
     buf[0] = '\0';
-    if (outcome_is_met(kind, info, goal, given))
+    if (outcome_is_met(kind, info, goal, given,
+                       target && target->accept_bounds))
         return buf;
     if (kind != RECIPE_EPS_SEARCH || !goal || !target || goal->n_evals == 0) {
         epsilon_remedy(kind, surface, info, given, buf);

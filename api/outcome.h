@@ -29,10 +29,13 @@
  * (and goal, for RECIPE_EPS_SEARCH; else may be NULL), did what it was
  * asked. given is the epsilon the recipe gave (for a limit, the limit:
  * met by any result whose E is at most given, OUTCOME_LIMIT_SLACK
- * relative allowed for the core's resolution of E). */
+ * relative allowed for the core's resolution of E). A search is met by
+ * target_met, or with accept_bounds (the target's) by ending where the
+ * jump bounds stop the step. */
 bool outcome_is_met(enum recipe_epsilon_kind kind,
                     const struct cf_step_info *info,
-                    const struct goal_result *goal, double given);
+                    const struct goal_result *goal, double given,
+                    bool accept_bounds);
 
 /* Writes into buf (OUTCOME_REMEDY_SIZE bytes) one sentence naming what
  * the user can change for a step on surface that was not met (given as

@@ -714,8 +714,9 @@ static const struct {
     {"auto", "The paper's Step 3 automated: on each surface (full chord) "
              "the smallest epsilon in [0.001, 0.25] whose result has at "
              "most 6 curvature extrema on the upper surface and 8 on the "
-             "lower one, then an LE section step with epsilon at most "
-             "0.001."},
+             "lower one (a search the jump bounds stop first did all they "
+             "allow, and is accepted), then an LE section step with "
+             "epsilon at most 0.001."},
 };
 
 int
@@ -769,6 +770,8 @@ add_goal_step(struct recipe *r, enum recipe_surface surface, int k)
     s->target.n_monotone = 0;
     s->target.eps_min = AUTO_EPS_MIN;
     s->target.eps_max = AUTO_EPS_MAX;
+    /* a preset that did all the jump bounds allow is a success */
+    s->target.accept_bounds = true;
 }
 
 enum cf_status

@@ -75,6 +75,10 @@ struct recipe_target {
     int n_monotone;  /* ranges in use, 0..RECIPE_MAX_MONOTONE */
     double monotone[RECIPE_MAX_MONOTONE][2]; /* [x_a, x_b], chord */
     double eps_min, eps_max;                 /* search range, 0 < min < max */
+    bool accept_bounds; /* "accept_bounds": a search that ends where the
+                         * jump bounds stop the step (epsilon_too_large)
+                         * did all they allow, and is met without the
+                         * count (the auto preset's choice) */
 };
 
 /* One validated step. surface and method select the member of the union:

@@ -94,7 +94,7 @@ void recipe__get_knots(const cJSON *v, const char *ptr, const char *name,
                        int *n0);
 
 /* "target": {"max_extrema": K, "monotone": [[x_a, x_b], ...]} (at least
- * one) into *out, whose max_extrema must be preset (-1: none) and
+ * one of the two; optional "accept_bounds": bool) into *out, whose max_extrema must be preset (-1: none) and
  * n_monotone 0; false (and errors) when invalid. The search range is
  * the caller's. */
 bool recipe__get_target(const cJSON *v, const char *ptr, const char *name,

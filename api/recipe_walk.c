@@ -469,9 +469,18 @@ parse_monotone(const cJSON *v, const char *ptr, const char *name, void *target,
     }
 }
 
+static void
+parse_accept_bounds(const cJSON *v, const char *ptr, const char *name,
+                    void *target, struct recipe_errors *errs)
+{
+    struct recipe_target *t = target;
+    recipe__get_bool(v, ptr, name, errs, &t->accept_bounds);
+}
+
 static const struct field_spec target_fields[] = {
     {"max_extrema", 1u, parse_max_extrema},
     {"monotone", 1u, parse_monotone},
+    {"accept_bounds", 1u, parse_accept_bounds},
 };
 
 bool
@@ -486,11 +495,11 @@ recipe__get_target(const cJSON *v, const char *ptr, const char *name,
         return false;
     }
     int before = recipe_errors_total(errs);
-    unsigned seen = recipe__walk_object(v, ptr, target_fields, 2, 1u,
+    unsigned seen = recipe__walk_object(v, ptr, target_fields, 3, 1u,
                                         "a \"target\"", out, errs);
     if (recipe_errors_total(errs) != before)
         return false;
-    if (seen == 0u) {
+    if ((seen & 3u) == 0u) {
         recipe_errors_add(errs, ptr,
                           "\"%s\" holds no goal: give \"max_extrema\" "
                           "(most curvature extrema in the segment) or "

@@ -423,7 +423,7 @@ keep_within_limit(struct exec *x, const struct recipe_step *step,
     double limit = step_epsilon(step);
     double budget = step_time_limit(step), spent = x->info->elapsed_ms;
     *retries = 0;
-    if (outcome_is_met(RECIPE_EPS_LIMIT, x->info, NULL, limit) ||
+    if (outcome_is_met(RECIPE_EPS_LIMIT, x->info, NULL, limit, false) ||
         (budget > 0.0 && spent >= budget))
         return CF_OK;
     struct first_run f = {malloc(sizeof(double) * (size_t)u->n),
@@ -447,7 +447,7 @@ keep_within_limit(struct exec *x, const struct recipe_step *step,
         st = exec_step(x, &again, u, l, err);
         spent += st == CF_OK ? x->info->elapsed_ms : 0.0;
         kept = st == CF_OK &&
-               outcome_is_met(RECIPE_EPS_LIMIT, x->info, NULL, limit);
+               outcome_is_met(RECIPE_EPS_LIMIT, x->info, NULL, limit, false);
     }
     if (st == CF_OK && !kept) {
         memcpy(x->tmp_u, f.u, sizeof(double) * (size_t)u->n);
@@ -531,7 +531,8 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
         }
         r->n_steps = k + 1;
         r->step_met[k] =
-            outcome_is_met(step->eps_kind, info, x.goal, r->step_given[k]);
+            outcome_is_met(step->eps_kind, info, x.goal, r->step_given[k],
+                           step->has_target && step->target.accept_bounds);
         if (!info->reached)
             r->all_reached = false;
         if (!r->step_met[k])

@@ -159,7 +159,7 @@ test_met(cf_smoother *sm, struct foil *f, const char *name, enum cf_surface sf,
     struct cf_surface_settings s;
     cf_surface_settings_default(&s);
     s.surface = sf;
-    struct recipe_target t = {k, 0, {{0}}, 0.001, 0.25};
+    struct recipe_target t = {k, 0, {{0}}, 0.001, 0.25, false};
     int n = sf == CF_UPPER ? f->nu : f->nl;
     double *y = malloc(sizeof(double) * (size_t)n);
     double *y2 = malloc(sizeof(double) * (size_t)n);
@@ -193,7 +193,7 @@ test_unreachable(cf_smoother *sm, struct foil *f)
     struct cf_surface_settings s;
     cf_surface_settings_default(&s);
     s.surface = CF_UPPER;
-    struct recipe_target t = {0, 1, {{0.1, 0.9}}, 0.001, 0.002};
+    struct recipe_target t = {0, 1, {{0.1, 0.9}}, 0.001, 0.002, false};
     double *y = malloc(sizeof(double) * (size_t)f->nu);
     struct cf_step_info info;
     struct goal_result g;
@@ -213,13 +213,13 @@ test_unreachable(cf_smoother *sm, struct foil *f)
     }
     check_is_step("unreachable", sm, f, &s, &g, y, &info);
     char buf[OUTCOME_REMEDY_SIZE];
-    CHECK(!outcome_is_met(RECIPE_EPS_SEARCH, &info, &g, 0.002) &&
+    CHECK(!outcome_is_met(RECIPE_EPS_SEARCH, &info, &g, 0.002, false) &&
               strstr(outcome_remedy(RECIPE_EPS_SEARCH, RECIPE_UPPER, &info, &g,
                                     &t, 0.002, buf),
                      "raise \"max\""),
           "unreachable: remedy '%s'", buf);
     /* a count any result meets: the low end at once */
-    struct recipe_target easy = {RECIPE_MAX_EXTREMA, 0, {{0}}, 0.0123, 0.2};
+    struct recipe_target easy = {RECIPE_MAX_EXTREMA, 0, {{0}}, 0.0123, 0.2, false};
     CHECK(goal_seek_surface(sm, &f->af, &s, &easy, y, &info, &g, &err) ==
                   CF_OK &&
               g.met && g.n_evals == 1 && g.epsilon == 0.0123,
@@ -228,13 +228,13 @@ test_unreachable(cf_smoother *sm, struct foil *f)
      * first evaluation spends, no other one starts */
     struct cf_surface_settings quick = s;
     quick.time_limit_ms = 1e-3;
-    struct recipe_target wide = {0, 1, {{0.1, 0.9}}, 0.001, 0.25};
+    struct recipe_target wide = {0, 1, {{0.1, 0.9}}, 0.001, 0.25, false};
     CHECK(goal_seek_surface(sm, &f->af, &quick, &wide, y, &info, &g, &err) ==
                   CF_OK &&
               g.n_evals == 1,
           "time budget shared: %d evaluations", g.n_evals);
     /* a bad range is refused */
-    struct recipe_target bad = {3, 0, {{0}}, 0.2, 0.1};
+    struct recipe_target bad = {3, 0, {{0}}, 0.2, 0.1, false};
     CHECK(goal_seek_surface(sm, &f->af, &s, &bad, y, &info, &g, &err) ==
               CF_EINVAL,
           "bad range refused");
@@ -257,7 +257,7 @@ test_too_large(cf_smoother *sm, struct foil *f)
     struct cf_error err;
     char buf[OUTCOME_REMEDY_SIZE];
     cf_error_init(&err);
-    struct recipe_target big = {0, 0, {{0}}, 20.0, 90.0};
+    struct recipe_target big = {0, 0, {{0}}, 20.0, 90.0, false};
     enum cf_status st =
         goal_seek_surface(sm, &f->af, &s, &big, y, &info, &g, &err);
     CHECK(st == CF_OK && !g.met && g.n_evals == 1 &&
@@ -267,6 +267,12 @@ test_too_large(cf_smoother *sm, struct foil *f)
     outcome_remedy(RECIPE_EPS_SEARCH, RECIPE_UPPER, &info, &g, &big, 90.0,
                    buf);
     CHECK(strstr(buf, "jump bounds"), "too large: remedy '%s'", buf);
+    /* it did all the bounds allow: met only where the target accepts
+     * that (accept_bounds, the auto preset's choice) */
+    CHECK(g.at_bounds &&
+              !outcome_is_met(RECIPE_EPS_SEARCH, &info, &g, 90.0, false) &&
+              outcome_is_met(RECIPE_EPS_SEARCH, &info, &g, 90.0, true),
+          "at the bounds: met with accept_bounds only");
     free(y);
 }
 
@@ -282,9 +288,9 @@ test_monotone_count(void)
         y[i] = 0.2 * sqrt(x[i]) * (1 - x[i]) +
                (x[i] > 0.4 && x[i] < 0.6 ? 1e-3 * sin(20 * M_PI * x[i]) : 0);
     }
-    struct recipe_target none = {-1, 0, {{0}}, 0.1, 0.2};
-    struct recipe_target out = {-1, 1, {{0.7, 0.95}}, 0.1, 0.2};
-    struct recipe_target in = {-1, 1, {{0.35, 0.65}}, 0.1, 0.2};
+    struct recipe_target none = {-1, 0, {{0}}, 0.1, 0.2, false};
+    struct recipe_target out = {-1, 1, {{0.7, 0.95}}, 0.1, 0.2, false};
+    struct recipe_target in = {-1, 1, {{0.35, 0.65}}, 0.1, 0.2, false};
     CHECK(goal_monotone_extrema(x, y, N, CF_UPPER, &none, k) == 0,
           "no ranges: 0");
     CHECK(goal_monotone_extrema(x, y, N, CF_UPPER, &out, k) == 0,

@@ -543,7 +543,8 @@ test_targets(void)
         "{\"steps\":[{\"surface\":\"lower\",\"target\":{\"max_extrema\":"
         "3,\"monotone\":[[0.2,0.45],[0.6,0.8]]},\"epsilon\":{\"min\":"
         "0.00238}},{\"surface\":\"upper\",\"target\":{\"monotone\":[[0.1,"
-        "0.3]]}},{\"surface\":\"le\",\"epsilon\":{\"max\":0.0021}},"
+        "0.3]],\"accept_bounds\":true}},{\"surface\":\"le\",\"epsilon\":"
+        "{\"max\":0.0021}},"
         "{\"surface\":\"upper\",\"epsilon\":0.0137}]}",
         "/recipe", &r, &errs);
     dump_errors("targets", &errs);
@@ -557,6 +558,8 @@ test_targets(void)
               a->target.eps_max == RECIPE_TARGET_EPS_MAX &&
               a->surf.surface == CF_LOWER,
           "lower target, range min given");
+    CHECK(!a->target.accept_bounds && b->target.accept_bounds,
+          "accept_bounds parsed (default false)");
     CHECK(b->has_target && b->target.max_extrema == -1 &&
               b->target.n_monotone == 1 &&
               b->target.eps_min == RECIPE_TARGET_EPS_MIN &&
@@ -572,6 +575,8 @@ test_targets(void)
     st = parse_text("{\"preset\":\"auto\"}", "/recipe", &r, &errs);
     CHECK(st == CF_OK && r.n_steps == 3 && strcmp(r.preset, "auto") == 0,
           "auto preset parses: %d", st);
+    CHECK(r.steps[0].target.accept_bounds && r.steps[1].target.accept_bounds,
+          "auto: a search the bounds stop is accepted");
     CHECK(r.steps[0].has_target && r.steps[0].surface == RECIPE_UPPER &&
               r.steps[1].has_target && r.steps[1].surface == RECIPE_LOWER &&
               r.steps[0].target.max_extrema > 0 &&
