@@ -10,6 +10,7 @@
 #define CFACS_API_RUN_H
 
 #include "api/airfoil_io.h"
+#include "api/goal_seek.h"
 #include "api/recipe.h"
 #include "api/summary.h"
 #include "core/normalize.h"
@@ -25,6 +26,27 @@
     0x4u /* a step left x non-increasing near the
                                    * LE: analytic curvature and summary of
                                    * the result are not available */
+#define RUN_WARN_TE_CROSSING                                                   \
+    0x8u /* the surfaces cross by noise next to a
+                                   * closed TE (te_cross_*): smoothed as
+                                   * given */
+
+/* The rule for a crossing that is noise: the TE is closed (its two
+ * points at most RUN_TE_NOISE_DEPTH apart), and the crossing lies within
+ * the last RUN_TE_NOISE_POINTS points of a surface, by at most
+ * RUN_TE_NOISE_DEPTH (chord units, normalized frame). */
+#define RUN_TE_NOISE_POINTS 4
+/* An upper-limit step whose E ends above its limit (the core's
+ * accuracy_limit returns the closest checked iterate, which can lie
+ * above epsilon) runs again at these fractions of the limit, in order,
+ * and keeps the first result within it (else its first result); the
+ * runs share the step's time limit. */
+#define RUN_LIMIT_BACKOFF                                                      \
+    {                                                                          \
+        0.9, 0.7, 0.5, 0.25                                                    \
+    }
+#define RUN_LIMIT_RETRIES 4
+#define RUN_TE_NOISE_DEPTH 1e-4
 
 /* One surface, LE to TE (owned arrays). */
 struct run_surface {
@@ -55,8 +77,24 @@ struct run_result {
     struct cf_step_info step[RECIPE_MAX_STEPS];   /* per-step diagnostics */
     struct cf_cdisc_info cdisc[RECIPE_MAX_STEPS]; /* CDISC steps only:
                                                    * sweeps, scaling */
-    unsigned warnings;                            /* RUN_WARN_* bits */
-    bool all_reached; /* every step reached its epsilon */
+    enum recipe_epsilon_kind step_eps_kind[RECIPE_MAX_STEPS]; /* per step */
+    double step_given[RECIPE_MAX_STEPS]; /* the epsilon the recipe gave
+                                          * (for a limit, the limit) */
+    int step_retries[RECIPE_MAX_STEPS];  /* limit steps: runs at a smaller
+                                          * epsilon (RUN_LIMIT_BACKOFF) */
+    bool step_met[RECIPE_MAX_STEPS];     /* the step did what its recipe asked
+                                      * (outcome.h) */
+    struct goal_result *goal; /* [RECIPE_MAX_STEPS], allocated when the
+                               * recipe has a target step (NULL: none);
+                               * entry k valid when step k has one */
+    unsigned warnings;        /* RUN_WARN_* bits */
+    double te_cross_depth;    /* deepest noise crossing at the TE (chord) */
+    double te_cross_x;        /* its x (normalized frame) */
+    int te_cross_point;       /* its point, 1-based on its surface */
+    bool te_cross_lower;      /* that surface is the lower one */
+    bool all_reached;         /* every step reached its epsilon */
+    bool all_met; /* every step did what its recipe asked: the run is
+                       * a success (exit 0) */
     struct run_curvature curv_upper, curv_lower;  /* analysis */
     struct summary summary_before, summary_after; /* geometry summaries */
     double max_change; /* largest point displacement (normalized) */
@@ -73,12 +111,20 @@ void run_result_clear(struct run_result *r);
  * borrowed). Each upper or lower step runs its method: CFACS
  * (cf_smoother_surface), the smoothing spline or CDISC (core/baseline.h);
  * LE steps run cf_smoother_le. With normalize false the surfaces are
- * used as given and must start at the same point (0, 0). Allocates r's arrays (r must be
+ * used as given and must start at the same point (0, 0). Surfaces that
+ * cross are refused (CF_EINVAL naming the place) unless the crossing is
+ * noise next to a closed TE (RUN_TE_NOISE_*: RUN_WARN_TE_CROSSING and
+ * te_cross_*); points all at one x are refused as zero chord.
+ * Allocates r's arrays (r must be
  * initialized or cleared). Errors: CF_EINVAL (geometry the method cannot
  * use, message names surface and point: non-increasing x, crossed
  * surfaces; or a step's settings), CF_ENOMEM,
  * CF_ENUMERIC. A step whose epsilon is not reached is an outcome
- * (r->all_reached false), not an error. Cost: the steps' cost. */
+ * (r->all_reached false), not an error, and so is a segment that maps to
+ * no free point (outcome no_free_point, the surface kept); whether each
+ * step did what it was asked is in r->step_met and r->all_met. A CFACS
+ * step with a target runs goal_seek_surface (r->goal). Cost: the steps'
+ * cost. */
 enum cf_status run_recipe(const struct airfoil_io_data *af, bool normalize,
                           const struct recipe *recipe, struct run_result *r,
                           struct cf_error *err) CF_WARN_UNUSED;

@@ -6,10 +6,12 @@
  * legitimate outcome (epsilon too large or too small, never a search
  * failure); on the files MANIFEST.md marks noisy, the paper's Step 3
  * (raise epsilon until the curvature is satisfactory) brings the upper
- * surface's mid-chord curvature extrema to a quarter (or 6). Also: the
- * normalize = false contract.
+ * surface's mid-chord curvature extrema to a quarter (or 6), and so does
+ * the auto preset on its own, within its epsilon and its jump bounds
+ * (issue 12's proof). Also: the normalize = false contract.
  */
 #include "../check.h"
+#include "../core/testutil.h"
 #include "api/run.h"
 #include "core/curvature.h"
 
@@ -189,6 +191,214 @@ check_noisy_tailoring(void)
     }
 }
 
+/* What the auto preset's upper step did, seen by the observer. */
+struct upper_seen {
+    int rows;         /* jump rows compared */
+    int broken;       /* rows whose jump grew beyond the original's */
+    double e, eps;    /* E and the epsilon the step ran with */
+    bool seen;        /* the upper step ran */
+};
+
+/* Observer: for the first step (the upper surface's search), the
+ * third-derivative jumps of the independent dense not-a-knot spline on
+ * t = x^abar, before and after, row by row (bound (12)). */
+static void
+upper_step_done(void *ctx, int k, const struct recipe_step *step,
+                const struct cf_airfoil *before,
+                const struct cf_airfoil *after,
+                const struct cf_step_info *info)
+{
+    struct upper_seen *u = ctx;
+    (void)step;
+    if (k != 0)
+        return;
+    int n = before->n_upper;
+    double *t = malloc(sizeof(double) * (size_t)n);
+    double *jy = malloc(sizeof(double) * (size_t)n);
+    double *jv = malloc(sizeof(double) * (size_t)n);
+    u->seen = true;
+    u->e = info->epsilon_achieved;
+    u->eps = info->epsilon_target;
+    for (int i = 0; t && i < n; i++)
+        t[i] = pow(before->xu[i] - before->xu[0], info->alpha_bar);
+    if (t && jy && jv && tu_jumps(t, before->yu, n, jy) == 0 &&
+        tu_jumps(t, after->yu, n, jv) == 0) {
+        double big = 0.0;
+        for (int r = 0; r < n - 4; r++)
+            big = fmax(big, fabs(jy[r]));
+        for (int r = 0; r < n - 4; r++, u->rows++)
+            if (fabs(jv[r]) > fabs(jy[r]) * (1.0 + 1e-6) + 1e-6 * big)
+                u->broken++;
+    } else {
+        u->broken = -1;
+    }
+    free(t);
+    free(jy);
+    free(jv);
+}
+
+/* The issue's proof of the auto preset on the noisy files: the upper
+ * surface's mid-chord curvature extrema (0.05 < x < 0.95, counted as
+ * the result document counts them) at most max(6, a quarter of the
+ * input's), every step met (exit 0), E of the upper step within the
+ * epsilon it chose, and no jump of the result larger than the
+ * original's (checked on an independent spline). du84132v is one of
+ * them. */
+static void
+check_noisy_auto(void)
+{
+    struct recipe r;
+    struct cf_error err;
+    cf_error_init(&err);
+    CHECK(recipe_preset("auto", &r, &err) == CF_OK, "auto preset: %s",
+          err.msg);
+    for (size_t f = 0; f < sizeof noisy / sizeof noisy[0]; f++) {
+        char path[160];
+        snprintf(path, sizeof path, "tests/data/airfoils/%.100s", noisy[f]);
+        struct airfoil_io_data af;
+        airfoil_io_init(&af);
+        if (airfoil_io_load(path, AIRFOIL_IO_AUTO, &af, &err) != CF_OK) {
+            CHECK(0, "%s: %s", noisy[f], err.msg);
+            continue;
+        }
+        struct upper_seen u = {0, 0, 0.0, 0.0, false};
+        struct run_observer obs = {upper_step_done, &u};
+        struct run_result res;
+        run_result_init(&res);
+        if (run_recipe_observed(&af, true, &r, &obs, &res, &err) != CF_OK) {
+            CHECK(0, "%s: %s", noisy[f], err.msg);
+            airfoil_io_clear(&af);
+            continue;
+        }
+        int before = mid_extrema(&res.in_upper);
+        int after = mid_extrema(&res.out_upper);
+        int limit = before / 4 > 6 ? before / 4 : 6;
+        CHECK(after <= limit, "%s: auto: upper mid extrema %d -> %d (limit %d)",
+              noisy[f], before, after, limit);
+        CHECK(res.all_met && res.goal && res.goal[0].met && res.goal[1].met,
+              "%s: auto: every step met", noisy[f]);
+        CHECK(u.seen && u.eps == res.goal[0].epsilon &&
+                  u.e <= u.eps * (1.0 + 1e-6),
+              "%s: auto: E %g within the chosen epsilon %g", noisy[f], u.e,
+              u.eps);
+        CHECK(u.broken == 0 && u.rows > 0,
+              "%s: auto: %d of %d jumps larger than the original's", noisy[f],
+              u.broken, u.rows);
+        run_result_clear(&res);
+        airfoil_io_clear(&af);
+    }
+}
+
+/* Messy but real input (issue 12): a crossing by noise within the last
+ * points next to a closed TE is smoothed with a warning naming the
+ * place; a deeper one, or one away from the TE, stays an error; points
+ * all at one x are reported as zero chord. */
+static void
+check_messy_input(void)
+{
+    struct airfoil_io_data af;
+    struct cf_error err;
+    struct recipe clean;
+    struct run_result r;
+    airfoil_io_init(&af);
+    cf_error_init(&err);
+    run_result_init(&r);
+    CHECK(recipe_preset("cleanup", &clean, &err) == CF_OK, "preset");
+    CHECK(airfoil_io_load("tests/data/airfoils/rae2822.dat", AIRFOIL_IO_AUTO,
+                          &af, &err) == CF_OK,
+          "load rae2822 (sharp TE)");
+    size_t nl = af.lower.n;
+    double y0 = af.lower.y[nl - 2];
+    /* the upper surface's y at the lower point's x, by its chord */
+    double xu = af.lower.x[nl - 2], yu = 0.0;
+    for (size_t i = 1; i < af.upper.n; i++)
+        if (af.upper.x[i] >= xu) {
+            double w = (xu - af.upper.x[i - 1]) /
+                       (af.upper.x[i] - af.upper.x[i - 1]);
+            yu = af.upper.y[i - 1] + w * (af.upper.y[i] - af.upper.y[i - 1]);
+            break;
+        }
+    af.lower.y[nl - 2] = yu + 4e-5;
+    enum cf_status st = run_recipe(&af, true, &clean, &r, &err);
+    /* rae2822's surfaces share their x: the deepest place is seen from
+     * the upper point there first */
+    CHECK(st == CF_OK && (r.warnings & RUN_WARN_TE_CROSSING) &&
+              r.te_cross_point == (int)nl - 1 &&
+              r.te_cross_depth > 3e-5 && r.te_cross_depth < 5e-5,
+          "noise crossing at the TE: status %d, warnings %#x, point %d, "
+          "depth %g (%s)",
+          st, r.warnings, r.te_cross_point, r.te_cross_depth, err.msg);
+    run_result_clear(&r);
+    af.lower.y[nl - 2] = yu + 3e-3;
+    CHECK(run_recipe(&af, true, &clean, &r, &err) == CF_EINVAL &&
+              strstr(err.msg, "cross"),
+          "a gross crossing at the TE stays an error: %s", err.msg);
+    af.lower.y[nl - 2] = y0;
+    size_t mid = nl / 2;
+    double ym = af.lower.y[mid];
+    af.lower.y[mid] = 0.2;
+    CHECK(run_recipe(&af, true, &clean, &r, &err) == CF_EINVAL &&
+              strstr(err.msg, "cross"),
+          "a mid-chord crossing stays an error: %s", err.msg);
+    af.lower.y[mid] = ym;
+    for (size_t i = 0; i < af.upper.n; i++)
+        af.upper.x[i] = 0.5;
+    for (size_t i = 0; i < nl; i++)
+        af.lower.x[i] = 0.5;
+    CHECK(run_recipe(&af, true, &clean, &r, &err) == CF_EINVAL &&
+              strstr(err.msg, "zero chord"),
+          "zero chord named: %s", err.msg);
+    airfoil_io_clear(&af);
+}
+
+/* An upper limit whose step ends above it (accuracy_limit with E far
+ * above epsilon) runs again below it and keeps a result within it; the
+ * same epsilon given exactly is not met, with a remedy. */
+static void
+check_limit_backoff(void)
+{
+    struct airfoil_io_data af;
+    struct cf_error err;
+    struct recipe clean;
+    struct run_result r;
+    airfoil_io_init(&af);
+    cf_error_init(&err);
+    run_result_init(&r);
+    CHECK(recipe_preset("cleanup", &clean, &err) == CF_OK, "preset");
+    if (airfoil_io_load("tests/data/outcomes/v0141_limit_above.dat",
+                        AIRFOIL_IO_AUTO, &af, &err) != CF_OK) {
+        CHECK(0, "load v0141: %s", err.msg);
+        return;
+    }
+    enum cf_status st = run_recipe(&af, true, &clean, &r, &err);
+    CHECK(st == CF_OK && r.n_steps == 3, "cleanup on v0141: %s", err.msg);
+    if (st == CF_OK) {
+        CHECK(r.step_retries[1] >= 1 && r.step_met[1] && r.all_met &&
+                  r.step_given[1] == 0.01 &&
+                  r.step[1].epsilon_achieved <= 0.01 &&
+                  r.step[1].epsilon_target < 0.01,
+              "limit kept by a run below it: retries %d, E %g at %g",
+              r.step_retries[1], r.step[1].epsilon_achieved,
+              r.step[1].epsilon_target);
+        CHECK(r.step_retries[0] == 0 && r.step_retries[2] == 0,
+              "steps within their limit run once");
+    }
+    run_result_clear(&r);
+    /* the lower step at exactly 0.01: its accuracy_limit is not met */
+    struct recipe one;
+    memset(&one, 0, sizeof one);
+    one.n_steps = 1;
+    one.steps[0] = clean.steps[1];
+    one.steps[0].eps_kind = RECIPE_EPS_EXACT;
+    st = run_recipe(&af, true, &one, &r, &err);
+    CHECK(st == CF_OK && !r.step_met[0] && !r.all_met &&
+              r.step_retries[0] == 0 && r.step[0].epsilon_achieved > 0.01,
+          "exact 0.01: not met (E %g, outcome %d)", r.step[0].epsilon_achieved,
+          r.step[0].outcome);
+    run_result_clear(&r);
+    airfoil_io_clear(&af);
+}
+
 static void
 check_no_normalize(void)
 {
@@ -246,6 +456,9 @@ main(void)
         closedir(d);
     CHECK(files == 35, "%d airfoil files", files);
     check_no_normalize();
+    check_messy_input();
+    check_limit_backoff();
     check_noisy_tailoring();
+    check_noisy_auto();
     return check_summary("test_run");
 }
