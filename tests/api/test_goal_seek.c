@@ -242,7 +242,8 @@ test_unreachable(cf_smoother *sm, struct foil *f)
 }
 
 /* A range far beyond what the jump bounds allow on s1223's upper
- * surface, whose bounded limit keeps one curvature extremum: the first
+ * surface between 0.3 and 0.6 chord, whose bounded limit keeps four
+ * curvature extrema: the first
  * step is epsilon_too_large, a larger epsilon cannot change more, so the
  * search stops there unreachable, and the remedy says so. */
 static void
@@ -251,6 +252,8 @@ test_too_large(cf_smoother *sm, struct foil *f)
     struct cf_surface_settings s;
     cf_surface_settings_default(&s);
     s.surface = CF_UPPER;
+    s.x_start = 0.3;
+    s.x_end = 0.6;
     double *y = malloc(sizeof(double) * (size_t)f->nu);
     struct cf_step_info info;
     struct goal_result g;

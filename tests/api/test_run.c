@@ -351,9 +351,12 @@ check_messy_input(void)
     airfoil_io_clear(&af);
 }
 
-/* An upper limit whose step ends above it (accuracy_limit with E far
- * above epsilon) runs again below it and keeps a result within it; the
- * same epsilon given exactly is not met, with a remedy. */
+/* v0141's lower step at 0.01 once ended accuracy_limit with E = 0.22 on
+ * the core of issue 11's first half (E at small rho was rounding of the
+ * reduced-basis coefficients); the retries below an upper limit were made
+ * for that. On this core it ends epsilon_too_large with E = 0.0030: the
+ * limit is met at once, with no retry, and the same epsilon given
+ * exactly is not met (a remedy says why). */
 static void
 check_limit_backoff(void)
 {
@@ -373,18 +376,19 @@ check_limit_backoff(void)
     enum cf_status st = run_recipe(&af, true, &clean, &r, &err);
     CHECK(st == CF_OK && r.n_steps == 3, "cleanup on v0141: %s", err.msg);
     if (st == CF_OK) {
-        CHECK(r.step_retries[1] >= 1 && r.step_met[1] && r.all_met &&
+        CHECK(r.step_retries[1] == 0 && r.step_met[1] && r.all_met &&
                   r.step_given[1] == 0.01 &&
+                  r.step[1].outcome == CF_EPSILON_TOO_LARGE &&
                   r.step[1].epsilon_achieved <= 0.01 &&
-                  r.step[1].epsilon_target < 0.01,
-              "limit kept by a run below it: retries %d, E %g at %g",
+                  r.step[1].epsilon_target == 0.01,
+              "limit met at once: retries %d, E %g at %g",
               r.step_retries[1], r.step[1].epsilon_achieved,
               r.step[1].epsilon_target);
         CHECK(r.step_retries[0] == 0 && r.step_retries[2] == 0,
               "steps within their limit run once");
     }
     run_result_clear(&r);
-    /* the lower step at exactly 0.01: its accuracy_limit is not met */
+    /* the lower step at exactly 0.01: not reached, so not met */
     struct recipe one;
     memset(&one, 0, sizeof one);
     one.n_steps = 1;
@@ -392,7 +396,9 @@ check_limit_backoff(void)
     one.steps[0].eps_kind = RECIPE_EPS_EXACT;
     st = run_recipe(&af, true, &one, &r, &err);
     CHECK(st == CF_OK && !r.step_met[0] && !r.all_met &&
-              r.step_retries[0] == 0 && r.step[0].epsilon_achieved > 0.01,
+              r.step_retries[0] == 0 &&
+              r.step[0].outcome == CF_EPSILON_TOO_LARGE &&
+              r.step[0].epsilon_achieved < 0.01,
           "exact 0.01: not met (E %g, outcome %d)", r.step[0].epsilon_achieved,
           r.step[0].outcome);
     run_result_clear(&r);

@@ -182,24 +182,26 @@ check_exit_semantics(void)
 /* A target in compare: CFACS's search chooses the epsilon every method
  * runs at, the same one `smooth` chooses for the same step; a method
  * that does not reach its epsilon is named on stderr with exit 1. */
-/* A target the jump bounds stop short of (s1223's upper surface keeps one
- * extremum however large epsilon): exit 1 naming the bounds, or with
+/* A target the jump bounds stop short of (s1223's upper surface between
+ * 0.3 and 0.6 chord keeps four extrema however large epsilon): exit 1
+ * naming the bounds, or with
  * "accept_bounds" (the auto preset's choice) a success that still says
  * target_unreachable and at_bounds. */
 static void
 check_target_at_bounds(void)
 {
     char *out, *err;
-    int rc = run("smooth --step '{\"surface\":\"upper\",\"target\":"
-                 "{\"max_extrema\":0},\"epsilon\":{\"min\":20,\"max\":90}}' "
+    int rc = run("smooth --step '{\"surface\":\"upper\",\"segment\":[0.3,0.6],"
+                 "\"target\":{\"max_extrema\":0},\"epsilon\":{\"min\":20,"
+                 "\"max\":90}}' "
                  "tests/data/airfoils/s1223.dat",
                  &out, &err);
     CHECK(rc == 1 && strstr(err, "jump bounds"),
           "target at the bounds: exit %d, '%s'", rc, err);
     free(out);
     free(err);
-    rc = run("smooth --step '{\"surface\":\"upper\",\"target\":"
-             "{\"max_extrema\":0,\"accept_bounds\":true},\"epsilon\":"
+    rc = run("smooth --step '{\"surface\":\"upper\",\"segment\":[0.3,0.6],"
+             "\"target\":{\"max_extrema\":0,\"accept_bounds\":true},\"epsilon\":"
              "{\"min\":20,\"max\":90}}' tests/data/airfoils/s1223.dat",
              &out, &err);
     cJSON *d = cJSON_Parse(out);
