@@ -39,6 +39,8 @@ DC_LIBS =
 MHD_CFLAGS = $(shell $(PKG_CONFIG) --cflags libmicrohttpd 2>/dev/null)
 MHD_LIBS = $(shell $(PKG_CONFIG) --libs libmicrohttpd 2>/dev/null || echo -lmicrohttpd)
 SQLITE_LIBS = $(shell $(PKG_CONFIG) --libs sqlite3 2>/dev/null || echo -lsqlite3)
+# zlib: result documents are stored deflated (server/store_z.c)
+ZLIB_LIBS = $(shell $(PKG_CONFIG) --libs zlib 2>/dev/null || echo -lz)
 CURL_LIBS = $(shell $(PKG_CONFIG) --libs libcurl 2>/dev/null || echo -lcurl)
 # GnuTLS: SHA-256 of bearer tokens and the TLS credentials (server/ only)
 GNUTLS_CFLAGS = $(shell $(PKG_CONFIG) --cflags gnutls 2>/dev/null)
@@ -60,7 +62,7 @@ SERVER_LIB := $(BUILD)/libcfserver.a
 
 CORE_LINK := $(CORE_LIB) $(LAPACK_LIBS) -lm
 API_LINK  := $(API_LIB) $(CORE_LINK) $(CJSON_LIBS) $(DC_LIBS)
-SERVER_LINK := $(SERVER_LIB) $(API_LINK) $(MHD_LIBS) $(SQLITE_LIBS) \
+SERVER_LINK := $(SERVER_LIB) $(API_LINK) $(MHD_LIBS) $(SQLITE_LIBS) $(ZLIB_LIBS) \
                $(GNUTLS_LIBS) -lpthread
 
 TEST_CORE_SRC := $(wildcard tests/core/test_*.c)
@@ -217,6 +219,21 @@ sweep: all
 .PHONY: bench-http
 bench-http: all
 	@bash scripts/bench-http.sh $(BUILD)
+
+# The job path against synchronous requests (scripts/bench-jobs.sh): the
+# 1000-variant sc20714 study as one job and as 1000 POST /v1/smooth from 2
+# client threads, on a plain disk and with 5 ms added to every
+# fsync/fdatasync of the daemon (build/libfsync-delay.so, LD_PRELOAD).
+.PHONY: bench-jobs
+bench-jobs: all $(BUILD)/bench-jobs $(BUILD)/libfsync-delay.so
+	@bash scripts/bench-jobs.sh $(BUILD)
+
+$(BUILD)/bench-jobs: $(BUILD)/bench/bench_jobs.o
+	$(CC) $(LDFLAGS_ALL) $< $(CURL_LIBS) -lpthread -o $@
+
+$(BUILD)/libfsync-delay.so: bench/fsync_delay.c
+	@mkdir -p $(dir $@)
+	$(CC) -O2 -Wall -Wextra -Werror -fPIC -shared $< -ldl -o $@
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of everything, in its
 # own folder, running the same test suite.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages cfacs needs, by purpose:
-#   run   the compiler and the six libraries of the daemon and the command
-#         line (LAPACK, BLAS, cJSON, libmicrohttpd, SQLite, GnuTLS for
+#   run   the compiler and the seven libraries of the daemon and the command
+#         line (LAPACK, BLAS, cJSON, libmicrohttpd, SQLite, zlib, GnuTLS for
 #         token hashes and TLS)                              - make run
 #   test  run's, plus libcurl for the HTTP tests, openssl (the TLS tests
 #         make certificates and probe protocol versions with it) and
@@ -21,6 +21,7 @@ run_packages=(
     libcjson-dev
     libmicrohttpd-dev
     libsqlite3-dev
+    zlib1g-dev
     libgnutls28-dev
 )
 test_packages=(

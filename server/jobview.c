@@ -152,37 +152,43 @@ splice_value(struct jsonw *w, const char *text)
     cJSON_Delete(o);
 }
 
+/* Walk state of jobview_result_doc: rows are written as the store reads
+ * them, and a gap in the indexes (a damaged store) is an error. */
+struct row_walk {
+    struct jsonw *w;
+    const struct store_job *j;
+    int next; /* index of the row expected next */
+    struct cf_error *err;
+};
+
 static enum cf_status
-write_row(struct jsonw *w, const struct store_ops *ops, struct store *st,
-          const struct store_job *j, int k, struct cf_error *err)
+write_row(void *ctx, int k, const struct store_variant *v)
 {
-    struct store_variant v;
-    store_variant_init(&v);
-    bool found = false;
-    enum cf_status rc = ops->get_variant(st, j->id, k, false, &v, &found,
-                                         err);
-    if (rc != CF_OK)
-        return rc;
+    struct row_walk *rw = ctx;
+    struct jsonw *w = rw->w;
+    if (k != rw->next || k >= rw->j->total)
+        return CF_ERROR(rw->err, CF_EIO, "job %s: variant %d out of order",
+                        rw->j->id, k);
+    rw->next++;
     char link[96];
-    snprintf(link, sizeof link, "/v1/jobs/%s/variants/%d", j->id, k);
+    snprintf(link, sizeof link, "/v1/jobs/%s/variants/%d", rw->j->id, k);
     jsonw_begin_object(w);
     jsonw_key(w, "variant");
     jsonw_int(w, k);
     jsonw_key(w, "state");
-    jsonw_string(w, store_variant_state_name(v.state));
+    jsonw_string(w, store_variant_state_name(v->state));
     jsonw_key(w, "parameters");
-    splice_value(w, v.parameters ? v.parameters : "{}");
-    if (v.state == STORE_VARIANT_SUCCEEDED)
-        splice_members(w, v.summary);
+    splice_value(w, v->parameters ? v->parameters : "{}");
+    if (v->state == STORE_VARIANT_SUCCEEDED)
+        splice_members(w, v->summary);
     jsonw_key(w, "document");
     jsonw_string(w, link);
     jsonw_key(w, "error");
-    if (v.state == STORE_VARIANT_FAILED && v.error)
-        splice_value(w, v.error);
+    if (v->state == STORE_VARIANT_FAILED && v->error)
+        splice_value(w, v->error);
     else
         jsonw_null(w);
     jsonw_end_object(w);
-    store_variant_clear(&v);
     return CF_OK;
 }
 
@@ -198,14 +204,18 @@ jobview_result_doc(const struct store_ops *ops, struct store *st,
     jobview_job(&w, j);
     jsonw_key(&w, "rows");
     jsonw_begin_array(&w);
-    for (int k = 0; k < j->total; k++) {
-        enum cf_status rc = write_row(&w, ops, st, j, k, err);
-        if (rc != CF_OK) {
-            jsonw_clear(&w);
-            *out = NULL;
-            *len = 0;
-            return rc;
-        }
+    struct row_walk rw = {&w, j, 0, err};
+    bool found = false;
+    enum cf_status rc =
+        ops->each_variant(st, j->id, write_row, &rw, &found, err);
+    if (rc == CF_OK && rw.next != j->total)
+        rc = CF_ERROR(err, CF_EIO, "job %s: %d of %d variants stored", j->id,
+                      rw.next, j->total);
+    if (rc != CF_OK) {
+        jsonw_clear(&w);
+        *out = NULL;
+        *len = 0;
+        return rc;
     }
     jsonw_end_array(&w);
     jsonw_end_object(&w);

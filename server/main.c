@@ -184,6 +184,10 @@ start(struct server *srv)
     }
     if (open_store(srv))
         return 1;
+    if (jobs_create(srv, &err) != CF_OK) {
+        log_error(srv, "jobs_failed", err.msg);
+        return 1;
+    }
     struct pool_settings ps = {srv->cfg.workers, srv->cfg.job_workers,
                                srv->cfg.queue_max, srv->cfg.worker_stack,
                                jobs_run_one, srv};
@@ -261,6 +265,8 @@ drain(struct server *srv, int sig)
     bool idle = wait_until(srv, pool_idle, end);
     /* answers still being written (a slow reader) are delivered too */
     synced = wait_until(srv, no_live_requests, end) && synced;
+    if (!jobs_flush(srv, end)) /* results first: release requeues */
+        log_error(srv, "flush_failed", "results not committed in time");
     struct cf_error err;
     cf_error_init(&err);
     if (srv->ops->release_owner(srv->store, srv->owner, &err) != CF_OK)
@@ -279,6 +285,7 @@ shutdown_server(struct server *srv)
     http_stop(srv); /* no handler runs after this: the pool may go */
     pool_destroy(srv->pool);
     srv->pool = NULL;
+    jobs_destroy(srv); /* commits what the last variants handed over */
     if (srv->store)
         srv->ops->close_store(srv->store);
     free(srv->presets);

@@ -54,6 +54,8 @@ struct server {
     auth *auth;                   /* token table; NULL = no authentication
                                    * (every request is admin) */
     tls *tls;                     /* TLS credentials; NULL = plain HTTP */
+    struct jobs *jobs;            /* claim cache and result writer
+                                   * (jobs.c) */
 };
 
 /* Where a request is in its life. */

@@ -114,6 +114,35 @@ struct store_variant {
     char *error;                    /* problem JSON (failed) */
 };
 
+/* One finished variant for finish_batch. Everything borrowed. */
+struct store_finish {
+    const char *job_id;  /* its job */
+    int variant;         /* 0-based index */
+    const char *owner;   /* the lease holder writing it */
+    bool succeeded;      /* outcome */
+    const char *summary; /* summary row JSON (succeeded) */
+    const char *document; /* result document JSON (succeeded), or NULL
+                           * when packed is given */
+    const char *error;   /* problem JSON (failed) */
+    const unsigned char *packed; /* NULL, or the document already
+                                  * deflated by store_z_pack (so the
+                                  * caller's thread pays for it) */
+    size_t packed_len;   /* its bytes */
+    size_t document_len; /* the document's bytes (with packed) */
+};
+
+/* Called by each_variant once per variant in index order with the
+ * variant's state and texts (document always NULL), borrowed for the call
+ * only. The store's lock is held: the callback must not call the store.
+ * A status other than CF_OK stops the walk and is returned. */
+typedef enum cf_status (*store_variant_fn)(void *ctx, int k,
+                                           const struct store_variant *v);
+
+/* Most variants one claim_batch call takes. */
+#define STORE_CLAIM_BATCH_MAX 128
+/* Most variants one finish_batch call writes. */
+#define STORE_FINISH_BATCH_MAX 256
+
 /* Counts for metrics and admission control. */
 struct store_counts {
     long jobs[STORE_JOB_STATE_COUNT];         /* jobs by state */
@@ -184,6 +213,15 @@ struct store_ops {
                                  struct store_claim *out, bool *claimed,
                                  struct cf_error *err);
 
+    /* claim_next for up to max (1..STORE_CLAIM_BATCH_MAX) variants in one
+     * transaction, in claim order, into out[0..*n-1] (each initialized
+     * here; the caller clears every one). *n is 0 when nothing is
+     * queued. */
+    enum cf_status (*claim_batch)(struct store *st, const char *owner,
+                                  int64_t now_ms, int64_t lease_ms, int max,
+                                  struct store_claim *out, int *n,
+                                  struct cf_error *err);
+
     /* Extends every lease held by owner to now + lease_ms. */
     enum cf_status (*renew_leases)(struct store *st, const char *owner,
                                    int64_t now_ms, int64_t lease_ms,
@@ -201,6 +239,14 @@ struct store_ops {
                                      int64_t now_ms, bool *written,
                                      struct cf_error *err);
 
+    /* finish_variant for n (1..STORE_FINISH_BATCH_MAX) variants in one
+     * durable transaction: written[i] tells whether items[i] was written
+     * (same rule as finish_variant). On failure nothing is written. */
+    enum cf_status (*finish_batch)(struct store *st,
+                                   const struct store_finish *items, int n,
+                                   int64_t now_ms, bool *written,
+                                   struct cf_error *err);
+
     /* Cancels a job: queued and running variants become cancelled and
      * count as done (done = total), the job cancelled with finished_ms/
      * expires_ms set. *found false when no such
@@ -217,6 +263,12 @@ struct store_ops {
                                   int variant, bool with_document,
                                   struct store_variant *out, bool *found,
                                   struct cf_error *err);
+
+    /* Every variant of job_id in index order through fn (one query);
+     * *found false when the job has no variants (no such job). */
+    enum cf_status (*each_variant)(struct store *st, const char *job_id,
+                                   store_variant_fn fn, void *ctx,
+                                   bool *found, struct cf_error *err);
 
     /* Running variants whose lease ended before now go back to queued, or
      * to failed (error: "gave up after N attempts") once attempts reached

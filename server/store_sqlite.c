@@ -1,6 +1,7 @@
 /*
  * store_sqlite.c - the job store on one SQLite file (WAL journal,
- * synchronous=FULL so every commit is on disk before an op returns).
+ * synchronous=FULL so every commit is on disk before an op returns; only
+ * claims relax it, see sq_claim_batch).
  *
  * One connection per store, opened SQLITE_OPEN_NOMUTEX and serialized by
  * the store's own mutex, which is held for the whole of an op. Writing ops
@@ -10,16 +11,18 @@
  * open and reset after every use; all data goes through bound parameters.
  */
 #include "store.h"
+#include "server/store_z.h"
 
 #include <pthread.h>
+#include <stdint.h>
 #include <sqlite3.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 /* Value of PRAGMA user_version for the schema below; 0 = fresh file. */
-#define SCHEMA_VERSION 2
-#define SCHEMA_VERSION_STR "2"
+#define SCHEMA_VERSION 3
+#define SCHEMA_VERSION_STR "3"
 
 /*
  * Jobs and their variants. Every variant copies its job's created_ms, so
@@ -94,6 +97,17 @@ static const char migrate_v2_sql[] =
     "CREATE INDEX jobs_by_principal ON jobs (principal, created_ms, id);"
     "PRAGMA user_version = 2;";
 
+/*
+ * Version 3: result documents are stored deflated (store_z.h) in
+ * document_z with their length in document_len; document stays for rows
+ * written before (read as they are) and is NULL for new ones.
+ */
+static const char migrate_v3_sql[] =
+    "ALTER TABLE variants ADD COLUMN document_z BLOB;"
+    "ALTER TABLE variants ADD COLUMN document_len INTEGER NOT NULL"
+    " DEFAULT 0;"
+    "PRAGMA user_version = 3;";
+
 /* The columns job_read() expects, in its order. */
 #define JOB_COLS                                                               \
     "id, name, state, total, done, succeeded, failed, created_ms, "            \
@@ -117,7 +131,7 @@ enum stmt_id {
     S_CLAIM_VARIANT, S_CLAIM_JOB, S_RENEW, S_FINISH, S_JOB_TALLY,
     S_CANCEL_VARIANTS, S_CANCEL_JOB, S_VARIANT_GET, S_REQUEUE, S_GIVEUP_PICK,
     S_RELEASE, S_PURGE, S_COUNT_JOBS, S_COUNT_VARIANTS, S_COUNT_QUEUED,
-    STMT_COUNT
+    S_EACH_VARIANT, S_SYNC_NORMAL, S_SYNC_FULL, STMT_COUNT
 };
 
 /* One prepared statement: its text and what it does (for messages). */
@@ -173,7 +187,7 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
     [S_CLAIM_PICK] = {"SELECT v.job_id, v.k, v.attempts, v.recipe, j.airfoil"
                       " FROM variants AS v JOIN jobs AS j ON j.id = v.job_id"
                       " WHERE v.state = 0 AND j.state <> 4"
-                      " ORDER BY v.job_created_ms, v.job_id, v.k LIMIT 1",
+                      " ORDER BY v.job_created_ms, v.job_id, v.k LIMIT ?1",
                       "pick a queued variant"},
     [S_CLAIM_VARIANT] = {"UPDATE variants SET state = 1,"
                          " attempts = attempts + 1, lease_owner = ?3,"
@@ -189,7 +203,8 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
                  " WHERE state = 1 AND lease_owner = ?1",
                  "renew leases"},
     [S_FINISH] = {"UPDATE variants SET state = ?4, summary = ?5,"
-                  " document = ?6, error = ?7, lease_owner = NULL,"
+                  " document = NULL, document_z = ?6, document_len = ?8,"
+                  " error = ?7, lease_owner = NULL,"
                   " lease_expires_ms = 0 WHERE job_id = ?1 AND k = ?2"
                   " AND state = 1 AND lease_owner = ?3",
                   "finish variant"},
@@ -211,7 +226,8 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
                       " expires_ms = ?3 WHERE id = ?1",
                       "cancel job"},
     [S_VARIANT_GET] = {"SELECT state, attempts, parameters, summary,"
-                       " CASE WHEN ?3 THEN document END, error"
+                       " CASE WHEN ?3 THEN document END, error,"
+                       " CASE WHEN ?3 THEN document_z END, document_len"
                        " FROM variants WHERE job_id = ?1 AND k = ?2",
                        "read variant"},
     [S_REQUEUE] = {"UPDATE variants SET state = 0, lease_owner = NULL,"
@@ -235,6 +251,11 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
                           "count variants"},
     [S_COUNT_QUEUED] = {"SELECT count(*) FROM variants WHERE state = 0",
                         "count queued variants"},
+    [S_EACH_VARIANT] = {"SELECT k, state, attempts, parameters, summary, error"
+                        " FROM variants WHERE job_id = ?1 ORDER BY k",
+                        "read variants"},
+    [S_SYNC_NORMAL] = {"PRAGMA synchronous = NORMAL", "relax sync"},
+    [S_SYNC_FULL] = {"PRAGMA synchronous = FULL", "restore sync"},
 };
 
 struct store {
@@ -500,6 +521,7 @@ open_schema(struct store *st, const char *path, struct cf_error *err)
     rc = open_pragma(st, path, "PRAGMA user_version", version,
                      sizeof version, err);
     bool known = !strcmp(version, "0") || !strcmp(version, "1") ||
+                 !strcmp(version, "2") ||
                  !strcmp(version, SCHEMA_VERSION_STR);
     if (rc == CF_OK && !known)
         rc = CF_ERROR(err, CF_EIO,
@@ -508,8 +530,10 @@ open_schema(struct store *st, const char *path, struct cf_error *err)
                       path, version, SCHEMA_VERSION);
     if (rc == CF_OK && strcmp(version, "0") == 0)
         rc = open_exec(st, path, schema_sql, err);
-    if (rc == CF_OK && strcmp(version, SCHEMA_VERSION_STR) != 0)
+    if (rc == CF_OK && (!strcmp(version, "0") || !strcmp(version, "1")))
         rc = open_exec(st, path, migrate_v2_sql, err);
+    if (rc == CF_OK && strcmp(version, SCHEMA_VERSION_STR) != 0)
+        rc = open_exec(st, path, migrate_v3_sql, err);
     if (rc == CF_OK)
         return open_exec(st, path, "COMMIT", err);
     (void)sqlite3_exec(st->db, "ROLLBACK", NULL, NULL, NULL);
@@ -840,39 +864,100 @@ sq_list_jobs(struct store *st, const char *principal, const char *cursor,
 
 /* ---- variants ---------------------------------------------------------- */
 
+/* Claims up to max queued variants: the pick is read to the end first
+ * (its strings copied), then every row is updated, so no statement
+ * writes the table while another still walks it. */
 static enum cf_status
 claim_locked(struct store *st, const char *owner, int64_t now_ms,
-             int64_t lease_ms, struct store_claim *out, bool *claimed,
+             int64_t lease_ms, int max, struct store_claim *out, int *n,
              struct cf_error *err)
 {
     struct query q = q_start(st, S_CLAIM_PICK);
-    enum cf_status rc = q_step(&q, claimed, err);
+    enum cf_status rc = CF_OK;
+    bool row = true;
 
-    if (*claimed) {
-        col_copy(q.s, 0, out->job_id, sizeof out->job_id);
-        out->variant = sqlite3_column_int(q.s, 1);
-        out->attempt = sqlite3_column_int(q.s, 2) + 1;
-        rc = col_dup(q.s, 3, &out->recipe, err);
+    q_int(&q, max);
+    while (rc == CF_OK && *n < max) {
+        rc = q_step(&q, &row, err);
+        if (rc != CF_OK || !row)
+            break;
+        struct store_claim *c = &out[(*n)++];
+        col_copy(q.s, 0, c->job_id, sizeof c->job_id);
+        c->variant = sqlite3_column_int(q.s, 1);
+        c->attempt = sqlite3_column_int(q.s, 2) + 1;
+        rc = col_dup(q.s, 3, &c->recipe, err);
         if (rc == CF_OK)
-            rc = col_dup(q.s, 4, &out->airfoil, err);
+            rc = col_dup(q.s, 4, &c->airfoil, err);
     }
     q_end(&q);
-    if (rc != CF_OK || !*claimed)
-        return rc;
-    q = q_start(st, S_CLAIM_VARIANT);
-    q_text(&q, out->job_id);
-    q_int(&q, out->variant);
-    q_text(&q, owner);
-    q_int(&q, lease_ms > INT64_MAX - now_ms ? INT64_MAX : now_ms + lease_ms);
+    int64_t until =
+        lease_ms > INT64_MAX - now_ms ? INT64_MAX : now_ms + lease_ms;
+    for (int i = 0; rc == CF_OK && i < *n; i++) {
+        q = q_start(st, S_CLAIM_VARIANT);
+        q_text(&q, out[i].job_id);
+        q_int(&q, out[i].variant);
+        q_text(&q, owner);
+        q_int(&q, until);
+        rc = q_exec(&q, err);
+        if (rc == CF_OK && q.changes != 1)
+            rc = CF_ERROR(err, CF_EINTERNAL,
+                          "claimed variant was not queued");
+        if (rc == CF_OK && (i == 0 ||
+                            strcmp(out[i].job_id, out[i - 1].job_id) != 0)) {
+            q = q_start(st, S_CLAIM_JOB);
+            q_text(&q, out[i].job_id);
+            q_int(&q, now_ms);
+            rc = q_exec(&q, err);
+        }
+    }
+    return rc;
+}
+
+/* A claim commits without waiting for the disk (synchronous = NORMAL
+ * for its transaction only): if the machine loses power before the next
+ * full commit, the claim is undone and the variant is simply queued
+ * again, which is what an expired lease leads to as well. Every result
+ * is written by a full commit, which syncs the claims before it. */
+static enum cf_status
+sq_claim_batch(struct store *st, const char *owner, int64_t now_ms,
+               int64_t lease_ms, int max, struct store_claim *out, int *n,
+               struct cf_error *err)
+{
+    enum cf_status rc;
+
+    if (n)
+        *n = 0;
+    if (!st || !out || !n || !is_text(owner, STORE_OWNER_SIZE - 1))
+        return CF_ERROR(err, CF_EINVAL,
+                        "claim: missing argument or bad owner");
+    if (max < 1 || max > STORE_CLAIM_BATCH_MAX)
+        return CF_ERROR(err, CF_EINVAL, "claim: max %d not in 1..%d", max,
+                        STORE_CLAIM_BATCH_MAX);
+    if (lease_ms <= 0)
+        return CF_ERROR(err, CF_EINVAL, "lease_ms must be positive");
+    for (int i = 0; i < max; i++)
+        store_claim_init(&out[i]);
+    store_lock(st);
+    struct query q = q_start(st, S_SYNC_NORMAL);
     rc = q_exec(&q, err);
-    if (rc != CF_OK)
-        return rc;
-    if (q.changes != 1)
-        return CF_ERROR(err, CF_EINTERNAL, "claimed variant was not queued");
-    q = q_start(st, S_CLAIM_JOB);
-    q_text(&q, out->job_id);
-    q_int(&q, now_ms);
-    return q_exec(&q, err);
+    if (rc == CF_OK)
+        rc = tx_begin(st, err);
+    if (rc == CF_OK)
+        rc = tx_end(st,
+                    claim_locked(st, owner, now_ms, lease_ms, max, out, n,
+                                 err),
+                    err);
+    q = q_start(st, S_SYNC_FULL);
+    enum cf_status back = q_exec(&q, rc == CF_OK ? err : NULL);
+    if (rc == CF_OK)
+        rc = back;
+    store_unlock(st);
+    if (rc != CF_OK) {
+        for (int i = 0; i < *n; i++)
+            store_claim_clear(&out[i]);
+        *n = 0;
+    }
+    return rc;
 }
 
 static enum cf_status
@@ -880,28 +965,16 @@ sq_claim_next(struct store *st, const char *owner, int64_t now_ms,
               int64_t lease_ms, struct store_claim *out, bool *claimed,
               struct cf_error *err)
 {
-    enum cf_status rc;
-
+    int n = 0;
     store_claim_init(out);
     if (claimed)
         *claimed = false;
-    if (!st || !out || !claimed || !is_text(owner, STORE_OWNER_SIZE - 1))
-        return CF_ERROR(err, CF_EINVAL,
-                        "claim_next: missing argument or bad owner");
-    if (lease_ms <= 0)
-        return CF_ERROR(err, CF_EINVAL, "lease_ms must be positive");
-    store_lock(st);
-    rc = tx_begin(st, err);
-    if (rc == CF_OK)
-        rc = tx_end(st,
-                    claim_locked(st, owner, now_ms, lease_ms, out, claimed,
-                                 err),
-                    err);
-    store_unlock(st);
-    if (rc != CF_OK) {
-        store_claim_clear(out);
-        *claimed = false;
+    if (!out || !claimed) {
+        return CF_ERROR(err, CF_EINVAL, "claim_next: missing argument");
     }
+    enum cf_status rc =
+        sq_claim_batch(st, owner, now_ms, lease_ms, 1, out, &n, err);
+    *claimed = rc == CF_OK && n == 1;
     return rc;
 }
 
@@ -922,34 +995,118 @@ sq_renew_leases(struct store *st, const char *owner, int64_t now_ms,
     return rc;
 }
 
+/* A finish with its document already deflated (packed outside the
+ * lock). */
+struct packed_finish {
+    const struct store_finish *f;
+    unsigned char *z; /* deflated here; NULL for a failure or when the
+                       * caller packed it (f->packed) */
+    size_t z_len, len; /* its bytes, the document's */
+};
+
+/* The deflated bytes of p (the caller's or our own). */
+static const unsigned char *
+packed_bytes(const struct packed_finish *p)
+{
+    return p->f->packed && p->f->succeeded ? p->f->packed : p->z;
+}
+
 /* The exactly-once write: only the lease holder of a running variant
  * changes it, then the job is tallied in the same transaction. */
 static enum cf_status
-finish_locked(struct store *st, const char *job_id, int variant,
-              const char *owner, bool succeeded, const char *summary,
-              const char *document, const char *error, int64_t now_ms,
+finish_locked(struct store *st, const struct packed_finish *p, int64_t now_ms,
               bool *written, struct cf_error *err)
 {
+    const struct store_finish *f = p->f;
     struct query q = q_start(st, S_FINISH);
     enum cf_status rc;
 
-    q_text(&q, job_id);
-    q_int(&q, variant);
-    q_text(&q, owner);
-    q_int(&q, succeeded ? STORE_VARIANT_SUCCEEDED : STORE_VARIANT_FAILED);
-    q_text(&q, succeeded ? summary : NULL);
-    q_text(&q, succeeded ? document : NULL);
-    q_text(&q, succeeded ? NULL : error);
+    *written = false;
+    q_text(&q, f->job_id);
+    q_int(&q, f->variant);
+    q_text(&q, f->owner);
+    q_int(&q, f->succeeded ? STORE_VARIANT_SUCCEEDED : STORE_VARIANT_FAILED);
+    q_text(&q, f->succeeded ? f->summary : NULL);
+    if (q.rc == SQLITE_OK)
+        q.rc = packed_bytes(p) ? sqlite3_bind_blob64(q.s, q.next,
+                                                     packed_bytes(p),
+                                          (sqlite3_uint64)p->z_len,
+                                          SQLITE_STATIC)
+                    : sqlite3_bind_null(q.s, q.next);
+    q.next++;
+    q_text(&q, f->succeeded ? NULL : f->error);
+    q_int(&q, (int64_t)p->len);
     rc = q_exec(&q, err);
     if (rc != CF_OK || q.changes == 0)
         return rc;
     q = q_start(st, S_JOB_TALLY);
-    q_text(&q, job_id);
-    q_int(&q, succeeded ? 1 : 0);
+    q_text(&q, f->job_id);
+    q_int(&q, f->succeeded ? 1 : 0);
     q_int(&q, now_ms);
     q_int(&q, expiry(st, now_ms));
     rc = q_exec(&q, err);
     *written = rc == CF_OK;
+    return rc;
+}
+
+static enum cf_status
+check_finish(const struct store_finish *f, struct cf_error *err)
+{
+    if (!f->job_id || !f->owner || f->variant < 0)
+        return CF_ERROR(err, CF_EINVAL, "finish: bad argument");
+    if (f->succeeded
+            ? !f->summary || (!f->document && (!f->packed || !f->packed_len))
+            : !f->error)
+        return CF_ERROR(err, CF_EINVAL,
+                        f->succeeded ? "a success needs summary and document"
+                                     : "a failure needs its error");
+    return CF_OK;
+}
+
+static enum cf_status
+sq_finish_batch(struct store *st, const struct store_finish *items, int n,
+                int64_t now_ms, bool *written, struct cf_error *err)
+{
+    enum cf_status rc = CF_OK;
+
+    if (!st || !items || !written || n < 1 || n > STORE_FINISH_BATCH_MAX)
+        return CF_ERROR(err, CF_EINVAL, "finish_batch: bad argument");
+    for (int i = 0; i < n; i++)
+        written[i] = false;
+    for (int i = 0; i < n && rc == CF_OK; i++)
+        rc = check_finish(&items[i], err);
+    if (rc != CF_OK)
+        return rc;
+    struct packed_finish *p = calloc((size_t)n, sizeof *p);
+    if (!p)
+        return CF_ERROR(err, CF_ENOMEM, "finish_batch: out of memory");
+    for (int i = 0; i < n && rc == CF_OK; i++) {
+        p[i].f = &items[i];
+        if (items[i].succeeded && items[i].packed) {
+            p[i].len = items[i].document_len;
+            p[i].z_len = items[i].packed_len;
+        } else if (items[i].succeeded) {
+            p[i].len = strlen(items[i].document);
+            rc = store_z_pack(items[i].document, p[i].len, &p[i].z,
+                              &p[i].z_len, err);
+        }
+    }
+    if (rc == CF_OK) {
+        store_lock(st);
+        rc = tx_begin(st, err);
+        enum cf_status in = rc;
+        for (int i = 0; i < n && in == CF_OK; i++)
+            in = finish_locked(st, &p[i], now_ms, &written[i], err);
+        if (rc == CF_OK)
+            rc = tx_end(st, in, err);
+        store_unlock(st);
+    }
+    for (int i = 0; i < n; i++) {
+        free(p[i].z);
+        if (rc != CF_OK)
+            written[i] = false;
+    }
+    free(p);
     return rc;
 }
 
@@ -959,28 +1116,13 @@ sq_finish_variant(struct store *st, const char *job_id, int variant,
                   const char *document, const char *error, int64_t now_ms,
                   bool *written, struct cf_error *err)
 {
-    enum cf_status rc;
-
     if (written)
         *written = false;
-    if (!st || !job_id || !owner || !written || variant < 0)
+    if (!written)
         return CF_ERROR(err, CF_EINVAL, "finish_variant: bad argument");
-    if (succeeded ? !summary || !document : !error)
-        return CF_ERROR(err, CF_EINVAL,
-                        succeeded ? "a success needs summary and document"
-                                  : "a failure needs its error");
-    store_lock(st);
-    rc = tx_begin(st, err);
-    if (rc == CF_OK)
-        rc = tx_end(st,
-                    finish_locked(st, job_id, variant, owner, succeeded,
-                                  summary, document, error, now_ms, written,
-                                  err),
-                    err);
-    store_unlock(st);
-    if (rc != CF_OK)
-        *written = false;
-    return rc;
+    struct store_finish f = {job_id, variant,  owner, succeeded, summary,
+                             document, error, NULL,  0,         0};
+    return sq_finish_batch(st, &f, 1, now_ms, written, err);
 }
 
 static enum cf_status
@@ -1058,8 +1200,55 @@ variant_locked(struct store *st, const char *job_id, int variant,
             rc = col_dup(q.s, 4, &out->document, err);
         if (rc == CF_OK)
             rc = col_dup(q.s, 5, &out->error, err);
+        if (rc == CF_OK && !out->document &&
+            sqlite3_column_type(q.s, 6) == SQLITE_BLOB)
+            rc = store_z_unpack(sqlite3_column_blob(q.s, 6),
+                                (size_t)sqlite3_column_bytes(q.s, 6),
+                                (size_t)sqlite3_column_int64(q.s, 7),
+                                &out->document, err);
     }
     q_end(&q);
+    return rc;
+}
+
+/* Borrowed text of a column (NULL for SQL NULL). */
+static char *
+col_peek(sqlite3_stmt *s, int i)
+{
+    if (sqlite3_column_type(s, i) == SQLITE_NULL)
+        return NULL;
+    return (char *)(uintptr_t)sqlite3_column_text(s, i);
+}
+
+static enum cf_status
+sq_each_variant(struct store *st, const char *job_id, store_variant_fn fn,
+                void *ctx, bool *found, struct cf_error *err)
+{
+    if (found)
+        *found = false;
+    if (!st || !job_id || !fn || !found)
+        return CF_ERROR(err, CF_EINVAL, "each_variant: missing argument");
+    store_lock(st);
+    struct query q = q_start(st, S_EACH_VARIANT);
+    q_text(&q, job_id);
+    bool row = true;
+    enum cf_status rc = CF_OK;
+    while (rc == CF_OK) {
+        rc = q_step(&q, &row, err);
+        if (rc != CF_OK || !row)
+            break;
+        *found = true;
+        struct store_variant v;
+        store_variant_init(&v);
+        v.state = (enum store_variant_state)sqlite3_column_int(q.s, 1);
+        v.attempts = sqlite3_column_int(q.s, 2);
+        v.parameters = col_peek(q.s, 3);
+        v.summary = col_peek(q.s, 4);
+        v.error = col_peek(q.s, 5);
+        rc = fn(ctx, sqlite3_column_int(q.s, 0), &v);
+    }
+    q_end(&q);
+    store_unlock(st);
     return rc;
 }
 
@@ -1113,8 +1302,10 @@ give_up_one(struct store *st, int64_t now_ms, bool *any, struct cf_error *err)
     q_end(&q);
     if (rc != CF_OK || !*any)
         return rc;
-    rc = finish_locked(st, job_id, variant, owner, false, NULL, NULL, problem,
-                       now_ms, &written, err);
+    struct store_finish fin = {job_id, variant, owner, false, NULL,
+                               NULL,   problem, NULL,  0,     0};
+    struct packed_finish pf = {&fin, NULL, 0, 0};
+    rc = finish_locked(st, &pf, now_ms, &written, err);
     if (rc == CF_OK && !written)
         return CF_ERROR(err, CF_EINTERNAL, "cannot fail variant %d of %s",
                         variant, job_id);
@@ -1246,8 +1437,11 @@ const struct store_ops store_sqlite_ops = {
     .get_job = sq_get_job,
     .list_jobs = sq_list_jobs,
     .claim_next = sq_claim_next,
+    .claim_batch = sq_claim_batch,
     .renew_leases = sq_renew_leases,
     .finish_variant = sq_finish_variant,
+    .finish_batch = sq_finish_batch,
+    .each_variant = sq_each_variant,
     .cancel_job = sq_cancel_job,
     .get_variant = sq_get_variant,
     .reclaim_expired = sq_reclaim_expired,

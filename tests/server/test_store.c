@@ -230,8 +230,8 @@ test_open_creates_schema(void)
     CHECK(c.jobs[STORE_JOB_QUEUED] == 0 && c.variants[0] == 0, "empty");
     ops->close_store(st);
 
-    CHECK(file_pragma(path, "PRAGMA user_version", NULL, 0) == 2,
-          "schema version 2");
+    CHECK(file_pragma(path, "PRAGMA user_version", NULL, 0) == 3,
+          "schema version 3");
     file_pragma(path, "PRAGMA journal_mode", mode, sizeof mode);
     CHECK(strcmp(mode, "wal") == 0, "journal mode %s", mode);
     CHECK(file_pragma(path,

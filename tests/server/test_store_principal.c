@@ -212,7 +212,7 @@ test_migrate_v1(void)
     struct store *st = open_file("v1.db");
     if (!st)
         return;
-    CHECK(user_version(path) == 2, "migrated to version 2");
+    CHECK(user_version(path) == 3, "migrated to version 3 (through 2)");
     struct store_job out;
     bool found = false, rep = false, con = false;
     CHECK(ops->get_job(st, "j-old", &out, &found, NULL) == CF_OK && found &&
@@ -234,8 +234,8 @@ test_migrate_v1(void)
               !rep && !strcmp(out.id, "j-new"),
           "and is not alice's");
     ops->close_store(st);
-    st = open_file("v1.db"); /* version 2 opens as it is */
-    CHECK(user_version(path) == 2, "still version 2");
+    st = open_file("v1.db"); /* the current version opens as it is */
+    CHECK(user_version(path) == 3, "still version 3");
     int n = 0;
     bool more = false;
     struct store_job page[4];
