@@ -830,7 +830,8 @@ scenario_restart(void)
 }
 
 /* kill -9 while variants run; the restart (short leases) reclaims them:
- * every variant has one result, equal to an undisturbed run's. */
+ * every variant has one result, equal to an undisturbed run's, and a
+ * result the store showed before the kill (group commit) survived it. */
 static unsigned
 scenario_kill9(void)
 {
@@ -868,6 +869,10 @@ scenario_kill9(void)
             break;
         h_sleep_ms(10);
     }
+    /* what the store acknowledged before the kill: rows read succeeded */
+    char acked[NJ][NV + 1];
+    for (int j = 0; j < NJ; j++)
+        row_states(ids[j], acked[j], sizeof acked[j]);
     hd_signal(D, SIGKILL);
     int rc = hd_wait(D, 10000);
     STEP(f, 2, rc == 128 + SIGKILL && running >= 1 && done < NJ * NV,
@@ -895,6 +900,22 @@ scenario_kill9(void)
     STEP(f, 7, s == NJ * NV && variants_in("running") == 0 &&
                    variants_in("queued") == 0 && variants_in("failed") == 0,
          "store: %d succeeded of %d", s, NJ * NV);
+    /* durable acknowledgement: a variant that read succeeded before the
+     * kill -9 kept its result and was not run again after the restart */
+    int n_acked = 0, rerun = 0;
+    for (int j = 0; j < NJ; j++)
+        for (int k = 0; acked[j][k]; k++) {
+            if (acked[j][k] != 's')
+                continue;
+            n_acked++;
+            char needle[256];
+            snprintf(needle, sizeof needle, "variant job=%s variant=%d ",
+                     ids[j], k);
+            rerun += hd_log_contains(D, needle) ? 1 : 0;
+        }
+    STEP(f, 10, n_acked >= 2 && rerun == 0,
+         "%d variants read succeeded before the kill; %d of them ran again",
+         n_acked, rerun);
     rc = hd_stop(D, SIGTERM, 20000);
     STEP(f, 8, rc == 0 && hd_sanitizer_reports(D) == 0, "exit %d", rc);
     if (f)
