@@ -44,13 +44,15 @@
 #define JOBS_COMMIT_WINDOW_MS 3
 /* Results waiting for the writer before workers wait for room. */
 #define JOBS_PENDING_MAX 512
-/* The cache holds up to JOBS_AHEAD claims per job worker (at most
- * JOBS_CACHE_MAX): a worker that finds it empty fills it in one claim
- * transaction, and the writer tops it up after each commit, so workers
- * seldom wait for a claim behind a commit. Few, so that a study spreads
- * over every daemon sharing a store and a job still waiting for a worker
- * is not claimed (it would read running). */
-#define JOBS_AHEAD 2
+/* The claim cache. A worker that finds it empty claims one variant per
+ * job worker in one transaction (any job: a worker is free). After each
+ * commit the writer tops it up to JOBS_AHEAD claims per job worker (at
+ * most JOBS_CACHE_MAX), from jobs already running only, so that a job
+ * waiting behind others is not claimed ahead (it would read running
+ * with no variant running), and workers seldom wait for a claim behind
+ * a commit. Few, so that a study spreads over every daemon sharing a
+ * store. */
+#define JOBS_AHEAD 8
 #define JOBS_CACHE_MAX 64
 /* Retry pause of a failed commit: doubles from the first to the cap. */
 #define JOBS_RETRY_FIRST_MS 10
@@ -86,7 +88,8 @@ struct jobs {
     pthread_mutex_t claim_lock;    /* guards the cache below */
     struct store_claim cache[JOBS_CACHE_MAX]; /* claimed, not started */
     int cache_next, cache_n;       /* next to hand out, filled */
-    int cache_want;                /* fill level: JOBS_AHEAD per job
+    int workers;                   /* job workers */
+    int cache_want;                /* top-up level: JOBS_AHEAD per job
                                     * worker, 1..JOBS_CACHE_MAX */
     bool no_claims;                /* jobs_flush: the writer stops topping
                                     * up (claim_lock) */
@@ -238,7 +241,7 @@ run_claim(struct server *srv, const struct store_claim *c)
 /* Claims up to want variants into the cache after its live entries
  * (claim_lock held). */
 static void
-refill_locked(struct server *srv, int want)
+refill_locked(struct server *srv, int want, bool started_only)
 {
     struct jobs *jb = srv->jobs;
     int live = jb->cache_n - jb->cache_next;
@@ -258,8 +261,8 @@ refill_locked(struct server *srv, int want)
     cf_error_init(&err);
     int n = 0;
     if (srv->ops->claim_batch(srv->store, srv->owner, server_wall_ms(),
-                              srv->cfg.lease_ms, want, jb->cache + live, &n,
-                              &err) != CF_OK) {
+                              srv->cfg.lease_ms, want, started_only,
+                              jb->cache + live, &n, &err) != CF_OK) {
         atomic_store(&srv->store_failed, true);
         struct log_field f = log_str("message", err.msg);
         log_write(&srv->log, LOG_ERROR, "store_claim_failed", 1, &f);
@@ -278,7 +281,7 @@ next_claim(struct server *srv, struct store_claim *out)
     bool got = false;
     pthread_mutex_lock(&jb->claim_lock);
     if (jb->cache_next == jb->cache_n)
-        refill_locked(srv, jb->cache_want);
+        refill_locked(srv, jb->workers, false);
     if (jb->cache_next < jb->cache_n) {
         *out = jb->cache[jb->cache_next];
         store_claim_init(&jb->cache[jb->cache_next]);
@@ -297,7 +300,7 @@ top_up(struct server *srv)
     struct jobs *jb = srv->jobs;
     pthread_mutex_lock(&jb->claim_lock);
     if (!jb->no_claims && jb->cache_n - jb->cache_next < jb->cache_want)
-        refill_locked(srv, jb->cache_want);
+        refill_locked(srv, jb->cache_want, true);
     pthread_mutex_unlock(&jb->claim_lock);
 }
 
@@ -437,6 +440,9 @@ jobs_create(struct server *srv, struct cf_error *err)
     jb->srv = srv;
     int workers = srv->cfg.job_workers ? srv->cfg.job_workers
                                        : srv->cfg.workers;
+    jb->workers = workers < 1 ? 1 : workers;
+    if (jb->workers > JOBS_CACHE_MAX)
+        jb->workers = JOBS_CACHE_MAX;
     jb->cache_want = workers * JOBS_AHEAD;
     if (jb->cache_want < 1)
         jb->cache_want = 1;

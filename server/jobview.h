@@ -24,7 +24,9 @@ enum cf_status jobview_list_doc(const struct store_job *jobs, int count,
                                 bool more, char **out, size_t *len,
                                 struct cf_error *err) CF_WARN_UNUSED;
 
-/* The result table of job j, reading every variant from the store. */
+/* The result table of job j, reading every variant from the store in
+ * one query (each_variant; the store's lock is held while the rows are
+ * written). */
 enum cf_status jobview_result_doc(const struct store_ops *ops,
                                   struct store *st,
                                   const struct store_job *j, char **out,

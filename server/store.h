@@ -215,12 +215,13 @@ struct store_ops {
 
     /* claim_next for up to max (1..STORE_CLAIM_BATCH_MAX) variants in one
      * transaction, in claim order, into out[0..*n-1] (each initialized
-     * here; the caller clears every one). *n is 0 when nothing is
-     * queued. */
+     * here; the caller clears every one). With started_only, only
+     * variants of jobs already running (claiming ahead never starts a
+     * job). *n is 0 when nothing is queued. */
     enum cf_status (*claim_batch)(struct store *st, const char *owner,
                                   int64_t now_ms, int64_t lease_ms, int max,
-                                  struct store_claim *out, int *n,
-                                  struct cf_error *err);
+                                  bool started_only, struct store_claim *out,
+                                  int *n, struct cf_error *err);
 
     /* Extends every lease held by owner to now + lease_ms. */
     enum cf_status (*renew_leases)(struct store *st, const char *owner,

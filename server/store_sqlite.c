@@ -131,7 +131,8 @@ enum stmt_id {
     S_CLAIM_VARIANT, S_CLAIM_JOB, S_RENEW, S_FINISH, S_JOB_TALLY,
     S_CANCEL_VARIANTS, S_CANCEL_JOB, S_VARIANT_GET, S_REQUEUE, S_GIVEUP_PICK,
     S_RELEASE, S_PURGE, S_COUNT_JOBS, S_COUNT_VARIANTS, S_COUNT_QUEUED,
-    S_EACH_VARIANT, S_SYNC_NORMAL, S_SYNC_FULL, STMT_COUNT
+    S_EACH_VARIANT, S_SYNC_NORMAL, S_SYNC_FULL, S_CLAIM_PICK_STARTED,
+    STMT_COUNT
 };
 
 /* One prepared statement: its text and what it does (for messages). */
@@ -256,6 +257,13 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
                         "read variants"},
     [S_SYNC_NORMAL] = {"PRAGMA synchronous = NORMAL", "relax sync"},
     [S_SYNC_FULL] = {"PRAGMA synchronous = FULL", "restore sync"},
+    [S_CLAIM_PICK_STARTED] = {"SELECT v.job_id, v.k, v.attempts, v.recipe,"
+                              " j.airfoil FROM variants AS v"
+                              " JOIN jobs AS j ON j.id = v.job_id"
+                              " WHERE v.state = 0 AND j.state = 1"
+                              " ORDER BY v.job_created_ms, v.job_id, v.k"
+                              " LIMIT ?1",
+                              "pick a queued variant of a running job"},
 };
 
 struct store {
@@ -869,10 +877,11 @@ sq_list_jobs(struct store *st, const char *principal, const char *cursor,
  * writes the table while another still walks it. */
 static enum cf_status
 claim_locked(struct store *st, const char *owner, int64_t now_ms,
-             int64_t lease_ms, int max, struct store_claim *out, int *n,
-             struct cf_error *err)
+             int64_t lease_ms, int max, bool started_only,
+             struct store_claim *out, int *n, struct cf_error *err)
 {
-    struct query q = q_start(st, S_CLAIM_PICK);
+    struct query q =
+        q_start(st, started_only ? S_CLAIM_PICK_STARTED : S_CLAIM_PICK);
     enum cf_status rc = CF_OK;
     bool row = true;
 
@@ -920,8 +929,8 @@ claim_locked(struct store *st, const char *owner, int64_t now_ms,
  * is written by a full commit, which syncs the claims before it. */
 static enum cf_status
 sq_claim_batch(struct store *st, const char *owner, int64_t now_ms,
-               int64_t lease_ms, int max, struct store_claim *out, int *n,
-               struct cf_error *err)
+               int64_t lease_ms, int max, bool started_only,
+               struct store_claim *out, int *n, struct cf_error *err)
 {
     enum cf_status rc;
 
@@ -944,8 +953,8 @@ sq_claim_batch(struct store *st, const char *owner, int64_t now_ms,
         rc = tx_begin(st, err);
     if (rc == CF_OK)
         rc = tx_end(st,
-                    claim_locked(st, owner, now_ms, lease_ms, max, out, n,
-                                 err),
+                    claim_locked(st, owner, now_ms, lease_ms, max,
+                                 started_only, out, n, err),
                     err);
     q = q_start(st, S_SYNC_FULL);
     enum cf_status back = q_exec(&q, rc == CF_OK ? err : NULL);
@@ -973,7 +982,7 @@ sq_claim_next(struct store *st, const char *owner, int64_t now_ms,
         return CF_ERROR(err, CF_EINVAL, "claim_next: missing argument");
     }
     enum cf_status rc =
-        sq_claim_batch(st, owner, now_ms, lease_ms, 1, out, &n, err);
+        sq_claim_batch(st, owner, now_ms, lease_ms, 1, false, out, &n, err);
     *claimed = rc == CF_OK && n == 1;
     return rc;
 }

@@ -94,7 +94,8 @@ test_claim_batch(void)
     int n = -1;
     struct cf_error err;
     cf_error_init(&err);
-    CHECK(ops->claim_batch(st, "w1", T0 + 10, LEASE, 8, c, &n, &err) == CF_OK &&
+    CHECK(ops->claim_batch(st, "w1", T0 + 10, LEASE, 8, false, c, &n, &err) ==
+                  CF_OK &&
               n == 8,
           "8 claimed in one call (%d): %s", n, err.msg);
     bool order = n == 8;
@@ -121,21 +122,60 @@ test_claim_batch(void)
               cnt.variants[STORE_VARIANT_RUNNING] == 8 &&
               cnt.variants[STORE_VARIANT_QUEUED] == NV + 5 - 8,
           "8 running, the rest queued");
-    CHECK(ops->claim_batch(st, "w1", T0, LEASE, 0, c, &n, NULL) == CF_EINVAL &&
+    CHECK(ops->claim_batch(st, "w1", T0, LEASE, 0, false, c, &n, NULL) ==
+                  CF_EINVAL &&
               n == 0,
           "max 0 refused");
-    CHECK(ops->claim_batch(st, "w1", T0, LEASE, STORE_CLAIM_BATCH_MAX + 1, c,
-                           &n, NULL) == CF_EINVAL,
+    CHECK(ops->claim_batch(st, "w1", T0, LEASE, STORE_CLAIM_BATCH_MAX + 1,
+                           false, c, &n, NULL) == CF_EINVAL,
           "max past the limit refused");
-    CHECK(ops->claim_batch(st, "w2", T0 + 20, LEASE, STORE_CLAIM_BATCH_MAX, c,
-                           &n, NULL) == CF_OK &&
+    CHECK(ops->claim_batch(st, "w2", T0 + 20, LEASE, STORE_CLAIM_BATCH_MAX,
+                           false, c, &n, NULL) == CF_OK &&
               n == NV + 5 - 8,
           "the rest in one call (%d)", n);
     for (int i = 0; i < n; i++)
         store_claim_clear(&c[i]);
-    CHECK(ops->claim_batch(st, "w2", T0 + 30, LEASE, 4, c, &n, NULL) == CF_OK &&
+    CHECK(ops->claim_batch(st, "w2", T0 + 30, LEASE, 4, false, c, &n, NULL) ==
+                  CF_OK &&
               n == 0,
           "nothing left: 0");
+    ops->close_store(st);
+}
+
+/* Claiming ahead (started_only) takes variants of running jobs only. */
+static void
+test_claim_started_only(void)
+{
+    char path[160], x[STORE_ID_SIZE], y[STORE_ID_SIZE];
+    struct store *st = open_file("ahead.db", path, sizeof path);
+    if (!st)
+        return;
+    make_id(x, 4);
+    make_id(y, 5);
+    put(st, x, 3, T0);
+    put(st, y, 3, T0 + 1);
+    struct store_claim c[8];
+    int n = -1;
+    CHECK(ops->claim_batch(st, "w1", T0 + 5, LEASE, 8, true, c, &n, NULL) ==
+                  CF_OK &&
+              n == 0,
+          "no job running: nothing claimed ahead (%d)", n);
+    CHECK(ops->claim_batch(st, "w1", T0 + 6, LEASE, 1, false, c, &n, NULL) ==
+                  CF_OK &&
+              n == 1 && !strcmp(c[0].job_id, x),
+          "a plain claim starts the older job");
+    store_claim_clear(&c[0]);
+    CHECK(ops->claim_batch(st, "w1", T0 + 7, LEASE, 8, true, c, &n, NULL) ==
+                  CF_OK &&
+              n == 2 && !strcmp(c[0].job_id, x) && !strcmp(c[1].job_id, x),
+          "ahead: the running job's other 2 only (%d)", n);
+    for (int i = 0; i < n; i++)
+        store_claim_clear(&c[i]);
+    struct store_job jy;
+    bool found = false;
+    CHECK(ops->get_job(st, y, &jy, &found, NULL) == CF_OK && found &&
+              jy.state == STORE_JOB_QUEUED && jy.started_ms == 0,
+          "the job behind it is still queued");
     ops->close_store(st);
 }
 
@@ -175,7 +215,8 @@ test_finish_batch_and_walk(void)
     put(st, id, 6, T0);
     struct store_claim c[STORE_CLAIM_BATCH_MAX];
     int n = 0;
-    CHECK(ops->claim_batch(st, "w1", T0, LEASE, 6, c, &n, NULL) == CF_OK &&
+    CHECK(ops->claim_batch(st, "w1", T0, LEASE, 6, false, c, &n, NULL) ==
+                  CF_OK &&
               n == 6,
           "claim 6");
     for (int i = 0; i < n; i++)
@@ -339,10 +380,11 @@ test_bad_batches(void)
 static void
 remove_tmp(void)
 {
-    static const char *const names[] = {"claim.db", "finish.db", "bad.db"};
+    static const char *const names[] = {"claim.db", "finish.db", "bad.db",
+                                        "ahead.db"};
     static const char *const tails[] = {"", "-wal", "-shm"};
     char path[200];
-    for (size_t k = 0; k < 3; k++)
+    for (size_t k = 0; k < 4; k++)
         for (size_t t = 0; t < 3; t++) {
             snprintf(path, sizeof path, "%s/%s%s", tmpdir, names[k], tails[t]);
             unlink(path);
@@ -366,6 +408,7 @@ main(void)
         param_ptr[k] = "{}";
     }
     test_claim_batch();
+    test_claim_started_only();
     test_finish_batch_and_walk();
     test_bad_batches();
     remove_tmp();
