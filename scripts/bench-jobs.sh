@@ -15,7 +15,10 @@
 # Printed: the bench-jobs lines of every run, then per delay
 #   bench-jobs-summary fsync_delay_ms=D job_variants_per_s=... (median)
 #       sync_variants_per_s=... ratio=... want=0.80 met=yes|no
-#       result_ms=... syncs_per_variant=...
+#       result_ms=... job_cpu_ms=... sync_cpu_ms=... syncs_per_variant=...
+# (job_cpu_ms, sync_cpu_ms: CPU time of the daemon, all threads, per
+# variant, read from /proc around each run; less disturbed by other load
+# on the machine than the rates)
 #   bench-jobs-storage bytes_per_variant_plain=... bytes_per_variant=...
 #       file_bytes_per_variant=...
 # (plain: the documents as text, what schema version 2 stored; stored:
@@ -37,6 +40,9 @@ pid=
 cleanup() { [ -z "$pid" ] || kill "$pid" 2>/dev/null || true; }
 trap cleanup EXIT
 
+# CPU time (utime + stime, clock ticks) of a process, from /proc.
+cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }
+tck=$(getconf CLK_TCK)
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p"; }
 
@@ -61,7 +67,11 @@ for d in $delays; do
     for r in $(seq "$rounds"); do
         if [ $((r % 2)) = 1 ]; then order="job sync"; else order="sync job"; fi
         for m in $order; do
-            "$build/bench-jobs" "$url" "$airfoil" "$m" 2 |
+            c0=$(cpu_ticks "$pid")
+            line=$("$build/bench-jobs" "$url" "$airfoil" "$m" 2)
+            c1=$(cpu_ticks "$pid")
+            cpu=$(awk -v a="$c0" -v b="$c1" -v t="$tck" 'BEGIN {printf "%.2f", (b - a) * 1000 / t / 1000}')
+            echo "$line daemon_cpu_ms_per_variant=$cpu" |
                 sed "s/^bench-jobs /bench-jobs fsync_delay_ms=$d round=$r /" | tee -a "$out"
         done
     done
@@ -72,13 +82,16 @@ for d in $delays; do
     job=$(grep mode=job "$out" | field variants_per_s | median)
     sync=$(grep mode=sync "$out" | field variants_per_s | median)
     res=$(grep mode=job "$out" | field result_ms_median | median)
+    jcpu=$(grep mode=job "$out" | field daemon_cpu_ms_per_variant | median)
+    scpu=$(grep mode=sync "$out" | field daemon_cpu_ms_per_variant | median)
     ratio=$(awk -v a="$job" -v b="$sync" 'BEGIN {printf "%.2f", a / b}')
     met=$(awk -v r="$ratio" 'BEGIN {print (r >= 0.8) ? "yes" : "no"}')
     spv=
     [ -z "$syncs" ] || spv=$(awk -v s="$syncs" -v n="$rounds" 'BEGIN {printf "%.3f", s / (2000 * n)}')
     echo "bench-jobs-summary fsync_delay_ms=$d job_variants_per_s=$job" \
         "sync_variants_per_s=$sync ratio=$ratio want=0.80 met=$met" \
-        "result_ms=$res${spv:+ syncs_per_variant=$spv}"
+        "result_ms=$res job_cpu_ms=$jcpu sync_cpu_ms=$scpu" \
+        "${spv:+ syncs_per_variant=$spv}"
     python3 - "$db" <<'PY'
 import os, sqlite3, sys
 path = sys.argv[1]
