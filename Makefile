@@ -235,6 +235,17 @@ $(BUILD)/libfsync-delay.so: bench/fsync_delay.c
 	@mkdir -p $(dir $@)
 	$(CC) -O2 -Wall -Wextra -Werror -fPIC -shared $< -ldl -o $@
 
+# Three daemons on one job store behind nginx, as plain processes, with a
+# kill -9, a SIGSTOP past the lease and 1000 jobs (tests/cluster/).
+.PHONY: cluster-test
+cluster-test: deps-cluster
+	@$(MAKE) --no-print-directory $(PARALLEL) $(BUILD)/cfacsd
+	@python3 tests/cluster/cluster.py $(BUILD)
+
+.PHONY: deps-cluster
+deps-cluster:
+	@bash scripts/deps.sh cluster
+
 # AddressSanitizer + UndefinedBehaviorSanitizer build of everything, in its
 # own folder, running the same test suite.
 asan: deps-test

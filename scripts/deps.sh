@@ -7,6 +7,7 @@
 #         make certificates and probe protocol versions with it) and
 #         Node.js with npm for the OpenAPI check              - make test
 #   dev   the formatter (clang-format)                      - make format
+#   cluster  nginx and python3 for the multi-daemon test     - make cluster-test
 #   all   every group                                       - .ci/run
 # Usage: scripts/deps.sh [GROUP]... (default: all). Called by the make
 # targets that need them and by .ci/run. It only calls apt-get when a
@@ -31,6 +32,10 @@ test_packages=(
 dev_packages=(
     clang-format
 )
+cluster_packages=(
+    nginx
+    python3
+)
 
 want=()
 node=false
@@ -40,12 +45,14 @@ for group in "$@"; do
     run) want+=("${run_packages[@]}") ;;
     test) want+=("${run_packages[@]}" "${test_packages[@]}"); node=true ;;
     dev) want+=("${dev_packages[@]}") ;;
+    cluster) want+=("${run_packages[@]}" "${cluster_packages[@]}") ;;
     all)
-        want+=("${run_packages[@]}" "${test_packages[@]}" "${dev_packages[@]}")
+        want+=("${run_packages[@]}" "${test_packages[@]}" "${dev_packages[@]}"
+            "${cluster_packages[@]}")
         node=true
         ;;
     *)
-        echo "deps: unknown group '$group' (run, test, dev or all)" >&2
+        echo "deps: unknown group '$group' (run, test, dev, cluster or all)" >&2
         exit 2
         ;;
     esac
