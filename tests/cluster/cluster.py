@@ -231,14 +231,15 @@ def run(work):
     for t in threads:
         t.start()
 
-    # kill -9 of daemon 0 once a fifth of the variants are done
+    # kill -9 of daemon 1 (index 0) once a fifth of the variants are done
     end = time.time() + 120
     while time.time() < end and store_count(db, "SELECT count(*) FROM variants"
                                             " WHERE state = 2") < total // 5:
         time.sleep(0.05)
     daemons[0][0].kill()
     daemons[0][0].wait()
-    # SIGSTOP of daemon 1 for twice the lease, while it holds leases
+    # SIGSTOP of daemon 2 (index 1) for twice the lease, while it holds
+    # leases
     held_sql = ("SELECT count(*) FROM variants WHERE state = 1"
                 " AND lease_owner = '%s'" % owners[1])
     end = time.time() + 20
@@ -310,12 +311,12 @@ def run(work):
           " (%d); %d committed results unlogged (the kill -9)"
           % (stored, total, twice, total - len(written)))
     check(held == 0 or refused_late > 0,
-          "daemon 1 held %d leases at SIGSTOP; %d late results refused"
+          "daemon 2 held %d leases at SIGSTOP; %d late results refused"
           % (held, refused_late))
     check(all(n > 0 for n in per_daemon[1:]),
           "work spread over the daemons that lived")
     print("cluster: %d jobs (%d variants); results written per daemon: %s"
-          " (daemon 0 killed -9 at a fifth, daemon 1 stopped %.1f s holding %d"
+          " (daemon 1 killed -9 at a fifth, daemon 2 stopped %.1f s holding %d"
           " leases, %d late results refused)"
           % (JOBS, total, " / ".join(str(n) for n in per_daemon),
              2 * LEASE_MS / 1000 + 0.5, held, refused_late), flush=True)
