@@ -242,6 +242,17 @@ cluster-test: deps-cluster
 	@$(MAKE) --no-print-directory $(PARALLEL) $(BUILD)/cfacsd
 	@python3 tests/cluster/cluster.py $(BUILD)
 
+# The images of docker/Dockerfile and the stack of docker/compose.yaml,
+# built and run for real with a study through nginx, then torn down
+# (scripts/docker-test.sh; root, Debian's docker.io and docker-compose).
+.PHONY: docker-test
+docker-test: deps-docker
+	@bash scripts/docker-test.sh $(BUILD)
+
+.PHONY: deps-docker
+deps-docker:
+	@bash scripts/deps.sh docker
+
 .PHONY: deps-cluster
 deps-cluster:
 	@bash scripts/deps.sh cluster

@@ -8,6 +8,7 @@
 #         Node.js with npm for the OpenAPI check              - make test
 #   dev   the formatter (clang-format)                      - make format
 #   cluster  nginx and python3 for the multi-daemon test     - make cluster-test
+#   docker   docker.io, docker-compose, debootstrap, curl     - make docker-test
 #   all   every group                                       - .ci/run
 # Usage: scripts/deps.sh [GROUP]... (default: all). Called by the make
 # targets that need them and by .ci/run. It only calls apt-get when a
@@ -36,6 +37,13 @@ cluster_packages=(
     nginx
     python3
 )
+docker_packages=(
+    docker.io
+    docker-compose
+    debootstrap
+    curl
+    python3
+)
 
 want=()
 node=false
@@ -46,13 +54,14 @@ for group in "$@"; do
     test) want+=("${run_packages[@]}" "${test_packages[@]}"); node=true ;;
     dev) want+=("${dev_packages[@]}") ;;
     cluster) want+=("${run_packages[@]}" "${cluster_packages[@]}") ;;
+    docker) want+=("${docker_packages[@]}") ;;
     all)
         want+=("${run_packages[@]}" "${test_packages[@]}" "${dev_packages[@]}"
             "${cluster_packages[@]}")
         node=true
         ;;
     *)
-        echo "deps: unknown group '$group' (run, test, dev, cluster or all)" >&2
+        echo "deps: unknown group '$group' (run, test, dev, cluster, docker or all)" >&2
         exit 2
         ;;
     esac
