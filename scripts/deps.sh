@@ -57,7 +57,7 @@ for group in "$@"; do
     docker) want+=("${docker_packages[@]}") ;;
     all)
         want+=("${run_packages[@]}" "${test_packages[@]}" "${dev_packages[@]}"
-            "${cluster_packages[@]}")
+            "${cluster_packages[@]}" "${docker_packages[@]}")
         node=true
         ;;
     *)
