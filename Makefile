@@ -300,4 +300,6 @@ $(TEST_STRESS_BIN): $(BUILD)/tests/stress/%: $(BUILD)/tests/stress/%.o $(STRESS_
 stress: all
 	@$(BUILD)/cfacs-stress $(STRESS_ARGS)
 
--include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
+# (build/docker-test holds dockerd's state: images with folders such as
+# rc2.d, which are not dependency files)
+-include $(shell find $(BUILD) -path $(BUILD)/docker-test -prune -o -name '*.d' -type f -print 2>/dev/null)

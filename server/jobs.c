@@ -337,7 +337,8 @@ commit_batch(struct jobs *jb, struct jobs_done *batch,
                                        batch[i].error,
                                        batch[i].packed,
                                        batch[i].packed_len,
-                                       batch[i].document_len};
+                                       batch[i].document_len,
+                                       batch[i].attempt};
     int pause = JOBS_RETRY_FIRST_MS;
     for (;;) {
         struct cf_error err;

@@ -129,6 +129,11 @@ struct store_finish {
                                   * caller's thread pays for it) */
     size_t packed_len;   /* its bytes */
     size_t document_len; /* the document's bytes (with packed) */
+    int attempt;         /* fencing token: the claim's attempt number; a
+                          * result of an older claim of the variant (its
+                          * lease expired and it was claimed again, even
+                          * by the same owner) is refused. 0 = not
+                          * checked (finish_variant) */
 };
 
 /* Called by each_variant once per variant in index order with the
@@ -242,7 +247,8 @@ struct store_ops {
 
     /* finish_variant for n (1..STORE_FINISH_BATCH_MAX) variants in one
      * durable transaction: written[i] tells whether items[i] was written
-     * (same rule as finish_variant). On failure nothing is written. */
+     * (same rule as finish_variant, and the attempt must match when
+     * given). On failure nothing is written. */
     enum cf_status (*finish_batch)(struct store *st,
                                    const struct store_finish *items, int n,
                                    int64_t now_ms, bool *written,

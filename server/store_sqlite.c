@@ -207,7 +207,8 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
                   " document = NULL, document_z = ?6, document_len = ?8,"
                   " error = ?7, lease_owner = NULL,"
                   " lease_expires_ms = 0 WHERE job_id = ?1 AND k = ?2"
-                  " AND state = 1 AND lease_owner = ?3",
+                  " AND state = 1 AND lease_owner = ?3"
+                  " AND (?9 = 0 OR attempts = ?9)",
                   "finish variant"},
     [S_JOB_TALLY] = {"UPDATE jobs SET done = done + 1,"
                      " succeeded = succeeded + ?2, failed = failed + 1 - ?2,"
@@ -1045,6 +1046,7 @@ finish_locked(struct store *st, const struct packed_finish *p, int64_t now_ms,
     q.next++;
     q_text(&q, f->succeeded ? NULL : f->error);
     q_int(&q, (int64_t)p->len);
+    q_int(&q, f->attempt > 0 ? f->attempt : 0);
     rc = q_exec(&q, err);
     if (rc != CF_OK || q.changes == 0)
         return rc;
@@ -1130,7 +1132,7 @@ sq_finish_variant(struct store *st, const char *job_id, int variant,
     if (!written)
         return CF_ERROR(err, CF_EINVAL, "finish_variant: bad argument");
     struct store_finish f = {job_id, variant,  owner, succeeded, summary,
-                             document, error, NULL,  0,         0};
+                             document, error, NULL,  0,         0, 0};
     return sq_finish_batch(st, &f, 1, now_ms, written, err);
 }
 
@@ -1312,7 +1314,7 @@ give_up_one(struct store *st, int64_t now_ms, bool *any, struct cf_error *err)
     if (rc != CF_OK || !*any)
         return rc;
     struct store_finish fin = {job_id, variant, owner, false, NULL,
-                               NULL,   problem, NULL,  0,     0};
+                               NULL,   problem, NULL,  0,     0, 0};
     struct packed_finish pf = {&fin, NULL, 0, 0};
     rc = finish_locked(st, &pf, now_ms, &written, err);
     if (rc == CF_OK && !written)

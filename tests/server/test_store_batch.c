@@ -351,6 +351,58 @@ test_finish_batch_and_walk(void)
         free(docs[k]);
 }
 
+/* The fencing token: a result of an older claim of the variant is
+ * refused even from the same owner. */
+static void
+test_fencing(void)
+{
+    char path[160], id[STORE_ID_SIZE];
+    struct store *st = open_file("fence.db", path, sizeof path);
+    if (!st)
+        return;
+    make_id(id, 6);
+    put(st, id, 1, T0);
+    struct store_claim c[1];
+    int n = 0, reclaimed = 0;
+    CHECK(ops->claim_batch(st, "w1", T0, 1000, 1, false, c, &n, NULL) ==
+                  CF_OK &&
+              n == 1 && c[0].attempt == 1,
+          "first claim, attempt 1");
+    store_claim_clear(&c[0]);
+    CHECK(ops->reclaim_expired(st, T0 + 2000, &reclaimed, NULL) == CF_OK &&
+              reclaimed == 1,
+          "the lease expires and the variant is queued again");
+    CHECK(ops->claim_batch(st, "w1", T0 + 2001, 1000, 1, false, c, &n, NULL) ==
+                  CF_OK &&
+              n == 1 && c[0].attempt == 2,
+          "the same owner claims it again, attempt 2");
+    store_claim_clear(&c[0]);
+    struct store_finish f = {.job_id = id,
+                             .variant = 0,
+                             .owner = "w1",
+                             .succeeded = true,
+                             .summary = "{}",
+                             .document = "{\"late\":1}",
+                             .attempt = 1};
+    bool written = true;
+    CHECK(ops->finish_batch(st, &f, 1, T0 + 2002, &written, NULL) == CF_OK &&
+              !written,
+          "the result of attempt 1 is refused");
+    f.attempt = 2;
+    f.document = "{\"current\":1}";
+    CHECK(ops->finish_batch(st, &f, 1, T0 + 2003, &written, NULL) == CF_OK &&
+              written,
+          "the result of attempt 2 is written");
+    struct store_variant v;
+    store_variant_init(&v);
+    bool found = false;
+    CHECK(ops->get_variant(st, id, 0, true, &v, &found, NULL) == CF_OK &&
+              v.document && !strcmp(v.document, "{\"current\":1}"),
+          "the stored result is attempt 2's");
+    store_variant_clear(&v);
+    ops->close_store(st);
+}
+
 static void
 test_bad_batches(void)
 {
@@ -381,10 +433,10 @@ static void
 remove_tmp(void)
 {
     static const char *const names[] = {"claim.db", "finish.db", "bad.db",
-                                        "ahead.db"};
+                                        "ahead.db", "fence.db"};
     static const char *const tails[] = {"", "-wal", "-shm"};
     char path[200];
-    for (size_t k = 0; k < 4; k++)
+    for (size_t k = 0; k < 5; k++)
         for (size_t t = 0; t < 3; t++) {
             snprintf(path, sizeof path, "%s/%s%s", tmpdir, names[k], tails[t]);
             unlink(path);
@@ -409,6 +461,7 @@ main(void)
     }
     test_claim_batch();
     test_claim_started_only();
+    test_fencing();
     test_finish_batch_and_walk();
     test_bad_batches();
     remove_tmp();
