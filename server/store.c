@@ -12,6 +12,8 @@
 #define STORE_DEFAULT_BUSY_TIMEOUT_MS 5000
 #define STORE_DEFAULT_MAX_ATTEMPTS 3
 #define STORE_DEFAULT_RETENTION_MS ((int64_t)7 * 24 * 3600 * 1000)
+#define STORE_DEFAULT_RETRY_BASE_MS 1000
+#define STORE_DEFAULT_RETRY_CAP_MS 30000
 
 /* Names shared by jobs and variants: both enums use the same words for the
  * same numbers (checked below), so one table serves both. */
@@ -40,6 +42,8 @@ store_settings_default(struct store_settings *s)
     s->busy_timeout_ms = STORE_DEFAULT_BUSY_TIMEOUT_MS;
     s->max_attempts = STORE_DEFAULT_MAX_ATTEMPTS;
     s->retention_ms = STORE_DEFAULT_RETENTION_MS;
+    s->retry_base_ms = STORE_DEFAULT_RETRY_BASE_MS;
+    s->retry_cap_ms = STORE_DEFAULT_RETRY_CAP_MS;
 }
 
 void

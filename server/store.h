@@ -159,6 +159,10 @@ struct store_settings {
     int busy_timeout_ms; /* wait on a locked database (default 5000) */
     int max_attempts;    /* claims before a variant is failed (default 3) */
     int64_t retention_ms; /* keep finished jobs this long (default 7 d) */
+    int64_t retry_base_ms; /* a variant queued again after its lease
+                            * expired waits this long before the next
+                            * claim, doubled per attempt (default 1 s) */
+    int64_t retry_cap_ms;  /* ... up to this (default 30 s) */
 };
 
 struct store; /* opaque; one per daemon, shared by all threads */
@@ -277,8 +281,10 @@ struct store_ops {
                                    store_variant_fn fn, void *ctx,
                                    bool *found, struct cf_error *err);
 
-    /* Running variants whose lease ended before now go back to queued, or
-     * to failed (error: "gave up after N attempts") once attempts reached
+    /* Running variants whose lease ended before now go back to queued
+     * (claimable again after the capped backoff of the settings:
+     * retry_base_ms x 2^(attempts - 1), at most retry_cap_ms), or to
+     * failed (error: "gave up after N attempts") once attempts reached
      * max_attempts. *reclaimed counts them. */
     enum cf_status (*reclaim_expired)(struct store *st, int64_t now_ms,
                                       int *reclaimed, struct cf_error *err);

@@ -100,11 +100,15 @@ static const char migrate_v2_sql[] =
 /*
  * Version 3: result documents are stored deflated (store_z.h) in
  * document_z with their length in document_len; document stays for rows
- * written before (read as they are) and is NULL for new ones.
+ * written before (read as they are) and is NULL for new ones. A variant
+ * queued again after its lease expired is not claimed before
+ * not_before_ms (the retry backoff).
  */
 static const char migrate_v3_sql[] =
     "ALTER TABLE variants ADD COLUMN document_z BLOB;"
     "ALTER TABLE variants ADD COLUMN document_len INTEGER NOT NULL"
+    " DEFAULT 0;"
+    "ALTER TABLE variants ADD COLUMN not_before_ms INTEGER NOT NULL"
     " DEFAULT 0;"
     "PRAGMA user_version = 3;";
 
@@ -188,6 +192,7 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
     [S_CLAIM_PICK] = {"SELECT v.job_id, v.k, v.attempts, v.recipe, j.airfoil"
                       " FROM variants AS v JOIN jobs AS j ON j.id = v.job_id"
                       " WHERE v.state = 0 AND j.state <> 4"
+                      " AND v.not_before_ms <= ?2"
                       " ORDER BY v.job_created_ms, v.job_id, v.k LIMIT ?1",
                       "pick a queued variant"},
     [S_CLAIM_VARIANT] = {"UPDATE variants SET state = 1,"
@@ -233,7 +238,9 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
                        " FROM variants WHERE job_id = ?1 AND k = ?2",
                        "read variant"},
     [S_REQUEUE] = {"UPDATE variants SET state = 0, lease_owner = NULL,"
-                   " lease_expires_ms = 0 WHERE state = 1"
+                   " lease_expires_ms = 0, not_before_ms = ?1 +"
+                   " min(?4, ?3 * (1 << min(max(attempts - 1, 0), 30)))"
+                   " WHERE state = 1"
                    " AND lease_expires_ms < ?1 AND attempts < ?2",
                    "requeue expired variants"},
     [S_GIVEUP_PICK] = {"SELECT job_id, k, attempts, lease_owner FROM variants"
@@ -262,6 +269,7 @@ static const struct stmt_def stmt_defs[STMT_COUNT] = {
                               " j.airfoil FROM variants AS v"
                               " JOIN jobs AS j ON j.id = v.job_id"
                               " WHERE v.state = 0 AND j.state = 1"
+                              " AND v.not_before_ms <= ?2"
                               " ORDER BY v.job_created_ms, v.job_id, v.k"
                               " LIMIT ?1",
                               "pick a queued variant of a running job"},
@@ -574,6 +582,9 @@ check_settings(const struct store_settings *s, struct cf_error *err)
                         s->max_attempts);
     if (s->retention_ms < 0)
         return CF_ERROR(err, CF_EINVAL, "retention_ms is negative");
+    if (s->retry_base_ms < 0 || s->retry_cap_ms < 0 ||
+        s->retry_cap_ms > (int64_t)86400000 * 365)
+        return CF_ERROR(err, CF_EINVAL, "retry backoff out of range");
     return CF_OK;
 }
 
@@ -887,6 +898,7 @@ claim_locked(struct store *st, const char *owner, int64_t now_ms,
     bool row = true;
 
     q_int(&q, max);
+    q_int(&q, now_ms);
     while (rc == CF_OK && *n < max) {
         rc = q_step(&q, &row, err);
         if (rc != CF_OK || !row)
@@ -1332,6 +1344,8 @@ reclaim_locked(struct store *st, int64_t now_ms, int *reclaimed,
 
     q_int(&q, now_ms);
     q_int(&q, st->set.max_attempts);
+    q_int(&q, st->set.retry_base_ms);
+    q_int(&q, st->set.retry_cap_ms);
     enum cf_status rc = q_exec(&q, err);
     if (rc == CF_OK)
         *reclaimed = q.changes;

@@ -372,10 +372,10 @@ test_fencing(void)
     CHECK(ops->reclaim_expired(st, T0 + 2000, &reclaimed, NULL) == CF_OK &&
               reclaimed == 1,
           "the lease expires and the variant is queued again");
-    CHECK(ops->claim_batch(st, "w1", T0 + 2001, 1000, 1, false, c, &n, NULL) ==
+    CHECK(ops->claim_batch(st, "w1", T0 + 3001, 1000, 1, false, c, &n, NULL) ==
                   CF_OK &&
               n == 1 && c[0].attempt == 2,
-          "the same owner claims it again, attempt 2");
+          "after the 1 s backoff the same owner claims it again, attempt 2");
     store_claim_clear(&c[0]);
     struct store_finish f = {.job_id = id,
                              .variant = 0,
@@ -400,6 +400,48 @@ test_fencing(void)
               v.document && !strcmp(v.document, "{\"current\":1}"),
           "the stored result is attempt 2's");
     store_variant_clear(&v);
+    ops->close_store(st);
+}
+
+/* A variant queued again after its lease expired waits out the capped
+ * backoff: 1 s, then 2 s, then the 3 s cap. */
+static void
+test_backoff(void)
+{
+    char path[160], id[STORE_ID_SIZE];
+    struct store_settings s;
+    store_settings_default(&s);
+    s.max_attempts = 10;
+    s.retry_base_ms = 1000;
+    s.retry_cap_ms = 3000;
+    struct store *st = NULL;
+    snprintf(path, sizeof path, "%s/backoff.db", tmpdir);
+    CHECK(ops->open_store(path, &s, &st, NULL) == CF_OK && st, "open");
+    if (!st)
+        return;
+    make_id(id, 7);
+    put(st, id, 1, T0);
+    static const int64_t wait_ms[] = {1000, 2000, 3000, 3000};
+    int64_t t = T0;
+    for (int a = 0; a < 4; a++) {
+        struct store_claim c[1];
+        int n = 0, reclaimed = 0;
+        CHECK(ops->claim_batch(st, "w1", t, 100, 1, false, c, &n, NULL) ==
+                      CF_OK &&
+                  n == 1 && c[0].attempt == a + 1,
+              "claim %d at +%lld ms", a + 1, (long long)(t - T0));
+        store_claim_clear(&c[0]);
+        t += 101;
+        CHECK(ops->reclaim_expired(st, t, &reclaimed, NULL) == CF_OK &&
+                  reclaimed == 1,
+              "lease %d expired", a + 1);
+        CHECK(ops->claim_batch(st, "w1", t + wait_ms[a] - 1, 100, 1, false, c,
+                               &n, NULL) == CF_OK &&
+                  n == 0,
+              "not claimable %lld ms after attempt %d",
+              (long long)wait_ms[a] - 1, a + 1);
+        t += wait_ms[a];
+    }
     ops->close_store(st);
 }
 
@@ -433,10 +475,10 @@ static void
 remove_tmp(void)
 {
     static const char *const names[] = {"claim.db", "finish.db", "bad.db",
-                                        "ahead.db", "fence.db"};
+                                        "ahead.db", "fence.db",  "backoff.db"};
     static const char *const tails[] = {"", "-wal", "-shm"};
     char path[200];
-    for (size_t k = 0; k < 5; k++)
+    for (size_t k = 0; k < 6; k++)
         for (size_t t = 0; t < 3; t++) {
             snprintf(path, sizeof path, "%s/%s%s", tmpdir, names[k], tails[t]);
             unlink(path);
@@ -462,6 +504,7 @@ main(void)
     test_claim_batch();
     test_claim_started_only();
     test_fencing();
+    test_backoff();
     test_finish_batch_and_walk();
     test_bad_batches();
     remove_tmp();
