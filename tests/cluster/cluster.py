@@ -20,7 +20,8 @@ lease, then SIGCONT. Then it waits for every job to end and checks:
     log after SIGCONT) when it held leases at the stop;
   - no variant was claimed more than the attempt limit (the store file);
   - the work was spread: both daemons that lived wrote results (the split,
-    with the killed one's, is printed).
+    with the killed one's, is printed);
+  - no sanitizer report in the daemons' logs (BUILD=build-asan).
 
 PostgreSQL is not used yet (that backend does not exist): the daemons
 share one SQLite file, which the store supports for processes on one
@@ -315,6 +316,11 @@ def run(work):
           % (held, refused_late))
     check(all(n > 0 for n in per_daemon[1:]),
           "work spread over the daemons that lived")
+    reports = sum(open(os.path.join(work, "d%d.log" % k), "rb").read()
+                  .count(marker) for k in range(N_DAEMONS)
+                  for marker in (b"ERROR: AddressSanitizer", b"runtime error:",
+                                 b"ERROR: LeakSanitizer"))
+    check(reports == 0, "%d sanitizer reports in the daemons' logs" % reports)
     print("cluster: %d jobs (%d variants); results written per daemon: %s"
           " (daemon 1 killed -9 at a fifth, daemon 2 stopped %.1f s holding %d"
           " leases, %d late results refused)"
