@@ -282,6 +282,12 @@ def run(work):
     check(max_att is not None and max_att <= MAX_ATTEMPTS,
           "attempts at most %d (max %s)" % (MAX_ATTEMPTS, max_att))
 
+    # the daemons stop (SIGTERM, drain), so their logs are complete
+    for p, _ in daemons[1:]:
+        p.terminate()
+    exits = [p.wait(60) for p, _ in daemons[1:]]
+    check(exits == [0, 0], "the daemons that lived exit 0 on SIGTERM %s" % exits)
+
     # exactly once, from the logs of all daemons
     written = {}
     per_daemon = [0] * N_DAEMONS
