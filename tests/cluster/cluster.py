@@ -17,7 +17,8 @@ lease, then SIGCONT. Then it waits for every job to end and checks:
   - every variant has its result in the store, and none was written twice
     (no job and variant with "written=yes" in two log lines of any daemon);
   - the stopped daemon's late results were refused ("written=no" in its
-    log after SIGCONT) when it held leases at the stop;
+    log after SIGCONT) when another daemon finished a variant it held at
+    the stop;
   - no variant was claimed more than the attempt limit (the store file);
   - the work was spread: both daemons that lived wrote results (the split,
     with the killed one's, is printed);
@@ -249,6 +250,11 @@ def run(work):
         os.kill(daemons[1][0].pid, signal.SIGSTOP)
         stopped_log = os.path.getsize(os.path.join(work, "d1.log"))
         held = store_count(db, held_sql)
+        c = sqlite3.connect("file:%s?mode=ro" % db, uri=True, timeout=10)
+        held_pairs = set(c.execute("SELECT job_id, k FROM variants WHERE"
+                                   " state = 1 AND lease_owner = ?",
+                                   (owners[1],)).fetchall())
+        c.close()
         if held > 0 or time.time() > end:
             break
         os.kill(daemons[1][0].pid, signal.SIGCONT)
@@ -290,6 +296,7 @@ def run(work):
 
     # exactly once, from the logs of all daemons
     written = {}
+    writer_of = {}
     per_daemon = [0] * N_DAEMONS
     refused_late = 0
     rx = re.compile(r" variant job=(\S+) variant=(\d+) attempt=\d+ outcome=\S+ written=(\S+)")
@@ -302,6 +309,7 @@ def run(work):
             if m.group(3) == "yes":
                 key = (m.group(1), int(m.group(2)))
                 written[key] = written.get(key, 0) + 1
+                writer_of[key] = k
                 per_daemon[k] += 1
         if k == 1:
             late = raw[stopped_log:].decode(errors="replace")
@@ -317,9 +325,14 @@ def run(work):
           "every variant has its result (%d of %d) and none was written twice"
           " (%d); %d committed results unlogged (the kill -9)"
           % (stored, total, twice, total - len(written)))
-    check(held == 0 or refused_late > 0,
-          "daemon 2 held %d leases at SIGSTOP; %d late results refused"
-          % (held, refused_late))
+    # a variant daemon 2 held at the stop and another daemon finished:
+    # daemon 2's result for it came late and must have been refused. (If
+    # daemon 2 was stopped inside a commit, it held the store's write lock
+    # and nobody could take its variants over: then none qualifies.)
+    taken = sum(1 for jk in held_pairs if writer_of.get(jk, 1) != 1)
+    check(taken == 0 or refused_late >= 1,
+          "daemon 2 held %d leases at SIGSTOP, %d finished by others; %d late"
+          " results refused" % (held, taken, refused_late))
     check(all(n > 0 for n in per_daemon[1:]),
           "work spread over the daemons that lived")
     reports = sum(open(os.path.join(work, "d%d.log" % k), "rb").read()
@@ -329,9 +342,9 @@ def run(work):
     check(reports == 0, "%d sanitizer reports in the daemons' logs" % reports)
     print("cluster: %d jobs (%d variants); results written per daemon: %s"
           " (daemon 1 killed -9 at a fifth, daemon 2 stopped %.1f s holding %d"
-          " leases, %d late results refused)"
+          " leases, %d taken over, %d late results refused)"
           % (JOBS, total, " / ".join(str(n) for n in per_daemon),
-             2 * LEASE_MS / 1000 + 0.5, held, refused_late), flush=True)
+             2 * LEASE_MS / 1000 + 0.5, held, taken, refused_late), flush=True)
 
 
 if __name__ == "__main__":
