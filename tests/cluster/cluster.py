@@ -152,11 +152,13 @@ def stop_nginx(work):
         pass
 
 
-def request(port, method, path, body=None):
+def request(port, method, path, body=None, key=None):
     data = json.dumps(body).encode() if body is not None else None
     rq = urllib.request.Request("http://127.0.0.1:%d%s" % (port, path), data=data,
                                 method=method)
     rq.add_header("Content-Type", "application/json")
+    if key:
+        rq.add_header("Idempotency-Key", key)
     try:
         with urllib.request.urlopen(rq, timeout=30) as r:
             return r.status, json.loads(r.read() or b"null")
@@ -178,8 +180,11 @@ def job_body(k, airfoil):
 
 def submit(port, airfoil, ids, first, step):
     for k in range(first, JOBS, step):
+        # a POST whose answer was lost (its daemon killed) is sent again
+        # under the same key: it then names the job it created
         for _ in range(20):
-            st, doc = request(port, "POST", "/v1/jobs", job_body(k, airfoil))
+            st, doc = request(port, "POST", "/v1/jobs", job_body(k, airfoil),
+                              "cluster-%d" % k)
             if st == 202:
                 ids[k] = doc["id"]
                 break
