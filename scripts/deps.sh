@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages cfacs needs, by purpose:
-#   run   the compiler and the six libraries of the daemon and the command
-#         line (LAPACK, BLAS, cJSON, libmicrohttpd, SQLite, GnuTLS for
+#   run   the compiler and the seven libraries of the daemon and the command
+#         line (LAPACK, BLAS, cJSON, libmicrohttpd, SQLite, zlib, GnuTLS for
 #         token hashes and TLS)                              - make run
 #   test  run's, plus libcurl for the HTTP tests, openssl (the TLS tests
 #         make certificates and probe protocol versions with it),
@@ -9,6 +9,8 @@
 #         build and browser tests, and Chromium for the latter
 #         (scripts/test-web.sh)                             - make test
 #   dev   the formatter (clang-format)                      - make format
+#   cluster  nginx and python3 for the multi-daemon test     - make cluster-test
+#   docker   docker.io, docker-compose, debootstrap, curl     - make docker-test
 #   all   every group                                       - .ci/run
 # Usage: scripts/deps.sh [GROUP]... (default: all). Called by the make
 # targets that need them and by .ci/run. It only calls apt-get when a
@@ -23,6 +25,7 @@ run_packages=(
     libcjson-dev
     libmicrohttpd-dev
     libsqlite3-dev
+    zlib1g-dev
     libgnutls28-dev
 )
 test_packages=(
@@ -33,6 +36,17 @@ test_packages=(
 dev_packages=(
     clang-format
 )
+cluster_packages=(
+    nginx
+    python3
+)
+docker_packages=(
+    docker.io
+    docker-compose
+    debootstrap
+    curl
+    python3
+)
 
 want=()
 node=false
@@ -42,12 +56,15 @@ for group in "$@"; do
     run) want+=("${run_packages[@]}") ;;
     test) want+=("${run_packages[@]}" "${test_packages[@]}"); node=true ;;
     dev) want+=("${dev_packages[@]}") ;;
+    cluster) want+=("${run_packages[@]}" "${cluster_packages[@]}") ;;
+    docker) want+=("${docker_packages[@]}") ;;
     all)
-        want+=("${run_packages[@]}" "${test_packages[@]}" "${dev_packages[@]}")
+        want+=("${run_packages[@]}" "${test_packages[@]}" "${dev_packages[@]}"
+            "${cluster_packages[@]}" "${docker_packages[@]}")
         node=true
         ;;
     *)
-        echo "deps: unknown group '$group' (run, test, dev or all)" >&2
+        echo "deps: unknown group '$group' (run, test, dev, cluster, docker or all)" >&2
         exit 2
         ;;
     esac
