@@ -547,7 +547,8 @@ test_limits(void)
     cJSON_Delete(doc);
     /* drop one: 1000 */
     char *last = strrchr(big, ',');
-    strcpy(last, "]");
+    last[0] = ']'; /* the list ends where its last element began */
+    last[1] = '\0';
     st = parse_job(big, &js, &errs);
     CHECK(st == CF_OK && js.n_variants == 1000, "1000 listed: %s",
           cf_status_str(st));
