@@ -226,6 +226,20 @@ asan: deps-test
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	    bash scripts/run-tests.sh build-asan
 
+# ThreadSanitizer build of the server library, cfacsd and the server and
+# HTTP tests, in build-tsan/; runs them and then test_http_mixed's mixed
+# load (sync, jobs, cancellation, clients that hang up) for
+# TSAN_SECONDS; any report fails (scripts/run-tsan.sh). Suppressions:
+# scripts/tsan.supp (each one says why).
+TSAN_SECONDS ?= 60
+.PHONY: tsan build-tsan
+tsan: deps-test
+	@$(MAKE) --no-print-directory $(PARALLEL) BUILD=build-tsan OPT="-O1 -g -fno-omit-frame-pointer" \
+	    SANITIZE="-fsanitize=thread" build-tsan
+	@bash scripts/run-tsan.sh build-tsan $(TSAN_SECONDS)
+
+build-tsan: $(BUILD)/cfacsd $(TEST_SERVER_BIN) $(TEST_HTTP_BIN)
+
 check-layers:
 	@bash scripts/check-layers.sh
 
@@ -236,7 +250,7 @@ check-format: deps-dev
 	clang-format --dry-run --Werror $(CORE_SRC) $(wildcard core/*.h) $(API_SRC) $(wildcard api/*.h)
 
 clean:
-	rm -rf build build-asan
+	rm -rf build build-asan build-tsan
 
 # The property-based stress test of issue 11 (tests/stress/): generator,
 # independent checker and driver in STRESS_OBJ; build/cfacs-stress runs a

@@ -246,7 +246,8 @@ run_method(const struct airfoil_io_data *af, bool normalize,
     memset(scratch, 0, sizeof *scratch);
     scratch->n_steps = 1;
     scratch->steps[0] = m->step;
-    enum cf_status st = run_recipe(af, normalize, scratch, &m->run, err);
+    enum cf_status st = run_recipe_observed(af, normalize, scratch,
+                                            r->spec.bound, &m->run, err);
     if (st != CF_OK) {
         if (err) {
             char msg[CF_ERROR_MSG_SIZE];

@@ -55,6 +55,10 @@ struct compare_spec {
     int n_methods;                         /* methods to run, 1..3 */
     enum recipe_method methods[RECIPE_N_METHODS]; /* in order, distinct */
     double time_limit_ms; /* per step (not CDISC); 0 = none */
+    /* bounds the whole comparison (run.h: budget is asked before each
+     * method, so every method gets what the ones before it left); NULL:
+     * none. Borrowed. */
+    const struct run_observer *bound;
 };
 
 /* Curvature bias over one chord region: kappa_after - kappa_before at

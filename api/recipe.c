@@ -646,17 +646,21 @@ recipe_method_name(enum recipe_method method)
 }
 
 void
+recipe_step_set_time_limit(struct recipe_step *s, double ms)
+{
+    if (s->surface == RECIPE_LE)
+        s->le.time_limit_ms = ms;
+    else if (s->method == RECIPE_CFACS)
+        s->surf.time_limit_ms = ms;
+    else if (s->method == RECIPE_SMOOTHING_SPLINE)
+        s->spline.time_limit_ms = ms;
+    else
+        s->cdisc.time_limit_ms = ms;
+}
+
+void
 recipe_set_time_limit(struct recipe *r, double ms)
 {
-    for (int k = 0; r && k < r->n_steps; k++) {
-        struct recipe_step *s = &r->steps[k];
-        if (s->surface == RECIPE_LE)
-            s->le.time_limit_ms = ms;
-        else if (s->method == RECIPE_CFACS)
-            s->surf.time_limit_ms = ms;
-        else if (s->method == RECIPE_SMOOTHING_SPLINE)
-            s->spline.time_limit_ms = ms;
-        else
-            s->cdisc.time_limit_ms = ms;
-    }
+    for (int k = 0; r && k < r->n_steps; k++)
+        recipe_step_set_time_limit(&r->steps[k], ms);
 }

@@ -151,9 +151,12 @@ const char *recipe_surface_name(enum recipe_surface surface);
  * string. */
 const char *recipe_method_name(enum recipe_method method);
 
-/* Sets the wall-time budget (ms, > 0; 0 = none) of every step of r that
- * has one: CFACS surface and LE steps and smoothing-spline steps. A CDISC
- * step has none; its sweep count bounds it. NULL is a no-op. */
+/* Sets the wall-time budget (ms, > 0; 0 = none) of every step of r:
+ * time_limit_ms of its method's settings (the core checks it between QP
+ * solves, or between CDISC sweeps). NULL is a no-op. */
 void recipe_set_time_limit(struct recipe *r, double ms);
+
+/* The same for one step (not NULL). */
+void recipe_step_set_time_limit(struct recipe_step *s, double ms);
 
 #endif /* CFACS_API_RECIPE_H */

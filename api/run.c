@@ -234,6 +234,19 @@ run_steps(const struct recipe *recipe, const struct run_observer *obs,
                        : 0.0;
     for (int k = 0; st == CF_OK && k < recipe->n_steps; k++) {
         const struct recipe_step *step = &recipe->steps[k];
+        struct recipe_step bounded;
+        if (obs && obs->budget) {
+            double ms = obs->budget(obs->ctx, k);
+            if (!(ms > 0.0)) {
+                st = CF_ERROR(err, CF_ELIMIT,
+                              "the run's time budget ended before step %d",
+                              k + 1);
+                break;
+            }
+            bounded = *step;
+            recipe_step_set_time_limit(&bounded, ms);
+            step = &bounded;
+        }
         struct cf_airfoil af = {u->n, u->x, u->y, l->n, l->x, l->y};
         struct cf_step_info *info = &r->step[k];
         r->step_surface[k] = step->surface;

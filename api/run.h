@@ -84,17 +84,23 @@ enum cf_status run_recipe(const struct airfoil_io_data *af, bool normalize,
                           struct cf_error *err) CF_WARN_UNUSED;
 
 /* Watches a run step by step (tests use it to check each step's promises
- * against an independent reference). step_done is called after each step
- * that succeeded, before its result replaces the geometry: k is the step
- * (0-based), before the geometry the step received and after the one it
- * produced (normalized frame; borrowed for the call only), info its
- * diagnostics. It must not call back into the run. */
+ * against an independent reference) and may bound it. step_done is
+ * called after each step that succeeded, before its result replaces the
+ * geometry: k is the step (0-based), before the geometry the step
+ * received and after the one it produced (normalized frame; borrowed for
+ * the call only), info its diagnostics. budget is called before each
+ * step k: a value > 0 becomes that step's wall-time budget in ms
+ * (time_limit_ms of its method's settings, in place of the recipe's),
+ * <= 0 stops the run before the step with CF_ELIMIT (the daemon passes
+ * what is left of a request's deadline, and 0 once its client has gone).
+ * Neither may call back into the run. */
 struct run_observer {
     void (*step_done)(void *ctx, int k, const struct recipe_step *step,
                       const struct cf_airfoil *before,
                       const struct cf_airfoil *after,
                       const struct cf_step_info *info); /* NULL: none */
-    void *ctx; /* passed to step_done */
+    double (*budget)(void *ctx, int k);                 /* NULL: none */
+    void *ctx;                                          /* passed to both */
 };
 
 /* run_recipe with an observer (NULL: none, exactly run_recipe). */

@@ -72,8 +72,10 @@ config_default(struct config *c)
     snprintf(c->host, sizeof c->host, "127.0.0.1");
     c->port = 8080;
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    c->workers = cores > 0 && cores <= 256 ? (int)cores : 1;
-    c->job_workers = 0; /* 0: all workers may run job variants */
+    /* at least 2, so that the default job_workers (workers - 1) leaves
+     * one worker for synchronous requests while jobs run */
+    c->workers = cores > 2 && cores <= 256 ? (int)cores : 2;
+    c->job_workers = 0; /* 0: workers - 1 (pool.h) */
     c->io_threads = 2;
     c->queue_max = 64;
     c->job_queue_max = 100000;
@@ -427,9 +429,10 @@ config_usage(void)
            "(upper case, '-' as '_'); flags win over the environment.\n"
            "  --listen HOST:PORT        address (127.0.0.1:8080; port 0 picks\n"
            "                            a free port, printed on stdout)\n"
-           "  --workers N               worker threads (one per core)\n"
+           "  --workers N               worker threads (one per core, >= 2)\n"
            "  --job-workers N           most workers on job variants at once\n"
-           "                            (0 = all)\n"
+           "                            (0 = workers - 1: one stays free for\n"
+           "                            synchronous requests; 1 if --workers 1)\n"
            "  --io-threads N            HTTP I/O threads (2)\n"
            "  --queue-max N             synchronous requests waiting (64);\n"
            "                            beyond it: 503 at once\n"

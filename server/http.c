@@ -23,6 +23,7 @@
 
 #include <arpa/inet.h>
 #include <ctype.h>
+#include <errno.h>
 #include <netinet/in.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -107,22 +108,12 @@ http_query(const struct request *rq, const char *name)
                                        name);
 }
 
-/* The worker side of a deferred request. */
+/* The end of a deferred request on the pool's side: the reply is
+ * filled, rq goes back to libmicrohttpd. */
 static void
-run_deferred(struct pool_task *t)
+finish_deferred(struct request *rq)
 {
-    struct request *rq =
-        (struct request *)(void *)((char *)t -
-                                   offsetof(struct request, task));
     struct server *srv = rq->srv;
-    if (server_now_ms() >= rq->deadline_ms) {
-        metrics_reject(&srv->metrics, METRICS_REJECT_DEADLINE);
-        reply_problem(rq, PROBLEM_DEADLINE_EXCEEDED, NULL,
-                      "the request waited %d ms for a worker",
-                      srv->cfg.deadline_ms);
-    } else {
-        rq->work(rq);
-    }
     if (rq->phase != PHASE_DONE)
         reply_problem(rq, PROBLEM_INTERNAL, NULL, "no reply was made");
     atomic_fetch_sub(&srv->inflight, 1);
@@ -130,7 +121,65 @@ run_deferred(struct pool_task *t)
     MHD_resume_connection(rq->conn);
 }
 
-void
+static struct request *
+request_of_task(struct pool_task *t)
+{
+    return (struct request *)(void *)((char *)t -
+                                      offsetof(struct request, task));
+}
+
+static void
+reply_expired(struct request *rq)
+{
+    metrics_reject(&rq->srv->metrics, METRICS_REJECT_DEADLINE);
+    reply_problem(rq, PROBLEM_DEADLINE_EXCEEDED, NULL,
+                  "the request waited %d ms for a worker (--deadline-ms)",
+                  rq->srv->cfg.deadline_ms);
+}
+
+/* The pool's timer: rq's deadline passed while it was queued. */
+static void
+expire_deferred(struct pool_task *t)
+{
+    struct request *rq = request_of_task(t);
+    reply_expired(rq);
+    finish_deferred(rq);
+}
+
+/* The worker side of a deferred request. */
+static void
+run_deferred(struct pool_task *t)
+{
+    struct request *rq = request_of_task(t);
+    if (server_now_ms() >= rq->deadline_ms) {
+        reply_expired(rq);
+    } else if (http_client_gone(rq)) {
+        metrics_reject(&rq->srv->metrics, METRICS_REJECT_CLIENT_GONE);
+        reply_problem(rq, PROBLEM_UNAVAILABLE, NULL,
+                      "the client closed the connection before the work "
+                      "began");
+    } else {
+        rq->work(rq);
+    }
+    finish_deferred(rq);
+}
+
+bool
+http_client_gone(const struct request *rq)
+{
+    const union MHD_ConnectionInfo *ci = MHD_get_connection_info(
+        rq->conn, MHD_CONNECTION_INFO_CONNECTION_FD);
+    if (!ci)
+        return false;
+    char c;
+    ssize_t n = recv(ci->connect_fd, &c, 1, MSG_PEEK | MSG_DONTWAIT);
+    if (n == 0)
+        return true; /* orderly shutdown by the peer */
+    return n < 0 && (errno == ECONNRESET || errno == EPIPE ||
+                     errno == ENOTCONN || errno == ETIMEDOUT);
+}
+
+bool
 http_defer(struct request *rq, request_work_fn work)
 {
     struct server *srv = rq->srv;
@@ -146,15 +195,18 @@ http_defer(struct request *rq, request_work_fn work)
         else
             reply_problem(rq, PROBLEM_UNAVAILABLE, NULL,
                           "the daemon is shutting down");
-        return;
+        return false;
     }
     rq->work = work;
-    rq->task.run = run_deferred;
     rq->deadline_ms = rq->start_ns / 1000000 + srv->cfg.deadline_ms;
+    rq->task.run = run_deferred;
+    rq->task.expire = expire_deferred;
+    rq->task.deadline_ms = rq->deadline_ms;
     rq->phase = PHASE_QUEUED;
     atomic_fetch_add(&srv->inflight, 1);
     MHD_suspend_connection(rq->conn);
     pool_submit_reserved(srv->pool, &rq->task);
+    return true; /* rq is the worker's now: not one more touch */
 }
 
 /* X-Request-Id: the client's when it is 1-64 of [A-Za-z0-9._-]. */
@@ -406,12 +458,14 @@ access_handler(void *cls, struct MHD_Connection *conn, const char *url,
             reply_problem(rq, PROBLEM_BODY_TOO_LARGE, NULL,
                           "the body passed the limit of %zu bytes",
                           srv->cfg.body_max);
-        else
-            routes_dispatch(rq);
+        else if (routes_dispatch(rq))
+            return MHD_YES; /* a worker owns rq until it resumes us */
     }
+    /* here rq is this thread's: answered now, or resumed by its worker
+     * (MHD_resume_connection orders the worker's writes before this) */
     if (rq->phase == PHASE_DONE)
         return send_reply(rq);
-    return MHD_YES; /* queued on the pool, or already sent */
+    return MHD_YES; /* already sent */
 }
 
 static void

@@ -35,9 +35,19 @@ void reply_problem(struct request *rq, enum problem_kind kind,
     CF_PRINTF(4, 5);
 
 /* Hands rq to the worker pool: reserves a slot (503 overloaded when the
- * queue is full), suspends the connection and queues work. Call only from
- * the access handler's final call. */
-void http_defer(struct request *rq, request_work_fn work);
+ * queue is full: returns false with the reply filled), suspends the
+ * connection and queues work (returns true: rq is the worker's from
+ * then on, see server.h). Call only from the access handler's final
+ * call. */
+bool http_defer(struct request *rq, request_work_fn work);
+
+/* Whether the client of rq closed its connection (or it was reset):
+ * peeks at the socket without reading. For a worker that owns a
+ * suspended request (libmicrohttpd does not watch suspended connections,
+ * so its completion callback cannot say so until the resume). A client
+ * that half-closes its sending side after the request counts as gone;
+ * over TLS a close_notify is data, so only the TCP close is seen. */
+bool http_client_gone(const struct request *rq);
 
 /* Value of a request header, NULL when absent. */
 const char *http_header(const struct request *rq, const char *name);

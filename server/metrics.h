@@ -23,6 +23,7 @@ enum metrics_reject {
     METRICS_REJECT_DEADLINE = 1,   /* 503 deadline-exceeded */
     METRICS_REJECT_DRAINING = 2,   /* 503 unavailable while draining */
     METRICS_REJECT_BODY = 3,       /* 413 body too large */
+    METRICS_REJECT_CLIENT_GONE = 4, /* work stopped: the client hung up */
     METRICS_REJECT_COUNT
 };
 

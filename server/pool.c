@@ -7,12 +7,17 @@
  * notification arriving during the pull is never lost. The queue itself
  * is an intrusive singly linked FIFO; reservations count toward its
  * capacity so admission is decided before a connection is suspended.
+ * The timer thread sleeps (CLOCK_MONOTONIC) until the earliest deadline
+ * of a queued task that can expire, unlinks every task past its deadline
+ * and calls their expire callbacks outside the lock; it has its own
+ * condition variable, so a submit never wakes it in place of a worker.
  */
 #include "server/pool.h"
 
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 struct pool {
     /* lock guards every member below except threads/n_threads (written
@@ -30,6 +35,10 @@ struct pool {
     bool jobs_stopped;            /* pool_stop_jobs was called */
     bool stopping;                /* pool_destroy: drain, then exit */
     long long tasks_run;          /* synchronous tasks completed */
+    long long tasks_expired;      /* expired in the queue */
+    pthread_cond_t timer_wake;    /* a task was queued, or stopping */
+    pthread_t timer;              /* the expiry thread */
+    bool timer_started;           /* it runs (joined in shutdown) */
     pool_job_fn job_fn;           /* pulls one variant; NULL: none */
     void *job_ctx;                /* its argument */
     pthread_t *threads;           /* the workers */
@@ -59,6 +68,71 @@ run_job(struct pool *p)
         p->job_seen = gen; /* nothing waiting as of this generation */
     if (ran)
         pthread_cond_signal(&p->wake); /* there may be more: pass it on */
+}
+
+static long long
+now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (long long)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
+}
+
+/* Unlinks the queued tasks past their deadline into *out (lock held);
+ * returns the earliest deadline still pending, or -1 when none. */
+static long long
+take_expired(struct pool *p, long long now, struct pool_task **out)
+{
+    long long next = -1;
+    struct pool_task **link = &p->head, *prev = NULL;
+    while (*link) {
+        struct pool_task *t = *link;
+        if (t->expire && t->deadline_ms <= now) {
+            *link = t->next;
+            if (p->tail == t)
+                p->tail = prev;
+            p->queued--;
+            p->tasks_expired++;
+            t->next = *out;
+            *out = t;
+            continue;
+        }
+        if (t->expire && (next < 0 || t->deadline_ms < next))
+            next = t->deadline_ms;
+        prev = t;
+        link = &t->next;
+    }
+    return next;
+}
+
+static void *
+timer_main(void *arg)
+{
+    struct pool *p = arg;
+    pthread_mutex_lock(&p->lock);
+    while (!p->stopping) {
+        struct pool_task *expired = NULL;
+        long long next = take_expired(p, now_ms(), &expired);
+        if (expired) {
+            pthread_mutex_unlock(&p->lock);
+            while (expired) {
+                struct pool_task *t = expired;
+                expired = t->next;
+                t->expire(t);
+            }
+            pthread_mutex_lock(&p->lock);
+            continue;
+        }
+        if (next < 0) {
+            pthread_cond_wait(&p->timer_wake, &p->lock);
+        } else {
+            struct timespec ts = {(time_t)(next / 1000),
+                                  (long)(next % 1000) * 1000000L};
+            pthread_cond_timedwait(&p->timer_wake, &p->lock, &ts);
+        }
+    }
+    pthread_mutex_unlock(&p->lock);
+    return NULL;
 }
 
 static void *
@@ -114,8 +188,15 @@ pool_create(const struct pool_settings *s, struct cf_error *err)
     }
     pthread_mutex_init(&p->lock, NULL);
     pthread_cond_init(&p->wake, NULL);
+    pthread_condattr_t ca;
+    pthread_condattr_init(&ca);
+    pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
+    pthread_cond_init(&p->timer_wake, &ca);
+    pthread_condattr_destroy(&ca);
     p->queue_max = s->queue_max;
-    p->job_workers = s->job_workers ? s->job_workers : s->workers;
+    p->job_workers = s->job_workers       ? s->job_workers
+                     : s->workers > 1     ? s->workers - 1
+                                          : 1;
     p->job_fn = s->job_fn;
     p->job_ctx = s->job_ctx;
     pthread_attr_t attr;
@@ -136,6 +217,13 @@ pool_create(const struct pool_settings *s, struct cf_error *err)
         }
         p->n_threads++;
     }
+    if (pthread_create(&p->timer, &attr, timer_main, p) != 0) {
+        pthread_attr_destroy(&attr);
+        pool_destroy(p);
+        CF_ERROR(err, CF_EIO, "pool: cannot start the timer thread");
+        return NULL;
+    }
+    p->timer_started = true;
     pthread_attr_destroy(&attr);
     return p;
 }
@@ -159,6 +247,7 @@ void
 pool_submit_reserved(pool *p, struct pool_task *t)
 {
     t->next = NULL;
+    bool expires = t->expire != NULL; /* t is a worker's once unlocked */
     pthread_mutex_lock(&p->lock);
     if (p->tail)
         p->tail->next = t;
@@ -168,6 +257,8 @@ pool_submit_reserved(pool *p, struct pool_task *t)
     pthread_mutex_unlock(&p->lock);
     pthread_cond_signal(&p->wake); /* after unlocking: the woken worker
                                     * need not wait for the mutex */
+    if (expires)
+        pthread_cond_signal(&p->timer_wake);
 }
 
 void
@@ -206,6 +297,7 @@ pool_get_stats(pool *p, struct pool_stats *out)
     out->queued = p->queued;
     out->queue_max = p->queue_max;
     out->tasks_run = p->tasks_run;
+    out->tasks_expired = p->tasks_expired;
     pthread_mutex_unlock(&p->lock);
 }
 
@@ -215,10 +307,14 @@ pool_shutdown(pool *p)
     pthread_mutex_lock(&p->lock);
     p->stopping = true;
     pthread_cond_broadcast(&p->wake);
+    pthread_cond_broadcast(&p->timer_wake);
     pthread_mutex_unlock(&p->lock);
     for (int k = 0; k < p->n_threads; k++)
         pthread_join(p->threads[k], NULL);
     p->n_threads = 0; /* joined: a second shutdown has nothing to wait for */
+    if (p->timer_started)
+        pthread_join(p->timer, NULL);
+    p->timer_started = false;
 }
 
 void
@@ -228,6 +324,7 @@ pool_destroy(pool *p)
         return;
     pool_shutdown(p);
     pthread_cond_destroy(&p->wake);
+    pthread_cond_destroy(&p->timer_wake);
     pthread_mutex_destroy(&p->lock);
     free(p->threads);
     free(p);

@@ -7,8 +7,10 @@
  * suspended) and job variants, pulled from the job store by idle workers
  * through a callback whenever pool_notify_jobs has signalled new work.
  * Synchronous tasks go first; at most job_workers workers run variants at
- * once, so latency-sensitive requests always find a worker soon. Workers
- * are created with an explicit stack size.
+ * once, so latency-sensitive requests always find a worker soon. A timer
+ * thread expires queued tasks at their deadline, so a task that waits
+ * behind long work is answered when its time is up, not when a worker
+ * frees. Workers are created with an explicit stack size.
  *
  * Thread safety: every function may be called from any thread. One mutex
  * (pool.lock) guards the queue, the counters and the job-hint generation;
@@ -22,12 +24,18 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-/* A synchronous task, embedded in the caller's request state. run is
- * called on a worker thread exactly once for every submitted task (also
- * during a draining shutdown). */
+/* A synchronous task, embedded in the caller's request state. For every
+ * submitted task exactly one of run and expire is called, once: run on a
+ * worker thread when one takes it (also during a draining shutdown), or
+ * expire on the pool's timer thread when it is still waiting in the
+ * queue at deadline_ms (monotonic ms, CLOCK_MONOTONIC; expire NULL: it
+ * never expires). Both are called without the pool lock. */
 struct pool_task {
-    void (*run)(struct pool_task *t); /* the work */
-    struct pool_task *next;           /* queue link (pool-private) */
+    void (*run)(struct pool_task *t);    /* the work */
+    void (*expire)(struct pool_task *t); /* its deadline passed in the
+                                          * queue; NULL: none */
+    long long deadline_ms;               /* for expire */
+    struct pool_task *next;              /* queue link (pool-private) */
 };
 
 /* Pulls and runs one job variant; returns false when none was available.
@@ -36,7 +44,9 @@ typedef bool (*pool_job_fn)(void *ctx);
 
 struct pool_settings {
     int workers;        /* threads, >= 1 */
-    int job_workers;    /* most threads in job_fn at once (0 = workers) */
+    int job_workers;    /* most threads in job_fn at once; 0: workers - 1
+                         * (one always free for synchronous tasks), or 1
+                         * with a single worker */
     int queue_max;      /* waiting synchronous tasks, >= 0 */
     size_t stack_bytes; /* thread stack size */
     pool_job_fn job_fn; /* NULL: no job work */
@@ -50,6 +60,7 @@ struct pool_stats {
     int queued;       /* synchronous tasks waiting (reserved included) */
     int queue_max;    /* capacity */
     long long tasks_run; /* synchronous tasks run since start */
+    long long tasks_expired; /* expired in the queue since start */
 };
 
 typedef struct pool pool;

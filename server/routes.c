@@ -507,8 +507,9 @@ choose_text(struct request *rq, bool *text)
     return false;
 }
 
-/* POST routes: checks shared by all, then the pool. */
-static void
+/* POST routes: checks shared by all, then the pool. True when rq went
+ * to a worker (the caller must not touch it any more). */
+static bool
 defer_post(struct request *rq, request_work_fn fn)
 {
     struct server *srv = rq->srv;
@@ -516,12 +517,12 @@ defer_post(struct request *rq, request_work_fn fn)
         metrics_reject(&srv->metrics, METRICS_REJECT_DRAINING);
         reply_problem(rq, PROBLEM_UNAVAILABLE, NULL,
                       "the daemon is shutting down");
-        return;
+        return false;
     }
-    http_defer(rq, fn);
+    return http_defer(rq, fn);
 }
 
-static void
+static bool
 post_jobs(struct request *rq)
 {
     const char *key = http_header(rq, "Idempotency-Key");
@@ -534,24 +535,24 @@ post_jobs(struct request *rq)
             reply_problem(rq, PROBLEM_INVALID_PARAMETER, NULL,
                           "Idempotency-Key must be 1-%d printable ASCII "
                           "characters", STORE_IDEM_KEY_MAX);
-            return;
+            return false;
         }
         memcpy(rq->idem_key, key, n + 1);
     }
-    defer_post(rq, work_submit_job);
+    return defer_post(rq, work_submit_job);
 }
 
-static void
+static bool
 post_smooth(struct request *rq)
 {
     bool text = false;
     if (!choose_text(rq, &text)) {
         reply_problem(rq, PROBLEM_NOT_ACCEPTABLE, NULL,
                       "this route answers application/json or text/plain");
-        return;
+        return false;
     }
     rq->want_text = text;
-    defer_post(rq, work_smooth);
+    return defer_post(rq, work_smooth);
 }
 
 static void
@@ -582,27 +583,27 @@ dispatch_get(struct request *rq)
     }
 }
 
-void
+bool
 routes_dispatch(struct request *rq)
 {
     if (!strcmp(rq->method, "OPTIONS")) {
         reply_owned(rq, 204, NULL, NULL, 0);
         rq->reply.allow = table[rq->route].allow;
-        return;
+        return false;
     }
     unsigned m = method_bit(rq->method);
     if (m == M_POST) {
         if (rq->route == ROUTE_SMOOTH)
-            post_smooth(rq);
-        else if (rq->route == ROUTE_CURVATURE)
-            defer_post(rq, work_curvature);
-        else if (rq->route == ROUTE_COMPARE)
-            defer_post(rq, work_compare);
-        else
-            post_jobs(rq);
-    } else if (m == M_DELETE) {
-        cancel_job(rq);
-    } else {
-        dispatch_get(rq);
+            return post_smooth(rq);
+        if (rq->route == ROUTE_CURVATURE)
+            return defer_post(rq, work_curvature);
+        if (rq->route == ROUTE_COMPARE)
+            return defer_post(rq, work_compare);
+        return post_jobs(rq);
     }
+    if (m == M_DELETE)
+        cancel_job(rq);
+    else
+        dispatch_get(rq);
+    return false;
 }

@@ -42,9 +42,11 @@ unsigned routes_need(int route, const char *method);
 /* Whether the route takes a JSON body (POST). */
 bool routes_has_body(int route, const char *method);
 
-/* Answers the request (final access-handler call): fills rq->reply or
- * defers to the pool. */
-void routes_dispatch(struct request *rq);
+/* Answers the request (final access-handler call): fills rq->reply and
+ * returns false, or defers to the pool and returns true; rq then belongs
+ * to a worker until it resumes the connection, and the caller must not
+ * read or write it (server.h). */
+bool routes_dispatch(struct request *rq);
 
 /* Label names of the route ids, for metrics (static). */
 const char *const *routes_names(void);

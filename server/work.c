@@ -3,11 +3,14 @@
  * worker threads (see work.h).
  *
  * The body is checked for nesting depth before cJSON sees it, then parsed
- * and validated by api/ (every field error collected), run with the
- * steps' wall-time budget set from the request's deadline, and rendered.
- * The deadline is a bound, not a promise: a step checks it between QP
- * solves, so a request ends at most one QP past it, then answers 503
- * deadline-exceeded.
+ * and validated by api/ (every field error collected), run under one
+ * absolute deadline, and rendered. Before every step (and every method
+ * of a comparison) the run asks what is left of the deadline and hands
+ * it to the core as that step's time limit, which the core checks
+ * between QP solves (CDISC: between sweeps); so a request ends at most
+ * one QP solve past its deadline, whatever the number of steps, then
+ * answers 503 deadline-exceeded. A synchronous request whose client has
+ * hung up stops before its next step.
  */
 #include "server/work.h"
 
@@ -41,13 +44,27 @@ fail(struct work_output *out, enum problem_kind kind, const char *msg)
     snprintf(out->detail, sizeof out->detail, "%s", msg);
 }
 
-/* Sets every step's wall-time budget to what is left before deadline
- * (CDISC steps have none: their sweep count bounds them). */
-static void
-set_time_limits(struct recipe *recipe, int64_t deadline_ms)
+/* What bounds one run: the absolute deadline (monotonic ms) and, for a
+ * synchronous request, its client (NULL for a job variant). */
+struct bound {
+    int64_t deadline_ms;
+    const struct request *rq;
+    bool gone; /* the client hung up (seen before a step) */
+};
+
+/* run.h's budget: asked before every step (and, in a comparison, before
+ * every method), so the whole request shares one deadline; each step
+ * gets what is left of it as its time limit in the core. */
+static double
+bound_budget(void *ctx, int k)
 {
-    double left = (double)(deadline_ms - server_now_ms());
-    recipe_set_time_limit(recipe, left < 1.0 ? 1.0 : left);
+    (void)k;
+    struct bound *b = ctx;
+    if (b->rq && http_client_gone(b->rq)) {
+        b->gone = true;
+        return 0.0;
+    }
+    return (double)(b->deadline_ms - server_now_ms());
 }
 
 /* Past the deadline the answer is deadline-exceeded, also for a recipe
@@ -57,6 +74,29 @@ static bool
 hit_deadline(int64_t deadline_ms)
 {
     return server_now_ms() >= deadline_ms;
+}
+
+/* The problem of a run that ended with st (or was stopped), or false when
+ * the run is good to render. */
+static bool
+run_failed(const struct bound *b, enum cf_status st, const char *msg,
+           enum problem_kind *kind, const char **detail)
+{
+    if (b->gone) {
+        if (b->rq)
+            metrics_reject(&b->rq->srv->metrics, METRICS_REJECT_CLIENT_GONE);
+        *kind = PROBLEM_UNAVAILABLE;
+        *detail = "the client closed the connection; the work was stopped";
+    } else if (hit_deadline(b->deadline_ms)) {
+        *kind = PROBLEM_DEADLINE_EXCEEDED;
+        *detail = "the work ran past the request's deadline";
+    } else if (st != CF_OK) {
+        *kind = problem_kind_for_run(st);
+        *detail = msg;
+    } else {
+        return false;
+    }
+    return true;
 }
 
 static void
@@ -87,30 +127,38 @@ render(const struct run_result *r, const struct recipe *recipe,
     out->ok = true;
 }
 
-void
-work_execute(const struct airfoil_json_airfoil *af, struct recipe *recipe,
-             enum work_mode mode, int64_t deadline_ms,
-             struct work_output *out)
+static void
+execute(const struct airfoil_json_airfoil *af, struct recipe *recipe,
+        enum work_mode mode, int64_t deadline_ms, const struct request *rq,
+        struct work_output *out)
 {
     memset(out, 0, sizeof *out);
     struct recipe none;
     memset(&none, 0, sizeof none);
     struct recipe *use = mode == WORK_ANALYSIS ? &none : recipe;
-    set_time_limits(use, deadline_ms);
+    struct bound b = {deadline_ms, rq, false};
+    struct run_observer obs = {NULL, bound_budget, &b};
     struct run_result r;
     run_result_init(&r);
     struct cf_error err;
     cf_error_init(&err);
-    enum cf_status st = run_recipe(&af->data, af->normalize, use, &r, &err);
-    if (st != CF_OK) {
-        fail(out, problem_kind_for_run(st), err.msg);
-    } else if (hit_deadline(deadline_ms)) {
-        fail(out, PROBLEM_DEADLINE_EXCEEDED,
-             "the recipe ran past the request's deadline");
-    } else {
+    enum cf_status st = run_recipe_observed(&af->data, af->normalize, use,
+                                            &obs, &r, &err);
+    enum problem_kind kind;
+    const char *detail;
+    if (run_failed(&b, st, err.msg, &kind, &detail))
+        fail(out, kind, detail);
+    else
         render(&r, use, af->data.name ? af->data.name : "", mode, out);
-    }
     run_result_clear(&r);
+}
+
+void
+work_execute(const struct airfoil_json_airfoil *af, struct recipe *recipe,
+             enum work_mode mode, int64_t deadline_ms,
+             struct work_output *out)
+{
+    execute(af, recipe, mode, deadline_ms, NULL, out);
 }
 
 /* Parses rq's body into *doc, or replies with the problem. */
@@ -169,7 +217,7 @@ run_sync(struct request *rq, bool analysis)
                           : rq->want_text ? WORK_SELIG
                                           : WORK_DOCUMENT;
     struct work_output out;
-    work_execute(&req.airfoil, &req.recipe, mode, rq->deadline_ms, &out);
+    execute(&req.airfoil, &req.recipe, mode, rq->deadline_ms, rq, &out);
     request_smooth_clear(&req);
     if (!out.ok) {
         reply_problem(rq, out.kind, NULL, "%s", out.detail);
@@ -205,18 +253,18 @@ reply_compare(struct request *rq, const struct compare_request *req)
     struct cf_error err;
     cf_error_init(&err);
     struct compare_spec spec = req->spec;
-    double left = (double)(rq->deadline_ms - server_now_ms());
-    spec.time_limit_ms = left < 1.0 ? 1.0 : left;
+    struct bound b = {rq->deadline_ms, rq, false};
+    struct run_observer obs = {NULL, bound_budget, &b};
+    spec.bound = &obs; /* one deadline across the methods */
     const struct airfoil_json_airfoil *af = &req->airfoil;
     enum cf_status st = compare_run(&af->data, af->normalize, &spec, &r,
                                     &err);
     char *doc = NULL;
     size_t len = 0;
-    if (st != CF_OK) {
-        reply_problem(rq, problem_kind_for_run(st), NULL, "%s", err.msg);
-    } else if (hit_deadline(rq->deadline_ms)) {
-        reply_problem(rq, PROBLEM_DEADLINE_EXCEEDED, NULL,
-                      "the comparison ran past the request's deadline");
+    enum problem_kind kind;
+    const char *detail;
+    if (run_failed(&b, st, err.msg, &kind, &detail)) {
+        reply_problem(rq, kind, NULL, "%s", detail);
     } else if (compare_document_write(&r, af->data.name ? af->data.name : "",
                                       &doc, &len, &err) != CF_OK) {
         reply_problem(rq, problem_kind_for_run(err.code), NULL, "%s",

@@ -88,7 +88,8 @@ check_file(const char *name)
     const struct recipe *recipes[2] = {&clean, &tail};
     for (int k = 0; k < 2; k++) {
         char what[96];
-        snprintf(what, sizeof what, "%.60s %s", name, k ? "tailored" : "cleanup");
+        snprintf(what, sizeof what, "%.60s %s", name,
+                 k ? "tailored" : "cleanup");
         struct run_result r;
         run_result_init(&r);
         enum cf_status st = run_recipe(&af, true, recipes[k], &r, &err);
@@ -113,14 +114,28 @@ check_file(const char *name)
 
 /* MANIFEST.md class "noisy" */
 static const char *const noisy[] = {
-    "whitcomb.dat",          "sc20410.dat",        "sc20412.dat",
-    "sc20414.dat",           "sc20610.dat",        "sc20612.dat",
-    "sc20710.dat",           "sc20712.dat",        "sc20714.dat",
-    "sc21010.dat",           "nasasc2-0714.dat",   "rcsc2.dat",
-    "se2a_root.dat",         "b737a_lednicer.dat", "clarky_lednicer.dat",
-    "du84132v.dat",          "fx77w343.dat",       "s1223.dat",
-    "rae2822_grid.dat",      "rae2822_cmesh_grid.dat",
-    "naca64a010_inv_grid.dat", "naca4412_grid.dat",
+    "whitcomb.dat",
+    "sc20410.dat",
+    "sc20412.dat",
+    "sc20414.dat",
+    "sc20610.dat",
+    "sc20612.dat",
+    "sc20710.dat",
+    "sc20712.dat",
+    "sc20714.dat",
+    "sc21010.dat",
+    "nasasc2-0714.dat",
+    "rcsc2.dat",
+    "se2a_root.dat",
+    "b737a_lednicer.dat",
+    "clarky_lednicer.dat",
+    "du84132v.dat",
+    "fx77w343.dat",
+    "s1223.dat",
+    "rae2822_grid.dat",
+    "rae2822_cmesh_grid.dat",
+    "naca64a010_inv_grid.dat",
+    "naca4412_grid.dat",
 };
 
 /* Extrema of the upper surface's three-point curvature in 0.05 < x <
@@ -181,8 +196,7 @@ check_noisy_tailoring(void)
             if (after <= before / 4 || after <= 6)
                 break;
         }
-        CHECK(eps2 <= 0.32 && after >= 0 &&
-                  (after <= before / 4 || after <= 6),
+        CHECK(eps2 <= 0.32 && after >= 0 && (after <= before / 4 || after <= 6),
               "%s: upper mid extrema %d -> %d (eps2 %g)", noisy[f], before,
               after, eps2);
         airfoil_io_clear(&af);
@@ -228,9 +242,61 @@ check_no_normalize(void)
     airfoil_io_clear(&af);
 }
 
+/* The observer's budget: stops before the step it names, and records
+ * the budget each step received. */
+struct budget_log {
+    int stop_at;     /* step index that gets 0 */
+    int calls;       /* budget calls */
+    double given[8]; /* what each step got */
+};
+
+static double
+budget_of(void *ctx, int k)
+{
+    struct budget_log *b = ctx;
+    b->calls++;
+    double ms = k == b->stop_at ? 0.0 : 1000.0 + k;
+    if (k < 8)
+        b->given[k] = ms;
+    return ms;
+}
+
+static void
+check_budget(void)
+{
+    struct airfoil_io_data af;
+    airfoil_io_init(&af);
+    struct cf_error err;
+    cf_error_init(&err);
+    CHECK(airfoil_io_load("tests/data/airfoils/rae2822.dat", AIRFOIL_IO_AUTO,
+                          &af, &err) == CF_OK,
+          "load: %s", err.msg);
+    struct recipe clean;
+    CHECK(recipe_preset("cleanup", &clean, &err) == CF_OK, "preset");
+    struct run_result r;
+    run_result_init(&r);
+    struct budget_log b = {1, 0, {0}};
+    struct run_observer obs = {NULL, budget_of, &b};
+    enum cf_status st = run_recipe_observed(&af, true, &clean, &obs, &r, &err);
+    CHECK(clean.n_steps >= 2 && st == CF_ELIMIT &&
+              strstr(err.msg, "before step 2") && b.calls == 2,
+          "a budget of 0 before step 2 stops the run: %d %s (%d calls)",
+          (int)st, err.msg, b.calls);
+    CHECK(r.n_steps == 0 && r.out_upper.x == NULL,
+          "the stopped run's result is cleared");
+    b = (struct budget_log){99, 0, {0}};
+    st = run_recipe_observed(&af, true, &clean, &obs, &r, &err);
+    CHECK(st == CF_OK && b.calls == clean.n_steps,
+          "a positive budget lets every step run: %s (%d calls, %d steps)",
+          err.msg, b.calls, clean.n_steps);
+    run_result_clear(&r);
+    airfoil_io_clear(&af);
+}
+
 int
 main(void)
 {
+    check_budget();
     DIR *d = opendir("tests/data/airfoils");
     CHECK(d != NULL, "data folder");
     int files = 0;

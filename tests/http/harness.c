@@ -488,6 +488,7 @@ hd_sanitizer_reports(const struct hdaemon *d)
 {
     static const char *const marks[] = {"ERROR: AddressSanitizer",
                                         "ERROR: LeakSanitizer",
+                                        "WARNING: ThreadSanitizer",
                                         "runtime error:"};
     char *text = h_read_file(d->log, NULL);
     int n = 0;

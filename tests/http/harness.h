@@ -318,8 +318,9 @@ void h_concrete_path(const char *tpl, const char *id, char *out,
 long h_post_job(const struct hdaemon *d, const char *body, const char *key,
                 char *id);
 
-/* Sanitizer reports (AddressSanitizer, LeakSanitizer, UBSan "runtime
- * error") in the daemon's whole log; each one is printed. */
+/* Sanitizer reports (AddressSanitizer, LeakSanitizer, ThreadSanitizer,
+ * UBSan "runtime error") in the daemon's whole log; each one is
+ * printed. */
 int hd_sanitizer_reports(const struct hdaemon *d);
 
 /* Whether j's state is an end state. */

@@ -2,7 +2,10 @@
  * test_pool.c - the worker pool: every submitted task runs exactly once,
  * admission refuses exactly when the queue and the idle workers are
  * taken, job pulls stop when the callback finds nothing and resume on
- * notify, job_workers caps concurrent pulls, and destroy drains the queue.
+ * notify, job_workers caps concurrent pulls (by default one worker
+ * fewer than there are, so a synchronous task finds one free while jobs
+ * run), a queued task past its deadline is expired by the timer while
+ * every worker is busy (and never run), and destroy drains the queue.
  */
 #include "server/pool.h"
 
@@ -189,12 +192,102 @@ test_bad_settings(void)
     pool_destroy(NULL);
 }
 
+/* A task that holds its worker until *gate is set. */
+struct gated {
+    struct pool_task task;
+    atomic_int *gate;
+    atomic_int runs, expiries;
+};
+
+static void
+gated_run(struct pool_task *t)
+{
+    struct gated *g = (struct gated *)(void *)t;
+    for (int k = 0; k < 2000 && g->gate && !atomic_load(g->gate); k++)
+        sleep_ms(5);
+    atomic_fetch_add(&g->runs, 1);
+}
+
+static void
+gated_expire(struct pool_task *t)
+{
+    struct gated *g = (struct gated *)(void *)t;
+    atomic_fetch_add(&g->expiries, 1);
+}
+
+static long long
+mono_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (long long)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
+}
+
+static void
+test_expiry(void)
+{
+    atomic_int gate = 0;
+    struct gated busy = {{gated_run, NULL, 0, NULL}, &gate, 0, 0};
+    struct gated late = {{gated_run, gated_expire, 0, NULL}, NULL, 0, 0};
+    struct pool *p = make_pool(1, 0, 4, NULL, NULL);
+    CHECK(pool_reserve(p) == CF_OK, "first reservation");
+    pool_submit_reserved(p, &busy.task);
+    CHECK(pool_reserve(p) == CF_OK, "second reservation");
+    late.task.deadline_ms = mono_ms() + 50;
+    pool_submit_reserved(p, &late.task);
+    for (int k = 0; k < 2000 && !atomic_load(&late.expiries); k++)
+        sleep_ms(5);
+    CHECK(atomic_load(&late.expiries) == 1 && atomic_load(&busy.runs) == 0,
+          "expired while the worker was held: %d expiries, busy ran %d",
+          atomic_load(&late.expiries), atomic_load(&busy.runs));
+    struct pool_stats st;
+    pool_get_stats(p, &st);
+    CHECK(st.queued == 0 && st.tasks_expired == 1,
+          "queue %d, expired %lld after the expiry", st.queued,
+          st.tasks_expired);
+    atomic_store(&gate, 1);
+    pool_destroy(p);
+    CHECK(atomic_load(&late.runs) == 0 && atomic_load(&busy.runs) == 1,
+          "the expired task never ran (%d), the other once (%d)",
+          atomic_load(&late.runs), atomic_load(&busy.runs));
+}
+
+static void
+test_default_keeps_a_worker(void)
+{
+    struct source s;
+    atomic_init(&s.left, 4);
+    atomic_init(&s.pulls, 0);
+    atomic_init(&s.inside, 0);
+    atomic_init(&s.max_inside, 0);
+    s.hold_ms = 300;
+    struct pool *p = make_pool(2, 0, 4, pull, &s);
+    pool_notify_jobs(p);
+    for (int k = 0; k < 400 && atomic_load(&s.inside) == 0; k++)
+        sleep_ms(5);
+    atomic_int runs = 0;
+    struct counted c = {{count_run, NULL, 0, NULL}, &runs, 0};
+    CHECK(pool_reserve(p) == CF_OK, "reservation while a job runs");
+    pool_submit_reserved(p, &c.task);
+    for (int k = 0; k < 400 && atomic_load(&runs) == 0; k++)
+        sleep_ms(1);
+    int left = atomic_load(&s.left);
+    CHECK(atomic_load(&runs) == 1 && left >= 2,
+          "the task ran while variants were left (%d left)", left);
+    pool_destroy(p);
+    CHECK(atomic_load(&s.max_inside) == 1,
+          "2 workers, default job_workers: %d in jobs at once",
+          atomic_load(&s.max_inside));
+}
+
 int
 main(void)
 {
     test_every_task_runs_once();
     test_admission();
     test_job_pulls();
+    test_expiry();
+    test_default_keeps_a_worker();
     test_bad_settings();
     return check_summary("test_pool");
 }

@@ -273,7 +273,7 @@ stress_check_run(const struct airfoil_io_data *af, bool normalize,
 {
     memset(rep, 0, sizeof *rep);
     struct watch w = {rep, {NULL, NULL}, {0, 0}};
-    struct run_observer obs = {on_step, &w};
+    struct run_observer obs = {on_step, NULL, &w};
     struct run_result r;
     run_result_init(&r);
     struct cf_error err;
