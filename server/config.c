@@ -43,6 +43,8 @@ static const struct opt options[] = {
     {"job-deadline-ms", OPT_INT, OFF(job_deadline_ms), 1, 86400000},
     {"connection-timeout", OPT_INT, OFF(connection_timeout_s), 1, 86400},
     {"max-connections", OPT_INT, OFF(max_connections), 1, 100000},
+    {"header-timeout-ms", OPT_INT, OFF(header_timeout_ms), 100, 86400000},
+    {"body-timeout-ms", OPT_INT, OFF(body_timeout_ms), 100, 86400000},
     {"per-ip-connections", OPT_INT, OFF(per_ip_connections), 1, 100000},
     {"connection-memory", OPT_SIZE, OFF(connection_memory), 8192,
      (long long)16 << 20},
@@ -85,6 +87,8 @@ config_default(struct config *c)
     c->job_deadline_ms = 300000;
     c->connection_timeout_s = 30;
     c->max_connections = 256;
+    c->header_timeout_ms = 10000;
+    c->body_timeout_ms = 60000;
     c->per_ip_connections = 64;
     c->connection_memory = (size_t)64 << 10;
     c->worker_stack = (size_t)8 << 20;
@@ -442,7 +446,12 @@ config_usage(void)
            "  --deadline-ms MS          synchronous request deadline (30000)\n"
            "  --job-deadline-ms MS      one job variant's deadline (300000)\n"
            "  --connection-timeout S    idle connection timeout (30)\n"
-           "  --max-connections N       open connections (256)\n"
+           "  --max-connections N       open connections (256); at the limit\n"
+           "                            the oldest one still sending headers\n"
+           "                            is closed for a new one, or the new\n"
+           "                            one is refused at once\n"
+           "  --header-timeout-ms MS    time for a request's headers (10000)\n"
+           "  --body-timeout-ms MS      time for its body after them (60000)\n"
            "  --per-ip-connections N    open connections per address (64)\n"
            "  --connection-memory BYTES header memory per connection (64K)\n"
            "  --worker-stack BYTES      worker thread stack (8M)\n"

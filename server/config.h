@@ -37,7 +37,14 @@ struct config {
     int deadline_ms;             /* synchronous request deadline */
     int job_deadline_ms;         /* one job variant's deadline */
     int connection_timeout_s;    /* idle connection timeout */
-    int max_connections;         /* open connections in all */
+    int max_connections;         /* open connections in all (guard.h:
+                                  * past it the oldest one still sending
+                                  * its headers makes room) */
+    int header_timeout_ms;       /* a request's headers must arrive within
+                                  * this from the connection's start or
+                                  * the previous answer */
+    int body_timeout_ms;         /* its body within this from the end of
+                                  * the headers */
     int per_ip_connections;      /* open connections per client address */
     size_t connection_memory;    /* libmicrohttpd pool bytes/connection */
     size_t worker_stack;         /* stack bytes of every worker thread */

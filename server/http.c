@@ -443,6 +443,7 @@ access_handler(void *cls, struct MHD_Connection *conn, const char *url,
         if (!rq)
             return MHD_NO;
         *con_cls = rq;
+        guard_headers_done(srv->guard, conn);
         check_headers(rq);
         return rq->phase == PHASE_DONE ? send_reply(rq) : MHD_YES;
     }
@@ -453,6 +454,7 @@ access_handler(void *cls, struct MHD_Connection *conn, const char *url,
             return MHD_YES;
         return add_body(rq, upload_data, n);
     }
+    guard_body_done(srv->guard, conn);
     if (rq->phase == PHASE_RECEIVING) {
         if (rq->too_large)
             reply_problem(rq, PROBLEM_BODY_TOO_LARGE, NULL,
@@ -472,8 +474,9 @@ static void
 completed(void *cls, struct MHD_Connection *conn, void **con_cls,
           enum MHD_RequestTerminationCode toe)
 {
-    (void)conn;
     struct server *srv = cls;
+    if (srv->guard)
+        guard_request_done(srv->guard, conn);
     struct request *rq = *con_cls;
     if (!rq)
         return;
@@ -513,6 +516,11 @@ mhd_logger(void *cls, const char *fmt, va_list ap)
     size_t n = strlen(msg);
     while (n > 0 && msg[n - 1] == '\n')
         msg[--n] = '\0';
+    /* every connection the guard closes (and every client that hangs up
+     * mid-request) makes this line: under a slow-client attack it would
+     * flood the log, and the guard counts those closes itself */
+    if (strstr(msg, "closed by remote side with incomplete request"))
+        return;
     struct log_field f = log_str("message", msg);
     log_write(&srv->log, LOG_WARN, "libmicrohttpd", 1, &f);
 }
@@ -562,21 +570,36 @@ http_start(struct server *srv, struct cf_error *err)
          (void *)(uintptr_t)tls_cert_callback()},
         {MHD_OPTION_END, 0, NULL},
     };
+    struct guard_settings gs = {c->max_connections, c->header_timeout_ms,
+                                c->body_timeout_ms};
+    srv->guard = guard_create(&gs, err);
+    if (!srv->guard)
+        return err ? err->code : CF_ENOMEM;
+    /* libmicrohttpd's own limit sits above the guard's budget, so it
+     * never stops accepting (which would leave clients in the backlog):
+     * the guard decides first, and the margin covers connections it has
+     * shut down that libmicrohttpd has not closed yet */
+    int margin = c->max_connections / 2 > 64 ? c->max_connections / 2 : 64;
     srv->mhd = MHD_start_daemon(
-        flags, (uint16_t)c->port, NULL, NULL, access_handler, srv,
+        flags, (uint16_t)c->port, guard_accept, srv->guard, access_handler,
+        srv,
         MHD_OPTION_EXTERNAL_LOGGER, mhd_logger, srv,
         MHD_OPTION_ARRAY, srv->tls ? tls_opts : tls_opts + 2,
         MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&ss,
         MHD_OPTION_THREAD_POOL_SIZE, (unsigned)c->io_threads,
         MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)c->connection_timeout_s,
-        MHD_OPTION_CONNECTION_LIMIT, (unsigned)c->max_connections,
+        MHD_OPTION_CONNECTION_LIMIT, (unsigned)(c->max_connections + margin),
+        MHD_OPTION_NOTIFY_CONNECTION, guard_notify, srv->guard,
         MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned)c->per_ip_connections,
         MHD_OPTION_CONNECTION_MEMORY_LIMIT, c->connection_memory,
         MHD_OPTION_NOTIFY_COMPLETED, completed, srv,
         MHD_OPTION_LISTEN_BACKLOG_SIZE, 128u, MHD_OPTION_END);
-    if (!srv->mhd)
+    if (!srv->mhd) {
+        guard_destroy(srv->guard);
+        srv->guard = NULL;
         return CF_ERROR(err, CF_EIO, "cannot listen on %s:%d (address in "
                         "use, or not permitted)", c->host, c->port);
+    }
     const union MHD_DaemonInfo *info =
         MHD_get_daemon_info(srv->mhd, MHD_DAEMON_INFO_BIND_PORT);
     srv->port = info ? (int)info->port : c->port;
@@ -589,4 +612,6 @@ http_stop(struct server *srv)
     if (srv->mhd)
         MHD_stop_daemon(srv->mhd);
     srv->mhd = NULL;
+    guard_destroy(srv->guard);
+    srv->guard = NULL;
 }

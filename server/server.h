@@ -15,6 +15,7 @@
 
 #include "server/auth.h"
 #include "server/config.h"
+#include "server/guard.h"
 #include "server/log.h"
 #include "server/metrics.h"
 #include "server/pool.h"
@@ -37,6 +38,7 @@ struct server {
     const struct store_ops *ops;  /* job store backend */
     struct store *store;          /* its handle */
     struct MHD_Daemon *mhd;       /* the HTTP daemon */
+    guard *guard;                 /* its connection deadlines and budget */
     int port;                     /* bound port */
     char owner[STORE_OWNER_SIZE]; /* this instance's lease owner id */
     atomic_bool draining;         /* SIGTERM seen: no new work */

@@ -12,12 +12,25 @@
  * long an answer took relative to T, or what had happened by then),
  * never with fixed wall-clock figures. Scenarios return bit-coded
  * failures (bit k = step k).
+ *
+ * Slow clients (item 2): 100 connections that drip their headers one
+ * byte at a time (and reconnect when closed) against --max-connections
+ * 32, while a legitimate client asks /livez ten times: every answer must
+ * come within 1 s (libmicrohttpd alone leaves it in the backlog). One
+ * drip-fed connection and one with a slow body, on a daemon with room,
+ * are closed at --header-timeout-ms / --body-timeout-ms although they
+ * never go idle.
  */
 #include "../check.h"
 #include "tests/http/harness.h"
 
 #include <math.h>
+#include <poll.h>
+#include <pthread.h>
 #include <signal.h>
+#include <stdatomic.h>
+#include <sys/socket.h>
+#include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -262,6 +275,149 @@ scenario_client_gone(void)
     finish(d, "client_gone", f, t0);
 }
 
+/* The attackers: N sockets fed one header byte each per round. */
+enum { DRIPS = 100 };
+struct drip {
+    struct hdaemon *d;
+    atomic_bool stop;
+    atomic_int reconnects;
+    int fd[DRIPS];
+};
+
+static int
+drip_open(struct hdaemon *d)
+{
+    int fd = raw_connect(d);
+    static const char start[] = "GET /livez HTTP/1.1\r\nHost: 127.0.0.1\r\nX";
+    if (fd >= 0 && send(fd, start, sizeof start - 1, MSG_NOSIGNAL) < 0) {
+        close(fd);
+        fd = -1;
+    }
+    return fd;
+}
+
+/* Whether fd was closed by the peer (readable with EOF, or an error). */
+static bool
+peer_closed(int fd)
+{
+    struct pollfd p = {fd, POLLIN, 0};
+    if (poll(&p, 1, 0) <= 0)
+        return false;
+    char c;
+    ssize_t n = recv(fd, &c, 1, MSG_DONTWAIT);
+    return n <= 0;
+}
+
+static void *
+drip_main(void *arg)
+{
+    struct drip *dr = arg;
+    while (!atomic_load(&dr->stop)) {
+        for (int k = 0; k < DRIPS; k++) {
+            if (dr->fd[k] >= 0 && peer_closed(dr->fd[k])) {
+                close(dr->fd[k]);
+                dr->fd[k] = -1;
+            }
+            if (dr->fd[k] < 0) {
+                dr->fd[k] = drip_open(dr->d);
+                atomic_fetch_add(&dr->reconnects, 1);
+            } else {
+                send(dr->fd[k], "a", 1, MSG_NOSIGNAL | MSG_DONTWAIT);
+            }
+        }
+        h_sleep_ms(200);
+    }
+    for (int k = 0; k < DRIPS; k++)
+        if (dr->fd[k] >= 0)
+            close(dr->fd[k]);
+    return NULL;
+}
+
+static void
+scenario_drip(void)
+{
+    unsigned f = 0;
+    const char *flags[] = {"--max-connections", "32",
+                           "--per-ip-connections", "1000",
+                           "--header-timeout-ms", "3000", NULL};
+    struct hdaemon *d = start(flags);
+    if (!d)
+        return;
+    double t0 = h_now();
+    struct drip *dr = calloc(1, sizeof *dr);
+    dr->d = d;
+    for (int k = 0; k < DRIPS; k++)
+        dr->fd[k] = -1;
+    pthread_t th;
+    pthread_create(&th, NULL, drip_main, dr);
+    h_sleep_ms(500);
+    int answered = 0;
+    double worst = 0;
+    for (int k = 0; k < 10; k++) {
+        struct hreq rq = {.method = "GET", .path = "/livez",
+                          .timeout_ms = 5000, .no_record = true};
+        struct hresp r;
+        hc_do(d, &rq, &r);
+        if (r.status == 200 && r.seconds < 1.0)
+            answered++;
+        if (r.seconds > worst)
+            worst = r.seconds;
+        hc_clear(&r);
+        h_sleep_ms(300);
+    }
+    atomic_store(&dr->stop, true);
+    pthread_join(th, NULL);
+    printf("test_http_hostile: drip: %d of 10 answered within 1 s (worst "
+           "%.3f s), %d attacker (re)connections\n", answered, worst,
+           atomic_load(&dr->reconnects));
+    STEP(f, 0, answered == 10, "%d of 10 legit requests answered within "
+         "1 s among %d drip-fed connections (worst %.3f s)", answered,
+         DRIPS, worst);
+    free(dr);
+    /* no pressure now: one drip-fed connection and one slow body are
+     * closed at their deadlines (3 s here, 2 s for the body) */
+    finish(d, "drip", f, t0);
+    f = 0;
+    const char *flags2[] = {"--header-timeout-ms", "1500",
+                            "--body-timeout-ms", "1500", NULL};
+    d = start(flags2);
+    if (!d)
+        return;
+    t0 = h_now();
+    int hf = drip_open(d);
+    int bf = raw_connect(d);
+    static const char post[] =
+        "POST /v1/smooth HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: "
+        "application/json\r\nContent-Length: 1000\r\n\r\n{";
+    STEP(f, 1, hf >= 0 && bf >= 0 &&
+                   send(bf, post, sizeof post - 1, MSG_NOSIGNAL) > 0,
+         "connect");
+    double hclosed = -1, bclosed = -1;
+    while (h_now() - t0 < 10 && (hclosed < 0 || bclosed < 0)) {
+        if (hclosed < 0 && peer_closed(hf))
+            hclosed = h_now() - t0;
+        if (bclosed < 0 && peer_closed(bf))
+            bclosed = h_now() - t0;
+        send(hf, "a", 1, MSG_NOSIGNAL | MSG_DONTWAIT);
+        send(bf, " ", 1, MSG_NOSIGNAL | MSG_DONTWAIT);
+        h_sleep_ms(100);
+    }
+    STEP(f, 2, hclosed >= 1.0 && hclosed < 4.0,
+         "drip-fed headers closed after %.2f s (--header-timeout-ms 1500)",
+         hclosed);
+    STEP(f, 3, bclosed >= 1.0 && bclosed < 4.0,
+         "slow body closed after %.2f s (--body-timeout-ms 1500)", bclosed);
+    if (hf >= 0)
+        close(hf);
+    if (bf >= 0)
+        close(bf);
+    struct hresp r;
+    hc_get(d, "/livez", &r);
+    STEP(f, 4, r.status == 200, "livez afterwards: %ld", r.status);
+    hc_clear(&r);
+    finish(d, "deadlines", f, t0);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -270,6 +426,7 @@ main(int argc, char **argv)
         return 2;
     double t0 = h_now();
     make_slow();
+    scenario_drip();
     if (calibrate() == 0) {
         scenario_deadline_across_steps();
         scenario_queue_timer();
