@@ -2685,6 +2685,8 @@ components:
             - urn:cfacs:problem:unauthorized
             - urn:cfacs:problem:forbidden
             - urn:cfacs:problem:misdirected-request
+            - urn:cfacs:problem:bad-request
+            - urn:cfacs:problem:not-implemented
         title:
           description: Short, fixed per kind ("Invalid field").
           type: string

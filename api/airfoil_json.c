@@ -720,6 +720,79 @@ is_json_space(char ch)
     return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r';
 }
 
+/* Whether the number token s[0..n) follows RFC 8259 section 6:
+ * -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?  (cJSON itself also takes
+ * "01", "1." and ".5"). */
+static bool
+is_json_number(const char *s, size_t n)
+{
+    size_t i = 0;
+    if (i < n && s[i] == '-')
+        i++;
+    if (i < n && s[i] == '0')
+        i++;
+    else if (i < n && s[i] >= '1' && s[i] <= '9')
+        while (i < n && s[i] >= '0' && s[i] <= '9')
+            i++;
+    else
+        return false;
+    if (i < n && s[i] == '.') {
+        size_t d = ++i;
+        while (i < n && s[i] >= '0' && s[i] <= '9')
+            i++;
+        if (i == d)
+            return false;
+    }
+    if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+        i++;
+        if (i < n && (s[i] == '+' || s[i] == '-'))
+            i++;
+        size_t d = i;
+        while (i < n && s[i] >= '0' && s[i] <= '9')
+            i++;
+        if (i == d)
+            return false;
+    }
+    return i == n;
+}
+
+/* Every number outside strings is an RFC 8259 number: a token is the
+ * longest run of number characters (and letters, so "1e5x" is one bad
+ * token, not two). */
+static enum cf_status
+check_numbers(const char *buf, size_t len, struct cf_error *err)
+{
+    bool in_string = false;
+    for (size_t i = 0; i < len; i++) {
+        char c = buf[i];
+        if (in_string) {
+            if (c == '\\')
+                i++;
+            else if (c == '"')
+                in_string = false;
+            continue;
+        }
+        if (c == '"') {
+            in_string = true;
+            continue;
+        }
+        if (c != '-' && c != '.' && !(c >= '0' && c <= '9'))
+            continue;
+        size_t j = i;
+        while (j < len && (buf[j] == '-' || buf[j] == '+' || buf[j] == '.' ||
+                           (buf[j] >= '0' && buf[j] <= '9') ||
+                           (buf[j] >= 'a' && buf[j] <= 'z') ||
+                           (buf[j] >= 'A' && buf[j] <= 'Z')))
+            j++;
+        if (!is_json_number(buf + i, j - i))
+            return CF_ERROR(err, CF_EPARSE,
+                            "byte %zu: invalid JSON: %.*s is not a number", i,
+                            (int)(j - i > 40 ? 40 : j - i), buf + i);
+        i = j - 1;
+    }
+    return CF_OK;
+}
+
 enum cf_status
 airfoil_json_doc_parse(const char *buf, size_t len, cJSON **out,
                        struct cf_error *err)
@@ -740,6 +813,9 @@ airfoil_json_doc_parse(const char *buf, size_t len, cJSON **out,
                         "%zu",
                         len, AIRFOIL_JSON_DOC_MAX_BYTES);
     st = airfoil_json_check_depth(buf, len, AIRFOIL_JSON_MAX_DEPTH, err);
+    if (st != CF_OK)
+        return st;
+    st = check_numbers(buf, len, err);
     if (st != CF_OK)
         return st;
     for (i = 0; i < len && is_json_space(buf[i]); i++)

@@ -119,8 +119,9 @@ enum cf_status airfoil_json_check_depth(const char *buf, size_t len,
 
 /* Parses a whole JSON document: at most AIRFOIL_JSON_DOC_MAX_BYTES bytes,
  * nesting at most AIRFOIL_JSON_MAX_DEPTH deep (checked first, by
- * airfoil_json_check_depth), one value and nothing but whitespace after
- * it. buf need not be NUL-terminated and is borrowed for the call.
+ * airfoil_json_check_depth), every number in RFC 8259 form (cJSON
+ * alone would take "01", "1." and ".5"), one value and nothing but
+ * whitespace after it. buf need not be NUL-terminated and is borrowed for the call.
  * @param[out] out  the tree (free with cJSON_Delete); NULL on failure
  * @return CF_OK; CF_ELIMIT for a document too large or too deep; CF_EPARSE
  *         for invalid JSON (message names the byte offset, 0-based, where

@@ -60,6 +60,8 @@ static const struct problem_row rows[] = {
     [PROBLEM_FORBIDDEN] = ROW(403, "forbidden", "Forbidden"),
     [PROBLEM_MISDIRECTED] =
         ROW(421, "misdirected-request", "Misdirected request"),
+    [PROBLEM_BAD_REQUEST] = ROW(400, "bad-request", "Bad request"),
+    [PROBLEM_NOT_IMPLEMENTED] = ROW(501, "not-implemented", "Not implemented"),
 };
 
 _Static_assert(sizeof rows / sizeof rows[0] == PROBLEM_KIND_COUNT,

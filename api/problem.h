@@ -46,6 +46,8 @@ enum problem_kind {
     PROBLEM_UNAUTHORIZED = 19,          /* 401 unauthorized */
     PROBLEM_FORBIDDEN = 20,             /* 403 forbidden */
     PROBLEM_MISDIRECTED = 21,           /* 421 misdirected-request */
+    PROBLEM_BAD_REQUEST = 22,           /* 400 bad-request (HTTP framing) */
+    PROBLEM_NOT_IMPLEMENTED = 23,       /* 501 not-implemented */
     PROBLEM_KIND_COUNT                  /* number of kinds; not a kind */
 };
 

@@ -271,12 +271,74 @@ check_auth(struct request *rq)
     }
 }
 
+/* Counts the Content-Length headers and whether they differ. */
+struct cl_count {
+    int n;
+    const char *first;
+    bool differ;
+};
+
+static enum MHD_Result
+count_cl(void *cls, enum MHD_ValueKind kind, const char *key,
+         const char *value)
+{
+    (void)kind;
+    struct cl_count *c = cls;
+    if (!key || strcasecmp(key, "Content-Length") != 0)
+        return MHD_YES;
+    if (c->n++ == 0)
+        c->first = value;
+    else if (!value || !c->first || strcmp(value, c->first) != 0)
+        c->differ = true;
+    return MHD_YES;
+}
+
+/* Framing errors of RFC 9112 that libmicrohttpd 0.9.75 lets through: an
+ * HTTP/1.1 request without Host (3.2), Content-Length headers that
+ * disagree or are not a plain number (6.3), a transfer coding other than
+ * chunked alone (6.1: 501, instead of waiting for a body that cannot be
+ * read). Each is answered at once and the connection closed. */
+static bool
+check_framing(struct request *rq, const char *version)
+{
+    if (version && !strcmp(version, "HTTP/1.1") && !http_header(rq, "Host")) {
+        reply_problem(rq, PROBLEM_BAD_REQUEST, NULL,
+                      "an HTTP/1.1 request needs a Host header");
+    } else {
+        struct cl_count c = {0, NULL, false};
+        MHD_get_connection_values(rq->conn, MHD_HEADER_KIND, count_cl, &c);
+        const char *te = http_header(rq, "Transfer-Encoding");
+        if (c.differ) {
+            reply_problem(rq, PROBLEM_BAD_REQUEST, NULL,
+                          "%d Content-Length headers that differ", c.n);
+        } else if (c.first && (!*c.first ||
+                               strspn(c.first, "0123456789") !=
+                                   strlen(c.first))) {
+            reply_problem(rq, PROBLEM_BAD_REQUEST, NULL,
+                          "Content-Length must be a decimal number");
+        } else if (te && strcasecmp(te, "chunked") != 0) {
+            reply_problem(rq, PROBLEM_NOT_IMPLEMENTED, NULL,
+                          "Transfer-Encoding %.100s: only chunked is "
+                          "supported", te);
+        } else if (te && c.first) {
+            reply_problem(rq, PROBLEM_BAD_REQUEST, NULL,
+                          "both Transfer-Encoding and Content-Length");
+        } else {
+            return true;
+        }
+    }
+    rq->close_after = true;
+    return false;
+}
+
 /* The checks that can be answered from the headers alone. */
 static void
-check_headers(struct request *rq)
+check_headers(struct request *rq, const char *version)
 {
     struct server *srv = rq->srv;
     const char *allow = NULL;
+    if (!check_framing(rq, version))
+        return;
     const char *host = http_header(rq, "Host");
     if (!config_is_host_allowed(&srv->cfg, host)) {
         reply_problem(rq, PROBLEM_MISDIRECTED, NULL, "this daemon does not "
@@ -418,6 +480,8 @@ send_reply(struct request *rq)
         MHD_add_response_header(resp, "Allow", r->allow);
     if (r->www_auth[0])
         MHD_add_response_header(resp, "WWW-Authenticate", r->www_auth);
+    if (rq->close_after)
+        MHD_add_response_header(resp, "Connection", "close");
     if (rq->srv->tls)
         MHD_add_response_header(resp, "Strict-Transport-Security",
                                 "max-age=31536000");
@@ -435,7 +499,6 @@ access_handler(void *cls, struct MHD_Connection *conn, const char *url,
                const char *upload_data, size_t *upload_data_size,
                void **con_cls)
 {
-    (void)version;
     struct server *srv = cls;
     struct request *rq = *con_cls;
     if (!rq) {
@@ -444,7 +507,7 @@ access_handler(void *cls, struct MHD_Connection *conn, const char *url,
             return MHD_NO;
         *con_cls = rq;
         guard_headers_done(srv->guard, conn);
-        check_headers(rq);
+        check_headers(rq, version);
         return rq->phase == PHASE_DONE ? send_reply(rq) : MHD_YES;
     }
     if (*upload_data_size) {

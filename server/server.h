@@ -97,6 +97,8 @@ struct request {
     size_t len, cap;               /* its bytes, allocation */
     size_t discarded;              /* bytes dropped past the limit */
     bool too_large;                /* the body passed the limit */
+    bool close_after;              /* answer with Connection: close (the
+                                    * request's framing is unknown) */
     bool want_text;                /* Accept chose text/plain */
     char idem_key[STORE_IDEM_KEY_MAX + 1]; /* Idempotency-Key, "" none */
     struct auth_identity who;      /* the caller (auth.h); principal ""

@@ -772,9 +772,42 @@ test_api(void)
     cJSON_Delete(bad);
 }
 
+/* RFC 8259 numbers only (cJSON alone takes 01, 1. and .5). */
+static void
+test_strict_numbers(void)
+{
+    static const char *const bad[] = {"[01]", "[1.]", "[.5]", "[-]",
+                                      "[1e]", "[1e+]", "[--1]", "[+1]",
+                                      "{\"a\":00}", "[1.5.2]", "[0x10]"};
+    static const char *const good[] = {"[0]", "[-0]", "[10]", "[-0.5e+3]",
+                                       "[1E5]", "[0.25]", "[\"01\"]",
+                                       "{\"a\\\"1.\":[1e-7,true,null]}"};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        cJSON *doc = NULL;
+        struct cf_error err;
+        cf_error_init(&err);
+        enum cf_status st =
+            airfoil_json_doc_parse(bad[k], strlen(bad[k]), &doc, &err);
+        CHECK(st == CF_EPARSE && doc == NULL, "%s refused: %d %s", bad[k],
+              (int)st, err.msg);
+        cJSON_Delete(doc);
+    }
+    for (size_t k = 0; k < sizeof good / sizeof good[0]; k++) {
+        cJSON *doc = NULL;
+        struct cf_error err;
+        cf_error_init(&err);
+        enum cf_status st =
+            airfoil_json_doc_parse(good[k], strlen(good[k]), &doc, &err);
+        CHECK(st == CF_OK && doc != NULL, "%s accepted: %s", good[k],
+              err.msg);
+        cJSON_Delete(doc);
+    }
+}
+
 int
 main(void)
 {
+    test_strict_numbers();
     test_real_file();
     test_bad_cases();
     test_limits();

@@ -47,6 +47,8 @@ static const struct {
     {PROBLEM_UNAUTHORIZED, "unauthorized", 401},
     {PROBLEM_FORBIDDEN, "forbidden", 403},
     {PROBLEM_MISDIRECTED, "misdirected-request", 421},
+    {PROBLEM_BAD_REQUEST, "bad-request", 400},
+    {PROBLEM_NOT_IMPLEMENTED, "not-implemented", 501},
 };
 #define N_EXPECTED ((int)(sizeof expected / sizeof expected[0]))
 

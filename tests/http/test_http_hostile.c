@@ -20,6 +20,10 @@
  * drip-fed connection and one with a slow body, on a daemon with room,
  * are closed at --header-timeout-ms / --body-timeout-ms although they
  * never go idle.
+ *
+ * HTTP framing (item 8): HTTP/1.1 without Host is 400 bad-request,
+ * Content-Length headers that differ 400, a transfer coding other than
+ * chunked 501 not-implemented at once, each with the connection closed.
  */
 #include "../check.h"
 #include "tests/http/harness.h"
@@ -418,6 +422,80 @@ scenario_drip(void)
     finish(d, "deadlines", f, t0);
 }
 
+/* One raw request on a new connection: the answer (closed by the
+ * daemon) into buf; *secs how long it took. */
+static size_t
+raw_exchange(struct hdaemon *d, const char *req, char *buf, size_t cap,
+             bool *closed, double *secs)
+{
+    int fd = raw_connect(d);
+    *closed = false;
+    *secs = 0;
+    buf[0] = '\0';
+    if (fd < 0 || raw_send(fd, req, strlen(req)) != 0) {
+        if (fd >= 0)
+            close(fd);
+        return 0;
+    }
+    size_t n = raw_read(fd, buf, cap, 5000, closed, secs);
+    close(fd);
+    return n;
+}
+
+/* Item 8: HTTP framing the daemon now refuses itself. */
+static void
+scenario_framing(void)
+{
+    unsigned f = 0;
+    const char *flags[] = {"--workers", "1", NULL};
+    struct hdaemon *d = start(flags);
+    if (!d)
+        return;
+    double t0 = h_now();
+    static const char post[] = "POST /v1/smooth HTTP/1.1\r\nHost: "
+                               "127.0.0.1\r\nContent-Type: "
+                               "application/json\r\n";
+    struct {
+        const char *req;
+        const char *status; /* the status line's start */
+        const char *type;   /* problem type, NULL: any */
+    } cases[] = {
+        {"GET /livez HTTP/1.1\r\n\r\n", "HTTP/1.1 400",
+         "urn:cfacs:problem:bad-request"},
+        {"GET /livez HTTP/1.0\r\n\r\n", "HTTP/1.1 200", NULL},
+        {"%sContent-Length: 2\r\nContent-Length: 7\r\n\r\n{}",
+         "HTTP/1.1 400", "urn:cfacs:problem:bad-request"},
+        {"%sTransfer-Encoding: gzip, chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\n",
+         "HTTP/1.1 501", "urn:cfacs:problem:not-implemented"},
+        {"%sTransfer-Encoding: chunked\r\nContent-Length: 2\r\n\r\n"
+         "2\r\n{}\r\n0\r\n\r\n",
+         "HTTP/1.1 400", "urn:cfacs:problem:bad-request"},
+        /* libmicrohttpd answers this one itself, before the daemon sees
+         * the request: only that it is a 400 and the daemon lives */
+        {"%sContent-Length: 5x\r\n\r\n{}", "HTTP/1.1 400", NULL},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        char req[512], buf[4096];
+        const char *tail = cases[k].req;
+        bool is_post = !strncmp(tail, "%s", 2); /* "%s": after post[] */
+        snprintf(req, sizeof req, "%s%s", is_post ? post : "",
+                 is_post ? tail + 2 : tail);
+        bool closed = false;
+        double secs = 0;
+        raw_exchange(d, req, buf, sizeof buf, &closed, &secs);
+        bool ok = !strncmp(buf, cases[k].status, strlen(cases[k].status)) &&
+                  (!cases[k].type || strstr(buf, cases[k].type)) && closed &&
+                  secs < 2.0;
+        STEP(f, (int)k, ok, "case %zu: %.60s... -> %.120s (closed %d after "
+             "%.2f s)", k, req, buf, closed, secs);
+    }
+    struct hresp r;
+    hc_get(d, "/livez", &r);
+    STEP(f, 8, r.status == 200, "livez afterwards: %ld", r.status);
+    hc_clear(&r);
+    finish(d, "framing", f, t0);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -426,6 +504,7 @@ main(int argc, char **argv)
         return 2;
     double t0 = h_now();
     make_slow();
+    scenario_framing();
     scenario_drip();
     if (calibrate() == 0) {
         scenario_deadline_across_steps();
