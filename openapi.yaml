@@ -909,7 +909,9 @@ components:
         file, with an optional "format"). The "coordinates" contour is
         split at the point of smallest x (ties go to the point farthest
         from the midpoint of the first and last points); both surfaces
-        share that LE point and each needs 5 to 100000 points. Unknown
+        share that LE point and each needs at least 5 points; the two
+        surfaces together (the LE point counted on each) hold at most
+        100000, the solver's workspace (413 limit-exceeded past it). Unknown
         fields are rejected, and so are repeated ones. Geometry checks
         (monotonic x, LE at the origin when "normalize" is false) are made
         by the normalization step, not by this schema.
@@ -918,10 +920,11 @@ components:
         coordinates:
           description: >-
             One Selig contour. At least 9 points (5 per surface, sharing
-            the LE) and at most 199999 (two full surfaces sharing the LE).
+            the LE) and at most 99999 (two surfaces of 100000 points
+            together, sharing the LE).
           type: array
           minItems: 9
-          maxItems: 199999
+          maxItems: 99999
           items:
             $ref: '#/components/schemas/Point'
         upper:

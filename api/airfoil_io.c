@@ -578,6 +578,12 @@ airfoil_io_parse(const char *buf, size_t len, enum airfoil_io_format fmt,
     st = collect(&c, err);
     if (st == CF_OK)
         st = build(&c, fmt, out, err);
+    if (st == CF_OK && out->upper.n + out->lower.n > AIRFOIL_IO_MAX_POINTS)
+        st = CF_ERROR(err, CF_ELIMIT,
+                      "the two surfaces have %zu points together (%zu upper, "
+                      "%zu lower); the limit is %zu",
+                      out->upper.n + out->lower.n, out->upper.n, out->lower.n,
+                      AIRFOIL_IO_MAX_POINTS);
     free(c.pts.pt);
     if (st != CF_OK)
         airfoil_io_clear(out);

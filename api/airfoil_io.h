@@ -14,12 +14,15 @@
 
 #include <stddef.h>
 
+#include "core/smoother.h"
 #include "core/status.h"
 
 /* Largest input buffer (and default largest writer output), in bytes. */
 #define AIRFOIL_IO_MAX_BYTES ((size_t)16 * 1024 * 1024)
-/* Most points allowed on one surface (the shared LE point included). */
-#define AIRFOIL_IO_MAX_POINTS ((size_t)100000)
+/* Most points of an airfoil: of one surface, and of its two surfaces
+ * together (the shared LE point counted on each): the solver's workspace
+ * holds both surfaces, so this is the core's own limit. */
+#define AIRFOIL_IO_MAX_POINTS ((size_t)CF_MAX_POINTS)
 /* Fewest points a surface must have after splitting. */
 #define AIRFOIL_IO_MIN_POINTS ((size_t)5)
 /* Largest `decimals` the writer accepts for fixed-point output. */

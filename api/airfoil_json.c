@@ -26,7 +26,9 @@
 #define QUOTE_SIZE (QUOTE_MAX + 4)
 /* Most points of a "coordinates" contour: two full surfaces sharing
  * the LE point. */
-#define CONTOUR_MAX (2 * AIRFOIL_IO_MAX_POINTS - 1)
+#define CONTOUR_MAX                                                            \
+    (AIRFOIL_IO_MAX_POINTS - 1) /* both surfaces share
+                                                * the LE point */
 
 /* The known fields of an airfoil object. */
 enum field_id {
@@ -663,6 +665,15 @@ airfoil_json_parse(const cJSON *json, const char *prefix,
                   "\"normalize\" must be true or false, not "
                   "%s.",
                   type_name(f[F_NORMALIZE]));
+    if (c.n_errors == 0 && form != AIRFOIL_JSON_NONE) {
+        const struct airfoil_io_data *d = &forms[form - 1];
+        if (d->upper.n + d->lower.n > AIRFOIL_IO_MAX_POINTS)
+            add_error(&c, true, prefix,
+                      "The two surfaces have %zu points together (%zu "
+                      "upper, %zu lower); at most %zu are allowed.",
+                      d->upper.n + d->lower.n, d->upper.n, d->lower.n,
+                      AIRFOIL_IO_MAX_POINTS);
+    }
     if (c.n_errors == 0 && form != AIRFOIL_JSON_NONE) {
         out->data = forms[form - 1];
         airfoil_io_init(&forms[form - 1]);

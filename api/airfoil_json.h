@@ -81,7 +81,8 @@ void airfoil_json_clear(struct airfoil_json_airfoil *af);
  * Checks: json is an object; unknown and repeated fields (only the first
  * occurrence is used); exactly one form; every point an array of exactly
  * two finite numbers; at least AIRFOIL_IO_MIN_POINTS and at most
- * AIRFOIL_IO_MAX_POINTS points per surface (the "coordinates" contour is
+ * AIRFOIL_IO_MAX_POINTS points per surface and on both together (a
+ * limit error at <prefix>) (the "coordinates" contour is
  * split at the point of smallest x, ties going to the one farthest from
  * the midpoint of the first and last points, exactly as the Selig file
  * reader does; both surfaces share that LE point); the "text" is read by

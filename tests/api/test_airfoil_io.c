@@ -585,12 +585,21 @@ test_limits(void)
     struct airfoil_io_data a;
     struct cf_error err;
     size_t len;
-    char *big = make_big(AIRFOIL_IO_MAX_POINTS, &len);
+    /* make_big(n): n upper points and 5 lower ones (the LE on both) */
+    char *big = make_big(AIRFOIL_IO_MAX_POINTS - 5, &len);
     enum cf_status st = airfoil_io_parse(big, len, AIRFOIL_IO_AUTO, &a, &err);
 
-    CHECK(st == CF_OK && a.upper.n == AIRFOIL_IO_MAX_POINTS, "max points: %s",
+    CHECK(st == CF_OK && a.upper.n + a.lower.n == AIRFOIL_IO_MAX_POINTS,
+          "max points on both surfaces together: %s",
           st == CF_OK ? "" : err.msg);
     airfoil_io_clear(&a);
+    free(big);
+    big = make_big(AIRFOIL_IO_MAX_POINTS - 4, &len);
+    st = airfoil_io_parse(big, len, AIRFOIL_IO_AUTO, &a, &err);
+    CHECK(st == CF_ELIMIT && strstr(err.msg, "100001 points together "
+                                             "(99996 upper, 5 lower); the "
+                                             "limit is 100000"),
+          "one point too many together: %d %s", (int)st, err.msg);
     free(big);
     big = make_big(AIRFOIL_IO_MAX_POINTS + 1, &len);
     st = airfoil_io_parse(big, len, AIRFOIL_IO_AUTO, &a, &err);

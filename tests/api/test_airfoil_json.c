@@ -579,21 +579,26 @@ test_limits(void)
     const size_t max = AIRFOIL_IO_MAX_POINTS;
     char *d;
 
-    d = big_doc(2 * max - 1, max - 1, false);
-    check_limit(d, CF_OK, "", "", "contour of two full surfaces");
+    /* the limit holds for the two surfaces together (the solver's
+     * workspace holds both; the LE point counts on each) */
+    d = big_doc(max - 1, max / 2, false);
+    check_limit(d, CF_OK, "", "", "contour of the limit");
     free(d);
-    d = big_doc(2 * max, max - 1, false);
+    d = big_doc(max, max / 2, false);
     check_limit(d, CF_ELIMIT, "/airfoil/coordinates",
-                "holds 200000 points; at most 199999", "contour too long");
+                "holds 100000 points; at most 99999", "contour too long");
     free(d);
-    d = big_doc(max + 10, max + 1, false);
-    check_limit(d, CF_ELIMIT, "/airfoil/coordinates",
-                "upper surface (points 0 to 100001, TE to LE) has 100002 "
-                "points; at most 100000",
-                "upper part of a contour too long");
+    d = big_doc(max - 10, max - 20, false);
+    check_limit(d, CF_OK, "", "", "contour with a long upper part");
     free(d);
-    d = big_doc(max, 0, true);
-    check_limit(d, CF_OK, "", "", "upper of exactly the limit");
+    d = big_doc(max - 5, 0, true);
+    check_limit(d, CF_OK, "", "", "upper and lower of the limit together");
+    free(d);
+    d = big_doc(max - 4, 0, true);
+    check_limit(d, CF_ELIMIT, "/airfoil",
+                "100001 points together (99996 upper, 5 lower); at most "
+                "100000",
+                "upper and lower past the limit together");
     free(d);
     d = big_doc(max + 1, 0, true);
     check_limit(d, CF_ELIMIT, "/airfoil/upper",
