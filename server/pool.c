@@ -20,8 +20,9 @@
 #include <time.h>
 
 struct pool {
-    /* lock guards every member below except threads/n_threads (written
-     * before the threads start, read after they are joined) */
+    /* lock guards every member below; threads and n_threads are written
+     * by the creating/shutting-down thread only (n_threads's last write,
+     * to 0, under the lock since others read it) */
     pthread_mutex_t lock;
     pthread_cond_t wake;          /* work arrived or stopping */
     struct pool_task *head, *tail; /* queued tasks, FIFO */
@@ -309,9 +310,14 @@ pool_shutdown(pool *p)
     pthread_cond_broadcast(&p->wake);
     pthread_cond_broadcast(&p->timer_wake);
     pthread_mutex_unlock(&p->lock);
-    for (int k = 0; k < p->n_threads; k++)
+    for (int k = 0; k < p->n_threads; k++) /* only this thread writes it */
         pthread_join(p->threads[k], NULL);
-    p->n_threads = 0; /* joined: a second shutdown has nothing to wait for */
+    /* joined: a second shutdown has nothing to wait for (under the lock:
+     * pool_get_stats reads it, e.g. for a /metrics request still being
+     * answered during the shutdown) */
+    pthread_mutex_lock(&p->lock);
+    p->n_threads = 0;
+    pthread_mutex_unlock(&p->lock);
     if (p->timer_started)
         pthread_join(p->timer, NULL);
     p->timer_started = false;
