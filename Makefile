@@ -240,6 +240,35 @@ tsan: deps-test
 
 build-tsan: $(BUILD)/cfacsd $(TEST_SERVER_BIN) $(TEST_HTTP_BIN)
 
+# libFuzzer harnesses (fuzz/): clang with -fsanitize=fuzzer,address,
+# undefined over api/ and core/ built the same way in build-fuzz/. make
+# fuzz runs each for FUZZ_SECONDS (120), make fuzz-smoke for 20 (CI);
+# both fail on any crash, leak, sanitizer report or input slower than
+# 1 s (scripts/run-fuzz.sh). Seeds: fuzz/seeds/ and tests/data/airfoils;
+# dictionaries: fuzz/dict/.
+FUZZ_SECONDS ?= 120
+FUZZ_CC ?= clang
+FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
+FUZZ_HARNESS := $(patsubst fuzz/%.c,build-fuzz/%,$(wildcard fuzz/fuzz_*.c))
+.PHONY: fuzz fuzz-smoke fuzz-build
+fuzz-build: deps-dev deps-run
+	@$(MAKE) --no-print-directory $(PARALLEL) BUILD=build-fuzz CC=$(FUZZ_CC) \
+	    WARN="-Wall -Wextra" OPT="-O1 -g -fno-omit-frame-pointer" \
+	    SANITIZE="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" fuzz-harnesses
+
+.PHONY: fuzz-harnesses
+fuzz-harnesses: $(FUZZ_HARNESS)
+
+$(FUZZ_HARNESS): build-fuzz/%: fuzz/%.c $(API_LIB) $(CORE_LIB)
+	$(CC) $(CFLAGS_ALL) $(CJSON_CFLAGS) -fsanitize=fuzzer $< $(API_LINK) \
+	    -fsanitize=fuzzer $(FUZZ_SAN) -o $@
+
+fuzz: fuzz-build
+	@bash scripts/run-fuzz.sh build-fuzz $(FUZZ_SECONDS)
+
+fuzz-smoke: fuzz-build
+	@bash scripts/run-fuzz.sh build-fuzz 20
+
 check-layers:
 	@bash scripts/check-layers.sh
 
@@ -250,7 +279,7 @@ check-format: deps-dev
 	clang-format --dry-run --Werror $(CORE_SRC) $(wildcard core/*.h) $(API_SRC) $(wildcard api/*.h)
 
 clean:
-	rm -rf build build-asan build-tsan
+	rm -rf build build-asan build-tsan build-fuzz
 
 # The property-based stress test of issue 11 (tests/stress/): generator,
 # independent checker and driver in STRESS_OBJ; build/cfacs-stress runs a

@@ -6,7 +6,9 @@
 #   test  run's, plus libcurl for the HTTP tests, openssl (the TLS tests
 #         make certificates and probe protocol versions with it) and
 #         Node.js with npm for the OpenAPI check              - make test
-#   dev   the formatter (clang-format)                      - make format
+#   dev   the formatter (clang-format) and clang with libFuzzer for the
+#         fuzz harnesses of fuzz/                           - make format,
+#                                                             make fuzz
 #   all   every group                                       - .ci/run
 # Usage: scripts/deps.sh [GROUP]... (default: all). Called by the make
 # targets that need them and by .ci/run. It only calls apt-get when a
@@ -29,6 +31,7 @@ test_packages=(
 )
 dev_packages=(
     clang-format
+    clang
 )
 
 want=()
