@@ -29,7 +29,11 @@ run_one() {
         failed=$((failed + 1))
     fi
 }
-for t in $(find "$build/tests/server" "$build/tests/http" -type f -perm -u+x -name 'test_*' | sort); do
+# test_http_hostile is left out: its 24-step request takes 30 s and more
+# under ThreadSanitizer, too slow for its checks of what happens while it
+# runs; the paths it drives (deadline, expiry, hang-ups) are in the mixed
+# load, which runs last.
+for t in $(find "$build/tests/server" "$build/tests/http" -type f -perm -u+x -name 'test_*' ! -name test_http_hostile | sort); do
     run_one "$t"
 done
 CFACS_MIXED_SECONDS=$secs run_one "$build/tests/http/test_http_mixed"

@@ -98,6 +98,12 @@ run_claim(struct server *srv, const struct store_claim *c)
         work_execute(&af, &recipe, WORK_VARIANT,
                      server_now_ms() + srv->cfg.job_deadline_ms, &out);
     airfoil_json_clear(&af);
+    if (out.stopped) { /* drain deadline: the lease release gives it back */
+        log_variant(srv, c, false, false,
+                    (double)(server_now_ns() - t0) * 1e-6);
+        work_output_clear(&out);
+        return;
+    }
     char *problem = out.ok ? NULL : variant_problem(c, &out);
     bool written = false;
     struct cf_error err;

@@ -18,6 +18,7 @@
 #include "server/jobs.h"
 #include "server/routes.h"
 #include "server/server.h"
+#include "server/work.h"
 
 #include <errno.h>
 #include <signal.h>
@@ -256,6 +257,8 @@ drain(struct server *srv, int sig)
                             log_int("inflight", atomic_load(&srv->inflight))};
     log_write(&srv->log, LOG_INFO, "draining", 2, f);
     int64_t end = server_now_ms() + srv->cfg.drain_timeout_ms;
+    work_stop_at(end); /* running steps stop there, their variants are
+                        * released below, not failed */
     bool synced = wait_until(srv, no_inflight, end);
     pool_stop_jobs(srv->pool);
     bool idle = wait_until(srv, pool_idle, end);

@@ -24,6 +24,7 @@
 #include "server/http.h"
 #include "server/jobview.h"
 
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -49,8 +50,18 @@ fail(struct work_output *out, enum problem_kind kind, const char *msg)
 struct bound {
     int64_t deadline_ms;
     const struct request *rq;
-    bool gone; /* the client hung up (seen before a step) */
+    bool gone;    /* the client hung up (seen before a step) */
+    bool stopped; /* the drain deadline passed (work_stop_at) */
 };
+
+/* The drain deadline, monotonic ms; 0: none. */
+static _Atomic int64_t stop_at_ms;
+
+void
+work_stop_at(int64_t stop_ms)
+{
+    atomic_store(&stop_at_ms, stop_ms > 0 ? stop_ms : 1);
+}
 
 /* run.h's budget: asked before every step (and, in a comparison, before
  * every method), so the whole request shares one deadline; each step
@@ -64,7 +75,16 @@ bound_budget(void *ctx, int k)
         b->gone = true;
         return 0.0;
     }
-    return (double)(b->deadline_ms - server_now_ms());
+    int64_t now = server_now_ms(), end = b->deadline_ms;
+    int64_t stop = atomic_load(&stop_at_ms);
+    if (stop > 0 && stop < end) {
+        if (now >= stop) {
+            b->stopped = true;
+            return 0.0;
+        }
+        end = stop;
+    }
+    return (double)(end - now);
 }
 
 /* Past the deadline the answer is deadline-exceeded, also for a recipe
@@ -79,10 +99,18 @@ hit_deadline(int64_t deadline_ms)
 /* The problem of a run that ended with st (or was stopped), or false when
  * the run is good to render. */
 static bool
-run_failed(const struct bound *b, enum cf_status st, const char *msg,
+run_failed(struct bound *b, enum cf_status st, const char *msg,
            enum problem_kind *kind, const char **detail)
 {
-    if (b->gone) {
+    int64_t stop = atomic_load(&stop_at_ms);
+    /* a step cut short by the drain deadline ends as "not reached", not
+     * as an error: past the deadline the whole run counts as stopped */
+    if (stop > 0 && server_now_ms() >= stop && !b->gone)
+        b->stopped = true;
+    if (b->stopped) {
+        *kind = PROBLEM_UNAVAILABLE;
+        *detail = "the daemon is shutting down; the work was stopped";
+    } else if (b->gone) {
         if (b->rq)
             metrics_reject(&b->rq->srv->metrics, METRICS_REJECT_CLIENT_GONE);
         *kind = PROBLEM_UNAVAILABLE;
@@ -136,7 +164,7 @@ execute(const struct airfoil_json_airfoil *af, struct recipe *recipe,
     struct recipe none;
     memset(&none, 0, sizeof none);
     struct recipe *use = mode == WORK_ANALYSIS ? &none : recipe;
-    struct bound b = {deadline_ms, rq, false};
+    struct bound b = {deadline_ms, rq, false, false};
     struct run_observer obs = {NULL, bound_budget, &b};
     struct run_result r;
     run_result_init(&r);
@@ -146,9 +174,10 @@ execute(const struct airfoil_json_airfoil *af, struct recipe *recipe,
                                             &obs, &r, &err);
     enum problem_kind kind;
     const char *detail;
-    if (run_failed(&b, st, err.msg, &kind, &detail))
+    if (run_failed(&b, st, err.msg, &kind, &detail)) {
         fail(out, kind, detail);
-    else
+        out->stopped = b.stopped;
+    } else
         render(&r, use, af->data.name ? af->data.name : "", mode, out);
     run_result_clear(&r);
 }
@@ -253,7 +282,7 @@ reply_compare(struct request *rq, const struct compare_request *req)
     struct cf_error err;
     cf_error_init(&err);
     struct compare_spec spec = req->spec;
-    struct bound b = {rq->deadline_ms, rq, false};
+    struct bound b = {rq->deadline_ms, rq, false, false};
     struct run_observer obs = {NULL, bound_budget, &b};
     spec.bound = &obs; /* one deadline across the methods */
     const struct airfoil_json_airfoil *af = &req->airfoil;

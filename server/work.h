@@ -27,6 +27,8 @@ struct work_output {
     size_t len;              /* its length */
     char *summary;           /* WORK_VARIANT: result-table row JSON */
     size_t summary_len;      /* its length */
+    bool stopped;            /* !ok because the daemon is stopping
+                              * (work_stop_at): not the variant's fault */
     enum problem_kind kind;  /* when !ok */
     char detail[CF_ERROR_MSG_SIZE + 64]; /* when !ok */
 };
@@ -39,6 +41,12 @@ void work_output_clear(struct work_output *out);
 void work_execute(const struct airfoil_json_airfoil *af,
                   struct recipe *recipe, enum work_mode mode,
                   int64_t deadline_ms, struct work_output *out);
+
+/* From now on every run ends its work by stop_ms (monotonic ms) at the
+ * latest: the drain deadline of SIGTERM. Runs stopped by it fail with
+ * stopped set (a job variant is then left to the lease release, not
+ * failed). Any thread; once. */
+void work_stop_at(int64_t stop_ms);
 
 /* Route workers (request_work_fn). */
 void work_smooth(struct request *rq);

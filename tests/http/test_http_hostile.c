@@ -4,7 +4,9 @@
  * many-step request (not one per step), a queued request expired by the
  * pool's timer while the only worker runs a long job variant, a worker
  * kept free for synchronous work while jobs run (the default of
- * --job-workers), and work stopped when its client hangs up.
+ * --job-workers), work stopped when its client hangs up, and SIGTERM
+ * bounded by --drain-timeout-ms (a running variant stops and is released,
+ * then completes after a restart).
  *
  * The slow work is a synthetic 8000-point noisy airfoil smoothed in 24
  * steps, each on a fresh segment (so every step really searches); its
@@ -26,7 +28,7 @@
  * chunked 501 not-implemented at once, each with the connection closed.
  */
 #include "../check.h"
-#include "tests/http/harness.h"
+#include "tests/http/rounds.h"
 
 #include <math.h>
 #include <poll.h>
@@ -146,8 +148,10 @@ calibrate(void)
     struct hdaemon *d = start(flags);
     if (!d)
         return -1;
+    struct hreq rq = {.path = "/v1/smooth", .body = slow_body,
+                      .timeout_ms = 600000}; /* sanitizer builds: slow */
     struct hresp r;
-    hc_post(d, "/v1/smooth", slow_body, &r);
+    hc_do(d, &rq, &r);
     slow_s = r.seconds;
     CHECK(r.status == 200, "the slow request alone: %ld %.200s", r.status,
           r.body);
@@ -422,6 +426,44 @@ scenario_drip(void)
     finish(d, "deadlines", f, t0);
 }
 
+/* Item 4: SIGTERM with --drain-timeout-ms 300 while a long variant runs:
+ * the variant's steps stop at the drain deadline and the daemon exits
+ * soon after (before: when the variant ended); the variant is released,
+ * not failed, and a restart runs it to success. */
+static void
+scenario_drain_bounded(void)
+{
+    unsigned f = 0;
+    const char *flags[] = {"--workers", "1", "--drain-timeout-ms", "300",
+                           "--deadline-ms", "600000", NULL};
+    struct hdaemon *d = start(flags);
+    if (!d)
+        return;
+    double t0 = h_now();
+    char id[64] = "";
+    char *job = h_fmt("{\"airfoil\":%s,\"recipe\":%s}", slow_af, slow_rec);
+    STEP(f, 0, post_job(d, job, id) && wait_running(d, id), "job: %s", why);
+    double t1 = h_now();
+    int rc = hd_stop(d, SIGTERM, 120000);
+    double took = h_now() - t1;
+    printf("test_http_hostile: SIGTERM with --drain-timeout-ms 300 during a "
+           "%.3f s variant: exit after %.3f s\n", slow_s, took);
+    STEP(f, 1, rc == 0, "SIGTERM exit status %d", rc);
+    STEP(f, 2, took < 0.3 + 0.4 * slow_s,
+         "exit %.3f s after SIGTERM with --drain-timeout-ms 300 (the "
+         "variant alone takes %.3f s)", took, slow_s);
+    STEP(f, 3, hd_restart(d, NULL) == 0, "restart");
+    cJSON *j = h_wait_job(d, id, 600000);
+    STEP(f, 4, j && hj_str(j, "state") &&
+                   !strcmp(hj_str(j, "state"), "succeeded") &&
+                   hj_int(j, "progress/failed") == 0,
+         "after the restart the job %s (failed %d)", h_sv(hj_str(j, "state")),
+         hj_int(j, "progress/failed"));
+    cJSON_Delete(j);
+    free(job);
+    finish(d, "drain_bounded", f, t0);
+}
+
 /* One raw request on a new connection: the answer (closed by the
  * daemon) into buf; *secs how long it took. */
 static size_t
@@ -511,6 +553,7 @@ main(int argc, char **argv)
         scenario_queue_timer();
         scenario_worker_kept();
         scenario_client_gone();
+        scenario_drain_bounded();
     }
     free(slow_af);
     free(slow_rec);
