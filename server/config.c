@@ -39,6 +39,7 @@ static const struct opt options[] = {
     {"job-queue-max", OPT_LONG, OFF(job_queue_max), 1, 100000000},
     {"db", OPT_SPECIAL, 0, 0, 0},
     {"body-max", OPT_SIZE, OFF(body_max), 1024, (long long)1 << 30},
+    {"body-memory", OPT_SIZE, OFF(body_memory), 1024, (long long)1 << 40},
     {"deadline-ms", OPT_INT, OFF(deadline_ms), 1, 86400000},
     {"job-deadline-ms", OPT_INT, OFF(job_deadline_ms), 1, 86400000},
     {"connection-timeout", OPT_INT, OFF(connection_timeout_s), 1, 86400},
@@ -83,6 +84,7 @@ config_default(struct config *c)
     c->job_queue_max = 100000;
     snprintf(c->db, sizeof c->db, "data/cfacs.db");
     c->body_max = (size_t)16 << 20;
+    c->body_memory = (size_t)256 << 20;
     c->deadline_ms = 30000;
     c->job_deadline_ms = 300000;
     c->connection_timeout_s = 30;
@@ -443,6 +445,8 @@ config_usage(void)
            "  --job-queue-max N         queued job variants (100000)\n"
            "  --db PATH                 SQLite job store (data/cfacs.db)\n"
            "  --body-max BYTES          request body limit (16M)\n"
+           "  --body-memory BYTES       bodies held at once, all requests\n"
+           "                            (256M); past it 503 at header time\n"
            "  --deadline-ms MS          synchronous request deadline (30000)\n"
            "  --job-deadline-ms MS      one job variant's deadline (300000)\n"
            "  --connection-timeout S    idle connection timeout (30)\n"

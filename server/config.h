@@ -34,6 +34,8 @@ struct config {
     long job_queue_max;          /* queued job variants, at most */
     char db[CONFIG_PATH_SIZE];   /* SQLite file (created if missing) */
     size_t body_max;             /* request body bytes */
+    size_t body_memory;          /* body bytes held by all requests at
+                                  * once (503 past it) */
     int deadline_ms;             /* synchronous request deadline */
     int job_deadline_ms;         /* one job variant's deadline */
     int connection_timeout_s;    /* idle connection timeout */

@@ -271,6 +271,34 @@ check_auth(struct request *rq)
     }
 }
 
+/* Takes n more bytes of --body-memory for rq; false (nothing taken) when
+ * the bodies in flight would pass it. */
+static bool
+reserve_body(struct request *rq, size_t n)
+{
+    struct server *srv = rq->srv;
+    long long now = atomic_fetch_add(&srv->body_bytes, (long long)n) +
+                    (long long)n;
+    if (now > (long long)srv->cfg.body_memory) {
+        atomic_fetch_sub(&srv->body_bytes, (long long)n);
+        return false;
+    }
+    rq->reserved += n;
+    return true;
+}
+
+/* 503 at header time: the bodies in flight hold --body-memory. */
+static void
+refuse_body_memory(struct request *rq)
+{
+    metrics_reject(&rq->srv->metrics, METRICS_REJECT_BODY_MEMORY);
+    reply_problem(rq, PROBLEM_OVERLOADED, NULL,
+                  "request bodies in flight hold the daemon's body memory "
+                  "(%zu bytes, --body-memory)", rq->srv->cfg.body_memory);
+    rq->reply.retry_after = 1;
+    rq->close_after = true;
+}
+
 /* Counts the Content-Length headers and whether they differ. */
 struct cl_count {
     int n;
@@ -376,6 +404,10 @@ check_headers(struct request *rq, const char *version)
             reply_problem(rq, PROBLEM_BODY_TOO_LARGE, NULL,
                           "the body has %llu bytes; the limit is %zu", v,
                           srv->cfg.body_max);
+        } else if (end != cl && v > 0) {
+            rq->expect_len = (size_t)v;
+            if (!reserve_body(rq, rq->expect_len + 1))
+                refuse_body_memory(rq);
         }
     }
 }
@@ -414,11 +446,21 @@ add_body(struct request *rq, const char *data, size_t size)
         return rq->discarded > DISCARD_FACTOR * max ? MHD_NO : MHD_YES;
     }
     if (rq->len + size + 1 > rq->cap) {
-        size_t cap = rq->cap ? rq->cap : 16384;
+        /* a declared length is allocated (and reserved) at once */
+        size_t cap = rq->expect_len >= rq->len + size ? rq->expect_len + 1
+                     : rq->cap                        ? rq->cap
+                                                      : 16384;
         while (cap < rq->len + size + 1)
             cap *= 2;
         if (cap > max + 1)
             cap = max + 1;
+        /* a chunked body takes its memory as it grows; past the budget
+         * the connection is dropped (no answer can be queued while a
+         * body arrives, see the top of this file) */
+        if (cap > rq->reserved && !reserve_body(rq, cap - rq->reserved)) {
+            metrics_reject(&rq->srv->metrics, METRICS_REJECT_BODY_MEMORY);
+            return MHD_NO;
+        }
         char *nb = realloc(rq->body, cap);
         if (!nb)
             return MHD_NO;
@@ -566,6 +608,7 @@ completed(void *cls, struct MHD_Connection *conn, void **con_cls,
     }
     free(rq->body);
     free(rq->reply.body);
+    atomic_fetch_sub(&srv->body_bytes, (long long)rq->reserved);
     free(rq);
     atomic_fetch_sub(&srv->live, 1);
 }

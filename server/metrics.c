@@ -22,7 +22,8 @@ static const double bucket_bounds[METRICS_BUCKETS - 1] = {
     0.1,    0.25,  0.5,    1.0,   2.5,  5.0,   10.0};
 
 static const char *const reject_names[METRICS_REJECT_COUNT] = {
-    "queue_full", "deadline", "draining", "body_too_large", "client_gone"};
+    "queue_full", "deadline", "draining", "body_too_large", "client_gone",
+    "body_memory"};
 
 void
 metrics_init(struct metrics *m, int n_routes, const char *const *names)

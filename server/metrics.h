@@ -24,6 +24,7 @@ enum metrics_reject {
     METRICS_REJECT_DRAINING = 2,   /* 503 unavailable while draining */
     METRICS_REJECT_BODY = 3,       /* 413 body too large */
     METRICS_REJECT_CLIENT_GONE = 4, /* work stopped: the client hung up */
+    METRICS_REJECT_BODY_MEMORY = 5, /* 503: --body-memory is taken */
     METRICS_REJECT_COUNT
 };
 

@@ -43,6 +43,8 @@ struct server {
     char owner[STORE_OWNER_SIZE]; /* this instance's lease owner id */
     atomic_bool draining;         /* SIGTERM seen: no new work */
     atomic_int inflight;          /* synchronous requests queued/running */
+    atomic_llong body_bytes;      /* body memory reserved by requests
+                                   * (--body-memory) */
     atomic_int live;              /* requests between their first byte and
                                    * libmicrohttpd's completion callback */
     atomic_bool store_failed;     /* the last store call failed */
@@ -97,6 +99,8 @@ struct request {
     size_t len, cap;               /* its bytes, allocation */
     size_t discarded;              /* bytes dropped past the limit */
     bool too_large;                /* the body passed the limit */
+    size_t reserved;               /* bytes of srv->body_bytes it holds */
+    size_t expect_len;             /* Content-Length, 0 when none */
     bool close_after;              /* answer with Connection: close (the
                                     * request's framing is unknown) */
     bool want_text;                /* Accept chose text/plain */

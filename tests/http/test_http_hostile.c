@@ -23,6 +23,9 @@
  * are closed at --header-timeout-ms / --body-timeout-ms although they
  * never go idle.
  *
+ * Body memory (item 5): --body-memory bounds the bodies held at once
+ * (503 overloaded at header time past it).
+ *
  * HTTP framing (item 8): HTTP/1.1 without Host is 400 bad-request,
  * Content-Length headers that differ 400, a transfer coding other than
  * chunked 501 not-implemented at once, each with the connection closed.
@@ -52,6 +55,9 @@ static const char small_body[] =
     "[1,0.001]],\"lower\":[[0,0],[0.25,-0.04],[0.5,-0.05],[0.75,-0.03],"
     "[1,-0.001]]},\"recipe\":{\"steps\":[{\"surface\":\"upper\","
     "\"epsilon\":0.01}]}}";
+
+static size_t raw_exchange(struct hdaemon *d, const char *req, char *buf,
+                           size_t cap, bool *closed, double *secs);
 
 static struct hdaemon *
 start(const char *const *flags)
@@ -464,6 +470,65 @@ scenario_drain_bounded(void)
     finish(d, "drain_bounded", f, t0);
 }
 
+/* Item 5: --body-memory bounds the bodies held at once: three clients
+ * that each declare a 1 MB body and send only its start hold the 3 MiB
+ * budget; a fourth such request is answered 503 overloaded at header
+ * time, a small request still passes, and once the three are gone a
+ * large declaration is taken again. */
+static void
+scenario_body_memory(void)
+{
+    unsigned f = 0;
+    const char *flags[] = {"--body-max", "1M", "--body-memory", "3M",
+                           "--workers", "1", NULL};
+    struct hdaemon *d = start(flags);
+    if (!d)
+        return;
+    double t0 = h_now();
+    static const char head[] =
+        "POST /v1/smooth HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: "
+        "application/json\r\nContent-Length: 1000000\r\n\r\n";
+    char part[1001];
+    memset(part, ' ', 1000);
+    part[1000] = '\0';
+    int fd[3];
+    for (int k = 0; k < 3; k++) {
+        fd[k] = raw_connect(d);
+        STEP(f, 0, fd[k] >= 0 && raw_send(fd[k], head, strlen(head)) == 0 &&
+                       raw_send(fd[k], part, 1000) == 0,
+             "holder %d", k);
+    }
+    h_sleep_ms(300);
+    char buf[2048];
+    bool closed = false;
+    double secs = 0;
+    raw_exchange(d, head, buf, sizeof buf, &closed, &secs);
+    STEP(f, 1, !strncmp(buf, "HTTP/1.1 503", 12) &&
+                   strstr(buf, "urn:cfacs:problem:overloaded") &&
+                   strstr(buf, "Retry-After") && secs < 2.0,
+         "a fourth 1 MB body: %.160s (after %.2f s)", buf, secs);
+    struct hresp r;
+    hc_post(d, "/v1/smooth", small_body, &r);
+    STEP(f, 2, r.status == 200, "a small request meanwhile: %ld", r.status);
+    hc_clear(&r);
+    double n = h_metric_now(d, "cfacs_rejected_total{reason=\"body_memory\"}");
+    STEP(f, 3, n == 1, "rejected body_memory = %g", n);
+    for (int k = 0; k < 3; k++)
+        if (fd[k] >= 0)
+            close(fd[k]);
+    h_sleep_ms(500);
+    int g = raw_connect(d);
+    size_t got = 0;
+    if (g >= 0 && raw_send(g, head, strlen(head)) == 0)
+        got = raw_read(g, buf, sizeof buf, 1000, &closed, &secs);
+    STEP(f, 4, g >= 0 && got == 0 && !closed,
+         "a 1 MB body is taken again once the holders left: %zu bytes "
+         "answered: %.100s", got, got ? buf : "");
+    if (g >= 0)
+        close(g);
+    finish(d, "body_memory", f, t0);
+}
+
 /* One raw request on a new connection: the answer (closed by the
  * daemon) into buf; *secs how long it took. */
 static size_t
@@ -547,6 +612,7 @@ main(int argc, char **argv)
     double t0 = h_now();
     make_slow();
     scenario_framing();
+    scenario_body_memory();
     scenario_drip();
     if (calibrate() == 0) {
         scenario_deadline_across_steps();
