@@ -272,15 +272,25 @@ scenario_client_gone(void)
     double t0 = h_now();
     static const char series[] =
         "cfacs_rejected_total{reason=\"client_gone\"}";
-    struct hreq rq = {.path = "/v1/smooth", .body = slow_body,
-                      .timeout_ms = 150, .no_record = true};
-    struct hresp r;
-    hc_do(d, &rq, &r);
-    STEP(f, 0, r.status == 0, "the client gave up: %ld", r.status);
-    hc_clear(&r);
+    /* a raw connection, closed once the daemon says the request runs */
+    char *req = h_fmt("POST /v1/smooth HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                      "Content-Type: application/json\r\nContent-Length: "
+                      "%zu\r\n\r\n%s", strlen(slow_body), slow_body);
+    int fd = raw_connect(d);
+    STEP(f, 0, fd >= 0 && raw_send(fd, req, strlen(req)) == 0,
+         "send the slow request");
+    double running = h_metric_wait(d, "cfacs_requests_running", 1, 20000);
+    STEP(f, 0, running >= 1, "it runs: cfacs_requests_running %g", running);
+    if (fd >= 0)
+        close(fd);
+    free(req);
     double t1 = h_now();
     double gone = h_metric_wait(d, series, 1, 20000);
+    printf("test_http_hostile: a hang-up %s seen after %.3f s (the run "
+           "takes %.3f s)\n", gone >= 1 ? "was" : "was not", h_now() - t1,
+           slow_s);
     STEP(f, 1, gone >= 1, "%s = %g", series, gone);
+    struct hresp r;
     hc_post(d, "/v1/smooth", small_body, &r);
     STEP(f, 2, r.status == 200 && h_now() - t1 < 0.6 * slow_s,
          "the next request: %ld after %.3f s (the run takes %.3f s)",
