@@ -453,6 +453,31 @@ get_metrics(struct request *rq)
     bool have = srv->ops->counts(srv->store, &sc, &err) == CF_OK;
     size_t len = 0;
     char *text = metrics_render(&srv->metrics, &ps, have ? &sc : NULL, &len);
+    if (text && srv->guard) { /* the connection guard's counters */
+        struct guard_stats gs;
+        guard_get_stats(srv->guard, &gs);
+        char more[640];
+        int n = snprintf(
+            more, sizeof more,
+            "# HELP cfacs_connections_open Connections open now.\n"
+            "# TYPE cfacs_connections_open gauge\n"
+            "cfacs_connections_open %d\n"
+            "# HELP cfacs_connections_closed_total Connections the guard "
+            "closed or refused, by reason.\n"
+            "# TYPE cfacs_connections_closed_total counter\n"
+            "cfacs_connections_closed_total{reason=\"header_timeout\"} %lld\n"
+            "cfacs_connections_closed_total{reason=\"body_timeout\"} %lld\n"
+            "cfacs_connections_closed_total{reason=\"made_room\"} %lld\n"
+            "cfacs_connections_closed_total{reason=\"refused\"} %lld\n",
+            gs.open, gs.closed_headers, gs.closed_body, gs.made_room,
+            gs.refused);
+        char *grown = n > 0 ? realloc(text, len + (size_t)n + 1) : NULL;
+        if (grown) {
+            memcpy(grown + len, more, (size_t)n + 1);
+            text = grown;
+            len += (size_t)n;
+        }
+    }
     if (!text)
         reply_problem(rq, PROBLEM_OUT_OF_MEMORY, NULL, "rendering metrics");
     else

@@ -216,6 +216,23 @@ main(int argc, char **argv)
     hc_get(D, "/livez", &r);
     CHECK(r.status == 200, "alive after the load: %ld", r.status);
     hc_clear(&r);
+    /* every connection of the load is gone from the guard's table (the
+     * one asking counts), and none was refused or closed to make room */
+    double open = 1e9;
+    for (int k = 0; k < 100 && open > 1; k++) {
+        open = h_metric_now(D, "cfacs_connections_open");
+        if (open > 1)
+            h_sleep_ms(50);
+    }
+    double refused = h_metric_now(
+        D, "cfacs_connections_closed_total{reason=\"refused\"}");
+    double room = h_metric_now(
+        D, "cfacs_connections_closed_total{reason=\"made_room\"}");
+    printf("test_http_mixed: after the load: %g connections open, %g "
+           "refused, %g closed to make room\n", open, refused, room);
+    CHECK(open <= 1, "%g connections still tracked after the load", open);
+    CHECK(refused == 0 && room == 0, "refused %g, made room %g", refused,
+          room);
     int rc = hd_stop(D, SIGTERM, 60000);
     CHECK(rc == 0, "SIGTERM exit status %d", rc);
     int reports = hd_sanitizer_reports(D);
