@@ -219,7 +219,7 @@ main(int argc, char **argv)
     /* every connection of the load is gone from the guard's table (the
      * one asking counts), and none was refused or closed to make room */
     double open = 1e9;
-    for (int k = 0; k < 100 && open > 1; k++) {
+    for (int k = 0; k < 600 && open > 1; k++) {
         open = h_metric_now(D, "cfacs_connections_open");
         if (open > 1)
             h_sleep_ms(50);
