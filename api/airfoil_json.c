@@ -26,7 +26,9 @@
 #define QUOTE_SIZE (QUOTE_MAX + 4)
 /* Most points of a "coordinates" contour: two full surfaces sharing
  * the LE point. */
-#define CONTOUR_MAX (2 * AIRFOIL_IO_MAX_POINTS - 1)
+#define CONTOUR_MAX                                                            \
+    (AIRFOIL_IO_MAX_POINTS - 1) /* both surfaces share
+                                                * the LE point */
 
 /* The known fields of an airfoil object. */
 enum field_id {
@@ -665,6 +667,15 @@ airfoil_json_parse(const cJSON *json, const char *prefix,
                   "%s.",
                   type_name(f[F_NORMALIZE]));
     if (c.n_errors == 0 && form != AIRFOIL_JSON_NONE) {
+        const struct airfoil_io_data *d = &forms[form - 1];
+        if (d->upper.n + d->lower.n > AIRFOIL_IO_MAX_POINTS)
+            add_error(&c, true, prefix,
+                      "The two surfaces have %zu points together (%zu "
+                      "upper, %zu lower); at most %zu are allowed.",
+                      d->upper.n + d->lower.n, d->upper.n, d->lower.n,
+                      AIRFOIL_IO_MAX_POINTS);
+    }
+    if (c.n_errors == 0 && form != AIRFOIL_JSON_NONE) {
         out->data = forms[form - 1];
         airfoil_io_init(&forms[form - 1]);
         out->form = form;
@@ -721,6 +732,79 @@ is_json_space(char ch)
     return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r';
 }
 
+/* Whether the number token s[0..n) follows RFC 8259 section 6:
+ * -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?  (cJSON itself also takes
+ * "01", "1." and ".5"). */
+static bool
+is_json_number(const char *s, size_t n)
+{
+    size_t i = 0;
+    if (i < n && s[i] == '-')
+        i++;
+    if (i < n && s[i] == '0')
+        i++;
+    else if (i < n && s[i] >= '1' && s[i] <= '9')
+        while (i < n && s[i] >= '0' && s[i] <= '9')
+            i++;
+    else
+        return false;
+    if (i < n && s[i] == '.') {
+        size_t d = ++i;
+        while (i < n && s[i] >= '0' && s[i] <= '9')
+            i++;
+        if (i == d)
+            return false;
+    }
+    if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+        i++;
+        if (i < n && (s[i] == '+' || s[i] == '-'))
+            i++;
+        size_t d = i;
+        while (i < n && s[i] >= '0' && s[i] <= '9')
+            i++;
+        if (i == d)
+            return false;
+    }
+    return i == n;
+}
+
+/* Every number outside strings is an RFC 8259 number: a token is the
+ * longest run of number characters (and letters, so "1e5x" is one bad
+ * token, not two). */
+static enum cf_status
+check_numbers(const char *buf, size_t len, struct cf_error *err)
+{
+    bool in_string = false;
+    for (size_t i = 0; i < len; i++) {
+        char c = buf[i];
+        if (in_string) {
+            if (c == '\\')
+                i++;
+            else if (c == '"')
+                in_string = false;
+            continue;
+        }
+        if (c == '"') {
+            in_string = true;
+            continue;
+        }
+        if (c != '-' && c != '.' && !(c >= '0' && c <= '9'))
+            continue;
+        size_t j = i;
+        while (j < len && (buf[j] == '-' || buf[j] == '+' || buf[j] == '.' ||
+                           (buf[j] >= '0' && buf[j] <= '9') ||
+                           (buf[j] >= 'a' && buf[j] <= 'z') ||
+                           (buf[j] >= 'A' && buf[j] <= 'Z')))
+            j++;
+        if (!is_json_number(buf + i, j - i))
+            return CF_ERROR(err, CF_EPARSE,
+                            "byte %zu: invalid JSON: %.*s is not a number", i,
+                            (int)(j - i > 40 ? 40 : j - i), buf + i);
+        i = j - 1;
+    }
+    return CF_OK;
+}
+
 enum cf_status
 airfoil_json_doc_parse(const char *buf, size_t len, cJSON **out,
                        struct cf_error *err)
@@ -741,6 +825,9 @@ airfoil_json_doc_parse(const char *buf, size_t len, cJSON **out,
                         "%zu",
                         len, AIRFOIL_JSON_DOC_MAX_BYTES);
     st = airfoil_json_check_depth(buf, len, AIRFOIL_JSON_MAX_DEPTH, err);
+    if (st != CF_OK)
+        return st;
+    st = check_numbers(buf, len, err);
     if (st != CF_OK)
         return st;
     for (i = 0; i < len && is_json_space(buf[i]); i++)

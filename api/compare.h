@@ -58,6 +58,10 @@ struct compare_spec {
     bool has_target;             /* epsilon is searched for CFACS by target
                            * (goal_seek.h), then shared by every method */
     struct recipe_target target; /* valid when has_target */
+    /* bounds the whole comparison (run.h: budget is asked before each
+     * method, so every method gets what the ones before it left); NULL:
+     * none. Borrowed. */
+    const struct run_observer *bound;
 };
 
 /* Curvature bias over one chord region: kappa_after - kappa_before at

@@ -8,7 +8,9 @@
 #         Node.js with npm for the OpenAPI check and the dashboard's
 #         build and browser tests, and Chromium for the latter
 #         (scripts/test-web.sh)                             - make test
-#   dev   the formatter (clang-format)                      - make format
+#   dev   the formatter (clang-format) and clang with libFuzzer for the
+#         fuzz harnesses of fuzz/                           - make format,
+#                                                             make fuzz
 #   cluster  nginx and python3 for the multi-daemon test     - make cluster-test
 #   docker   docker.io, docker-compose, debootstrap, curl     - make docker-test
 #   all   every group                                       - .ci/run
@@ -35,6 +37,7 @@ test_packages=(
 )
 dev_packages=(
     clang-format
+    clang
 )
 cluster_packages=(
     nginx

@@ -39,10 +39,13 @@ static const struct opt options[] = {
     {"job-queue-max", OPT_LONG, OFF(job_queue_max), 1, 100000000},
     {"db", OPT_SPECIAL, 0, 0, 0},
     {"body-max", OPT_SIZE, OFF(body_max), 1024, (long long)1 << 30},
+    {"body-memory", OPT_SIZE, OFF(body_memory), 1024, (long long)1 << 40},
     {"deadline-ms", OPT_INT, OFF(deadline_ms), 1, 86400000},
     {"job-deadline-ms", OPT_INT, OFF(job_deadline_ms), 1, 86400000},
     {"connection-timeout", OPT_INT, OFF(connection_timeout_s), 1, 86400},
     {"max-connections", OPT_INT, OFF(max_connections), 1, 100000},
+    {"header-timeout-ms", OPT_INT, OFF(header_timeout_ms), 100, 86400000},
+    {"body-timeout-ms", OPT_INT, OFF(body_timeout_ms), 100, 86400000},
     {"per-ip-connections", OPT_INT, OFF(per_ip_connections), 1, 100000},
     {"connection-memory", OPT_SIZE, OFF(connection_memory), 8192,
      (long long)16 << 20},
@@ -72,17 +75,22 @@ config_default(struct config *c)
     snprintf(c->host, sizeof c->host, "127.0.0.1");
     c->port = 8080;
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    c->workers = cores > 0 && cores <= 256 ? (int)cores : 1;
-    c->job_workers = 0; /* 0: all workers may run job variants */
+    /* at least 2, so that the default job_workers (workers - 1) leaves
+     * one worker for synchronous requests while jobs run */
+    c->workers = cores > 2 && cores <= 256 ? (int)cores : 2;
+    c->job_workers = 0; /* 0: workers - 1 (pool.h) */
     c->io_threads = 2;
     c->queue_max = 64;
     c->job_queue_max = 100000;
     snprintf(c->db, sizeof c->db, "data/cfacs.db");
     c->body_max = (size_t)16 << 20;
+    c->body_memory = (size_t)256 << 20;
     c->deadline_ms = 30000;
     c->job_deadline_ms = 300000;
     c->connection_timeout_s = 30;
     c->max_connections = 256;
+    c->header_timeout_ms = 10000;
+    c->body_timeout_ms = 60000;
     c->per_ip_connections = 64;
     c->connection_memory = (size_t)64 << 10;
     c->worker_stack = (size_t)8 << 20;
@@ -427,19 +435,27 @@ config_usage(void)
            "(upper case, '-' as '_'); flags win over the environment.\n"
            "  --listen HOST:PORT        address (127.0.0.1:8080; port 0 picks\n"
            "                            a free port, printed on stdout)\n"
-           "  --workers N               worker threads (one per core)\n"
+           "  --workers N               worker threads (one per core, >= 2)\n"
            "  --job-workers N           most workers on job variants at once\n"
-           "                            (0 = all)\n"
+           "                            (0 = workers - 1: one stays free for\n"
+           "                            synchronous requests; 1 if --workers 1)\n"
            "  --io-threads N            HTTP I/O threads (2)\n"
            "  --queue-max N             synchronous requests waiting (64);\n"
            "                            beyond it: 503 at once\n"
            "  --job-queue-max N         queued job variants (100000)\n"
            "  --db PATH                 SQLite job store (data/cfacs.db)\n"
            "  --body-max BYTES          request body limit (16M)\n"
+           "  --body-memory BYTES       bodies held at once, all requests\n"
+           "                            (256M); past it 503 at header time\n"
            "  --deadline-ms MS          synchronous request deadline (30000)\n"
            "  --job-deadline-ms MS      one job variant's deadline (300000)\n"
            "  --connection-timeout S    idle connection timeout (30)\n"
-           "  --max-connections N       open connections (256)\n"
+           "  --max-connections N       open connections (256); at the limit\n"
+           "                            the oldest one still sending headers\n"
+           "                            is closed for a new one, or the new\n"
+           "                            one is refused at once\n"
+           "  --header-timeout-ms MS    time for a request's headers (10000)\n"
+           "  --body-timeout-ms MS      time for its body after them (60000)\n"
            "  --per-ip-connections N    open connections per address (64)\n"
            "  --connection-memory BYTES header memory per connection (64K)\n"
            "  --worker-stack BYTES      worker thread stack (8M)\n"

@@ -23,6 +23,7 @@
 
 #include <arpa/inet.h>
 #include <ctype.h>
+#include <errno.h>
 #include <netinet/in.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -107,22 +108,12 @@ http_query(const struct request *rq, const char *name)
                                        name);
 }
 
-/* The worker side of a deferred request. */
+/* The end of a deferred request on the pool's side: the reply is
+ * filled, rq goes back to libmicrohttpd. */
 static void
-run_deferred(struct pool_task *t)
+finish_deferred(struct request *rq)
 {
-    struct request *rq =
-        (struct request *)(void *)((char *)t -
-                                   offsetof(struct request, task));
     struct server *srv = rq->srv;
-    if (server_now_ms() >= rq->deadline_ms) {
-        metrics_reject(&srv->metrics, METRICS_REJECT_DEADLINE);
-        reply_problem(rq, PROBLEM_DEADLINE_EXCEEDED, NULL,
-                      "the request waited %d ms for a worker",
-                      srv->cfg.deadline_ms);
-    } else {
-        rq->work(rq);
-    }
     if (rq->phase != PHASE_DONE)
         reply_problem(rq, PROBLEM_INTERNAL, NULL, "no reply was made");
     atomic_fetch_sub(&srv->inflight, 1);
@@ -130,7 +121,65 @@ run_deferred(struct pool_task *t)
     MHD_resume_connection(rq->conn);
 }
 
-void
+static struct request *
+request_of_task(struct pool_task *t)
+{
+    return (struct request *)(void *)((char *)t -
+                                      offsetof(struct request, task));
+}
+
+static void
+reply_expired(struct request *rq)
+{
+    metrics_reject(&rq->srv->metrics, METRICS_REJECT_DEADLINE);
+    reply_problem(rq, PROBLEM_DEADLINE_EXCEEDED, NULL,
+                  "the request waited %d ms for a worker (--deadline-ms)",
+                  rq->srv->cfg.deadline_ms);
+}
+
+/* The pool's timer: rq's deadline passed while it was queued. */
+static void
+expire_deferred(struct pool_task *t)
+{
+    struct request *rq = request_of_task(t);
+    reply_expired(rq);
+    finish_deferred(rq);
+}
+
+/* The worker side of a deferred request. */
+static void
+run_deferred(struct pool_task *t)
+{
+    struct request *rq = request_of_task(t);
+    if (server_now_ms() >= rq->deadline_ms) {
+        reply_expired(rq);
+    } else if (http_client_gone(rq)) {
+        metrics_reject(&rq->srv->metrics, METRICS_REJECT_CLIENT_GONE);
+        reply_problem(rq, PROBLEM_UNAVAILABLE, NULL,
+                      "the client closed the connection before the work "
+                      "began");
+    } else {
+        rq->work(rq);
+    }
+    finish_deferred(rq);
+}
+
+bool
+http_client_gone(const struct request *rq)
+{
+    const union MHD_ConnectionInfo *ci = MHD_get_connection_info(
+        rq->conn, MHD_CONNECTION_INFO_CONNECTION_FD);
+    if (!ci)
+        return false;
+    char c;
+    ssize_t n = recv(ci->connect_fd, &c, 1, MSG_PEEK | MSG_DONTWAIT);
+    if (n == 0)
+        return true; /* orderly shutdown by the peer */
+    return n < 0 && (errno == ECONNRESET || errno == EPIPE ||
+                     errno == ENOTCONN || errno == ETIMEDOUT);
+}
+
+bool
 http_defer(struct request *rq, request_work_fn work)
 {
     struct server *srv = rq->srv;
@@ -146,15 +195,18 @@ http_defer(struct request *rq, request_work_fn work)
         else
             reply_problem(rq, PROBLEM_UNAVAILABLE, NULL,
                           "the daemon is shutting down");
-        return;
+        return false;
     }
     rq->work = work;
-    rq->task.run = run_deferred;
     rq->deadline_ms = rq->start_ns / 1000000 + srv->cfg.deadline_ms;
+    rq->task.run = run_deferred;
+    rq->task.expire = expire_deferred;
+    rq->task.deadline_ms = rq->deadline_ms;
     rq->phase = PHASE_QUEUED;
     atomic_fetch_add(&srv->inflight, 1);
     MHD_suspend_connection(rq->conn);
     pool_submit_reserved(srv->pool, &rq->task);
+    return true; /* rq is the worker's now: not one more touch */
 }
 
 /* X-Request-Id: the client's when it is 1-64 of [A-Za-z0-9._-]. */
@@ -219,12 +271,102 @@ check_auth(struct request *rq)
     }
 }
 
+/* Takes n more bytes of --body-memory for rq; false (nothing taken) when
+ * the bodies in flight would pass it. */
+static bool
+reserve_body(struct request *rq, size_t n)
+{
+    struct server *srv = rq->srv;
+    long long now = atomic_fetch_add(&srv->body_bytes, (long long)n) +
+                    (long long)n;
+    if (now > (long long)srv->cfg.body_memory) {
+        atomic_fetch_sub(&srv->body_bytes, (long long)n);
+        return false;
+    }
+    rq->reserved += n;
+    return true;
+}
+
+/* 503 at header time: the bodies in flight hold --body-memory. */
+static void
+refuse_body_memory(struct request *rq)
+{
+    metrics_reject(&rq->srv->metrics, METRICS_REJECT_BODY_MEMORY);
+    reply_problem(rq, PROBLEM_OVERLOADED, NULL,
+                  "request bodies in flight hold the daemon's body memory "
+                  "(%zu bytes, --body-memory)", rq->srv->cfg.body_memory);
+    rq->reply.retry_after = 1;
+    rq->close_after = true;
+}
+
+/* Counts the Content-Length headers and whether they differ. */
+struct cl_count {
+    int n;
+    const char *first;
+    bool differ;
+};
+
+static enum MHD_Result
+count_cl(void *cls, enum MHD_ValueKind kind, const char *key,
+         const char *value)
+{
+    (void)kind;
+    struct cl_count *c = cls;
+    if (!key || strcasecmp(key, "Content-Length") != 0)
+        return MHD_YES;
+    if (c->n++ == 0)
+        c->first = value;
+    else if (!value || !c->first || strcmp(value, c->first) != 0)
+        c->differ = true;
+    return MHD_YES;
+}
+
+/* Framing errors of RFC 9112 that libmicrohttpd 0.9.75 lets through: an
+ * HTTP/1.1 request without Host (3.2), Content-Length headers that
+ * disagree or are not a plain number (6.3), a transfer coding other than
+ * chunked alone (6.1: 501, instead of waiting for a body that cannot be
+ * read). Each is answered at once and the connection closed. */
+static bool
+check_framing(struct request *rq, const char *version)
+{
+    if (version && !strcmp(version, "HTTP/1.1") && !http_header(rq, "Host")) {
+        reply_problem(rq, PROBLEM_BAD_REQUEST, NULL,
+                      "an HTTP/1.1 request needs a Host header");
+    } else {
+        struct cl_count c = {0, NULL, false};
+        MHD_get_connection_values(rq->conn, MHD_HEADER_KIND, count_cl, &c);
+        const char *te = http_header(rq, "Transfer-Encoding");
+        if (c.differ) {
+            reply_problem(rq, PROBLEM_BAD_REQUEST, NULL,
+                          "%d Content-Length headers that differ", c.n);
+        } else if (c.first && (!*c.first ||
+                               strspn(c.first, "0123456789") !=
+                                   strlen(c.first))) {
+            reply_problem(rq, PROBLEM_BAD_REQUEST, NULL,
+                          "Content-Length must be a decimal number");
+        } else if (te && strcasecmp(te, "chunked") != 0) {
+            reply_problem(rq, PROBLEM_NOT_IMPLEMENTED, NULL,
+                          "Transfer-Encoding %.100s: only chunked is "
+                          "supported", te);
+        } else if (te && c.first) {
+            reply_problem(rq, PROBLEM_BAD_REQUEST, NULL,
+                          "both Transfer-Encoding and Content-Length");
+        } else {
+            return true;
+        }
+    }
+    rq->close_after = true;
+    return false;
+}
+
 /* The checks that can be answered from the headers alone. */
 static void
-check_headers(struct request *rq)
+check_headers(struct request *rq, const char *version)
 {
     struct server *srv = rq->srv;
     const char *allow = NULL;
+    if (!check_framing(rq, version))
+        return;
     const char *host = http_header(rq, "Host");
     if (!config_is_host_allowed(&srv->cfg, host)) {
         reply_problem(rq, PROBLEM_MISDIRECTED, NULL, "this daemon does not "
@@ -262,6 +404,10 @@ check_headers(struct request *rq)
             reply_problem(rq, PROBLEM_BODY_TOO_LARGE, NULL,
                           "the body has %llu bytes; the limit is %zu", v,
                           srv->cfg.body_max);
+        } else if (end != cl && v > 0) {
+            rq->expect_len = (size_t)v;
+            if (!reserve_body(rq, rq->expect_len + 1))
+                refuse_body_memory(rq);
         }
     }
 }
@@ -300,11 +446,21 @@ add_body(struct request *rq, const char *data, size_t size)
         return rq->discarded > DISCARD_FACTOR * max ? MHD_NO : MHD_YES;
     }
     if (rq->len + size + 1 > rq->cap) {
-        size_t cap = rq->cap ? rq->cap : 16384;
+        /* a declared length is allocated (and reserved) at once */
+        size_t cap = rq->expect_len >= rq->len + size ? rq->expect_len + 1
+                     : rq->cap                        ? rq->cap
+                                                      : 16384;
         while (cap < rq->len + size + 1)
             cap *= 2;
         if (cap > max + 1)
             cap = max + 1;
+        /* a chunked body takes its memory as it grows; past the budget
+         * the connection is dropped (no answer can be queued while a
+         * body arrives, see the top of this file) */
+        if (cap > rq->reserved && !reserve_body(rq, cap - rq->reserved)) {
+            metrics_reject(&rq->srv->metrics, METRICS_REJECT_BODY_MEMORY);
+            return MHD_NO;
+        }
         char *nb = realloc(rq->body, cap);
         if (!nb)
             return MHD_NO;
@@ -371,6 +527,8 @@ send_reply(struct request *rq)
         MHD_add_response_header(resp, "Allow", r->allow);
     if (r->www_auth[0])
         MHD_add_response_header(resp, "WWW-Authenticate", r->www_auth);
+    if (rq->close_after)
+        MHD_add_response_header(resp, "Connection", "close");
     if (rq->srv->tls)
         MHD_add_response_header(resp, "Strict-Transport-Security",
                                 "max-age=31536000");
@@ -388,7 +546,6 @@ access_handler(void *cls, struct MHD_Connection *conn, const char *url,
                const char *upload_data, size_t *upload_data_size,
                void **con_cls)
 {
-    (void)version;
     struct server *srv = cls;
     struct request *rq = *con_cls;
     if (!rq) {
@@ -396,7 +553,8 @@ access_handler(void *cls, struct MHD_Connection *conn, const char *url,
         if (!rq)
             return MHD_NO;
         *con_cls = rq;
-        check_headers(rq);
+        guard_headers_done(srv->guard, conn);
+        check_headers(rq, version);
         return rq->phase == PHASE_DONE ? send_reply(rq) : MHD_YES;
     }
     if (*upload_data_size) {
@@ -406,25 +564,29 @@ access_handler(void *cls, struct MHD_Connection *conn, const char *url,
             return MHD_YES;
         return add_body(rq, upload_data, n);
     }
+    guard_body_done(srv->guard, conn);
     if (rq->phase == PHASE_RECEIVING) {
         if (rq->too_large)
             reply_problem(rq, PROBLEM_BODY_TOO_LARGE, NULL,
                           "the body passed the limit of %zu bytes",
                           srv->cfg.body_max);
-        else
-            routes_dispatch(rq);
+        else if (routes_dispatch(rq))
+            return MHD_YES; /* a worker owns rq until it resumes us */
     }
+    /* here rq is this thread's: answered now, or resumed by its worker
+     * (MHD_resume_connection orders the worker's writes before this) */
     if (rq->phase == PHASE_DONE)
         return send_reply(rq);
-    return MHD_YES; /* queued on the pool, or already sent */
+    return MHD_YES; /* already sent */
 }
 
 static void
 completed(void *cls, struct MHD_Connection *conn, void **con_cls,
           enum MHD_RequestTerminationCode toe)
 {
-    (void)conn;
     struct server *srv = cls;
+    if (srv->guard)
+        guard_request_done(srv->guard, conn);
     struct request *rq = *con_cls;
     if (!rq)
         return;
@@ -451,6 +613,7 @@ completed(void *cls, struct MHD_Connection *conn, void **con_cls,
     }
     free(rq->body);
     free(rq->reply.body);
+    atomic_fetch_sub(&srv->body_bytes, (long long)rq->reserved);
     free(rq);
     atomic_fetch_sub(&srv->live, 1);
 }
@@ -464,6 +627,11 @@ mhd_logger(void *cls, const char *fmt, va_list ap)
     size_t n = strlen(msg);
     while (n > 0 && msg[n - 1] == '\n')
         msg[--n] = '\0';
+    /* every connection the guard closes (and every client that hangs up
+     * mid-request) makes this line: under a slow-client attack it would
+     * flood the log, and the guard counts those closes itself */
+    if (strstr(msg, "closed by remote side with incomplete request"))
+        return;
     struct log_field f = log_str("message", msg);
     log_write(&srv->log, LOG_WARN, "libmicrohttpd", 1, &f);
 }
@@ -513,21 +681,36 @@ http_start(struct server *srv, struct cf_error *err)
          (void *)(uintptr_t)tls_cert_callback()},
         {MHD_OPTION_END, 0, NULL},
     };
+    struct guard_settings gs = {c->max_connections, c->header_timeout_ms,
+                                c->body_timeout_ms};
+    srv->guard = guard_create(&gs, err);
+    if (!srv->guard)
+        return err ? err->code : CF_ENOMEM;
+    /* libmicrohttpd's own limit sits above the guard's budget, so it
+     * never stops accepting (which would leave clients in the backlog):
+     * the guard decides first, and the margin covers connections it has
+     * shut down that libmicrohttpd has not closed yet */
+    int margin = c->max_connections / 2 > 64 ? c->max_connections / 2 : 64;
     srv->mhd = MHD_start_daemon(
-        flags, (uint16_t)c->port, NULL, NULL, access_handler, srv,
+        flags, (uint16_t)c->port, guard_accept, srv->guard, access_handler,
+        srv,
         MHD_OPTION_EXTERNAL_LOGGER, mhd_logger, srv,
         MHD_OPTION_ARRAY, srv->tls ? tls_opts : tls_opts + 2,
         MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&ss,
         MHD_OPTION_THREAD_POOL_SIZE, (unsigned)c->io_threads,
         MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)c->connection_timeout_s,
-        MHD_OPTION_CONNECTION_LIMIT, (unsigned)c->max_connections,
+        MHD_OPTION_CONNECTION_LIMIT, (unsigned)(c->max_connections + margin),
+        MHD_OPTION_NOTIFY_CONNECTION, guard_notify, srv->guard,
         MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned)c->per_ip_connections,
         MHD_OPTION_CONNECTION_MEMORY_LIMIT, c->connection_memory,
         MHD_OPTION_NOTIFY_COMPLETED, completed, srv,
         MHD_OPTION_LISTEN_BACKLOG_SIZE, 128u, MHD_OPTION_END);
-    if (!srv->mhd)
+    if (!srv->mhd) {
+        guard_destroy(srv->guard);
+        srv->guard = NULL;
         return CF_ERROR(err, CF_EIO, "cannot listen on %s:%d (address in "
                         "use, or not permitted)", c->host, c->port);
+    }
     const union MHD_DaemonInfo *info =
         MHD_get_daemon_info(srv->mhd, MHD_DAEMON_INFO_BIND_PORT);
     srv->port = info ? (int)info->port : c->port;
@@ -540,4 +723,6 @@ http_stop(struct server *srv)
     if (srv->mhd)
         MHD_stop_daemon(srv->mhd);
     srv->mhd = NULL;
+    guard_destroy(srv->guard);
+    srv->guard = NULL;
 }

@@ -200,6 +200,16 @@ run_claim(struct server *srv, const struct store_claim *c)
         work_execute(&af, &recipe, WORK_VARIANT,
                      server_now_ms() + srv->cfg.job_deadline_ms, &out);
     airfoil_json_clear(&af);
+    if (out.stopped) { /* drain deadline: the lease release gives it back */
+        struct log_field f[] = {
+            log_str("job", c->job_id), log_int("variant", c->variant),
+            log_int("attempt", c->attempt),
+            log_num("ms", (double)(server_now_ns() - t0) * 1e-6)};
+        log_write(&srv->log, LOG_INFO, "variant_stopped",
+                  (int)(sizeof f / sizeof f[0]), f);
+        work_output_clear(&out);
+        return;
+    }
     struct jobs_done d;
     memset(&d, 0, sizeof d);
     snprintf(d.job_id, sizeof d.job_id, "%s", c->job_id);

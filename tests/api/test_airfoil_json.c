@@ -579,21 +579,26 @@ test_limits(void)
     const size_t max = AIRFOIL_IO_MAX_POINTS;
     char *d;
 
-    d = big_doc(2 * max - 1, max - 1, false);
-    check_limit(d, CF_OK, "", "", "contour of two full surfaces");
+    /* the limit holds for the two surfaces together (the solver's
+     * workspace holds both; the LE point counts on each) */
+    d = big_doc(max - 1, max / 2, false);
+    check_limit(d, CF_OK, "", "", "contour of the limit");
     free(d);
-    d = big_doc(2 * max, max - 1, false);
+    d = big_doc(max, max / 2, false);
     check_limit(d, CF_ELIMIT, "/airfoil/coordinates",
-                "holds 200000 points; at most 199999", "contour too long");
+                "holds 100000 points; at most 99999", "contour too long");
     free(d);
-    d = big_doc(max + 10, max + 1, false);
-    check_limit(d, CF_ELIMIT, "/airfoil/coordinates",
-                "upper surface (points 0 to 100001, TE to LE) has 100002 "
-                "points; at most 100000",
-                "upper part of a contour too long");
+    d = big_doc(max - 10, max - 20, false);
+    check_limit(d, CF_OK, "", "", "contour with a long upper part");
     free(d);
-    d = big_doc(max, 0, true);
-    check_limit(d, CF_OK, "", "", "upper of exactly the limit");
+    d = big_doc(max - 5, 0, true);
+    check_limit(d, CF_OK, "", "", "upper and lower of the limit together");
+    free(d);
+    d = big_doc(max - 4, 0, true);
+    check_limit(d, CF_ELIMIT, "/airfoil",
+                "100001 points together (99996 upper, 5 lower); at most "
+                "100000",
+                "upper and lower past the limit together");
     free(d);
     d = big_doc(max + 1, 0, true);
     check_limit(d, CF_ELIMIT, "/airfoil/upper",
@@ -772,9 +777,42 @@ test_api(void)
     cJSON_Delete(bad);
 }
 
+/* RFC 8259 numbers only (cJSON alone takes 01, 1. and .5). */
+static void
+test_strict_numbers(void)
+{
+    static const char *const bad[] = {"[01]", "[1.]", "[.5]", "[-]",
+                                      "[1e]", "[1e+]", "[--1]", "[+1]",
+                                      "{\"a\":00}", "[1.5.2]", "[0x10]"};
+    static const char *const good[] = {"[0]", "[-0]", "[10]", "[-0.5e+3]",
+                                       "[1E5]", "[0.25]", "[\"01\"]",
+                                       "{\"a\\\"1.\":[1e-7,true,null]}"};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        cJSON *doc = NULL;
+        struct cf_error err;
+        cf_error_init(&err);
+        enum cf_status st =
+            airfoil_json_doc_parse(bad[k], strlen(bad[k]), &doc, &err);
+        CHECK(st == CF_EPARSE && doc == NULL, "%s refused: %d %s", bad[k],
+              (int)st, err.msg);
+        cJSON_Delete(doc);
+    }
+    for (size_t k = 0; k < sizeof good / sizeof good[0]; k++) {
+        cJSON *doc = NULL;
+        struct cf_error err;
+        cf_error_init(&err);
+        enum cf_status st =
+            airfoil_json_doc_parse(good[k], strlen(good[k]), &doc, &err);
+        CHECK(st == CF_OK && doc != NULL, "%s accepted: %s", good[k],
+              err.msg);
+        cJSON_Delete(doc);
+    }
+}
+
 int
 main(void)
 {
+    test_strict_numbers();
     test_real_file();
     test_bad_cases();
     test_limits();
