@@ -90,7 +90,7 @@ BENCH_BIN := $(BUILD)/bench-core $(BUILD)/bench-numfmt $(BUILD)/bench-jsonw \
              $(BUILD)/bench-document $(BUILD)/bench-inproc $(BUILD)/bench-sweep \
              $(BUILD)/bench-presets
 
-.PHONY: all deps deps-run deps-test deps-dev test bench asan clean check-layers check-xreq \
+.PHONY: all deps deps-run deps-test deps-dev test bench asan clean check-layers check-xreq check-banned \
         format check-format run web
 .DEFAULT_GOAL := all
 
@@ -331,6 +331,10 @@ check-layers:
 # every x-req id of openapi.yaml is cited by at least one test
 check-xreq:
 	@bash scripts/check-xreq.sh
+
+# banned calls (strcat, sprintf, atoi, ...) in the product's code
+check-banned:
+	@bash scripts/check-banned.sh
 
 # The dashboard's bundle (web/README.md): npm ci, then esbuild from web/src
 # into web/dist, which is committed (make test checks that it equals a

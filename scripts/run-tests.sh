@@ -50,6 +50,7 @@ run_one cfacs-check "$build/cfacs-check" tests/data/reference/cases.json
 run_one check-openapi bash scripts/check-openapi.sh --require-coverage "$CFACS_RECORD_DIR"
 run_one test-web bash scripts/test-web.sh "$build"
 run_one check-xreq bash scripts/check-xreq.sh
+run_one check-banned bash scripts/check-banned.sh
 echo
 echo "total: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ] || status=1

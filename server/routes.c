@@ -153,7 +153,7 @@ match_job(struct request *rq, const char *rest)
     size_t n = strlen(k);
     if (n == 0 || n > 7 || strspn(k, "0123456789") != n)
         return ROUTE_UNKNOWN;
-    rq->variant = atoi(k);
+    rq->variant = (int)strtol(k, NULL, 10); /* 1-7 digits, checked above */
     return ROUTE_JOB_VARIANT;
 }
 
