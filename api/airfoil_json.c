@@ -553,7 +553,10 @@ pick_form(const cJSON *const f[F_COUNT], const char *prefix, struct ctx *c)
             continue;
         size_t used = strlen(list);
         snprintf(list + used, sizeof list - used, "%s%s",
-                 seen == 0 ? "" : seen == n - 1 ? " and " : ", ", names[k]);
+                 seen == 0       ? ""
+                 : seen == n - 1 ? " and "
+                                 : ", ",
+                 names[k]);
         seen++;
     }
     add_error(c, false, prefix,
