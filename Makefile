@@ -332,7 +332,7 @@ check-layers:
 check-xreq:
 	@bash scripts/check-xreq.sh
 
-# banned calls (strcat, sprintf, atoi, ...) in the product's code
+# banned calls (strcat, sprintf, atoi, ...) in every C file
 check-banned:
 	@bash scripts/check-banned.sh
 

@@ -181,7 +181,7 @@ find_int(const char *doc, const char *key)
     char pat[64];
     snprintf(pat, sizeof pat, "\"%s\":", key);
     const char *p = doc ? strstr(doc, pat) : NULL;
-    return p ? atoi(p + strlen(pat)) : -1;
+    return p ? (int)strtol(p + strlen(pat), NULL, 10) : -1;
 }
 
 static int
@@ -334,13 +334,14 @@ main(int argc, char **argv)
         fprintf(stderr, "bench-jobs: cannot read %s\n", argv[2]);
         return 2;
     }
-    airfoil_json = malloc(strlen(q) + 16);
+    size_t alen = strlen(q) + 16;
+    airfoil_json = malloc(alen);
     if (!airfoil_json)
         return 2;
-    sprintf(airfoil_json, "{\"text\":%s}", q);
+    snprintf(airfoil_json, alen, "{\"text\":%s}", q);
     free(q);
     curl_global_init(CURL_GLOBAL_DEFAULT);
-    int threads = argc > 4 ? atoi(argv[4]) : 2;
+    int threads = argc > 4 ? (int)strtol(argv[4], NULL, 10) : 2;
     if (threads < 1 || threads > MAX_THREADS)
         threads = 2;
     int rc = !strcmp(argv[3], "job") ? run_job() : run_sync(threads);

@@ -5,19 +5,13 @@
 # strtok (hidden state), setlocale (numbers are always in the C locale)
 # and cJSON_GetErrorPtr (a process-wide "last error"); and printing in
 # core/ or api/ (they report through struct cf_error). Comments are not
-# searched (`--all`: tests and benchmarks too). Prints each call found
-# with file and line, and a
+# searched; the tests and benchmarks are held to the same rules. Prints
+# each call found with file and line, and a
 # "total: N passed, N failed" line (one check per rule).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
-# the product's code (core, api, cli, server, fuzz); with --all also the
-# tests and benchmarks, which still have sprintf/atoi calls to convert
-if [ "${1:-}" = --all ]; then
-    dirs="core api cli server fuzz tests bench"
-else
-    dirs="core api cli server fuzz"
-fi
+dirs="core api cli server fuzz tests bench"
 files=$(cd . && find $dirs -name '*.[ch]' -not -path '*/node_modules/*' 2>/dev/null | sort)
 
 # code without comments: /* ... */ blocks and // lines blanked, line

@@ -128,7 +128,8 @@ naca_thickness(double x)
 }
 
 static void
-append_surface(char **p, int n, double sign, double amplitude, unsigned *s)
+append_surface(char **p, const char *end, int n, double sign,
+               double amplitude, unsigned *s)
 {
     for (int i = 0; i < n; i++) {
         double x = (1 - cos(M_PI * i / (n - 1))) / 2;
@@ -137,23 +138,26 @@ append_surface(char **p, int n, double sign, double amplitude, unsigned *s)
             y += amplitude * noise(s);
         if (i == 0)
             x = y = 0;
-        *p += sprintf(*p, "%s[%.17g,%.17g]", i ? "," : "", x, y);
+        *p += snprintf(*p, (size_t)(end - *p), "%s[%.17g,%.17g]", i ? "," : "",
+                       x, y);
     }
 }
 
 char *
 h_synthetic_airfoil(int n, double amplitude, unsigned seed)
 {
-    char *s = malloc((size_t)n * 2 * 56 + 64);
+    size_t cap = (size_t)n * 2 * 56 + 64;
+    char *s = malloc(cap);
     if (!s)
         return NULL;
     unsigned state = seed ? seed : 1;
+    const char *end = s + cap;
     char *p = s;
-    p += sprintf(p, "{\"upper\":[");
-    append_surface(&p, n, 1.0, amplitude, &state);
-    p += sprintf(p, "],\"lower\":[");
-    append_surface(&p, n, -1.0, amplitude, &state);
-    sprintf(p, "]}");
+    p += snprintf(p, (size_t)(end - p), "{\"upper\":[");
+    append_surface(&p, end, n, 1.0, amplitude, &state);
+    p += snprintf(p, (size_t)(end - p), "],\"lower\":[");
+    append_surface(&p, end, n, -1.0, amplitude, &state);
+    snprintf(p, (size_t)(end - p), "]}");
     return s;
 }
 
@@ -210,7 +214,7 @@ h_masked(const char *doc)
     for (;;) {
         const char *k = strstr(p, key);
         if (!k) {
-            strcpy(o, p);
+            memcpy(o, p, strlen(p) + 1);
             break;
         }
         k += sizeof key - 1;
@@ -462,7 +466,7 @@ member(const cJSON *o, const char *path)
         memcpy(key, path, n);
         key[n] = '\0';
         if (cJSON_IsArray(o) && n > 0 && strspn(key, "0123456789") == n)
-            o = cJSON_GetArrayItem(o, atoi(key));
+            o = cJSON_GetArrayItem(o, (int)strtol(key, NULL, 10));
         else
             o = cJSON_GetObjectItemCaseSensitive(o, key);
         path += n;

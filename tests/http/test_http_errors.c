@@ -371,7 +371,8 @@ sweep_body(int n)
     size_t cap = (size_t)n * 24 + 512;
     char *vals = malloc(cap), *p = vals;
     for (int k = 0; k < n; k++)
-        p += sprintf(p, "%s%.4f", k ? "," : "", 0.001 + 0.0001 * k);
+        p += snprintf(p, cap - (size_t)(p - vals), "%s%.4f", k ? "," : "",
+                      0.001 + 0.0001 * k);
     char *body = h_fmt("{\"airfoil\":%s,\"recipe\":{\"steps\":[{\"surface\":"
                        "\"upper\",\"epsilon\":0.01}]},\"sweep\":{"
                        "\"/steps/0/epsilon\":[%s]}}", small_af, vals);
@@ -395,8 +396,9 @@ scenario_limits(void)
     size_t cap = 1001 * 40 + 256;
     char *steps = malloc(cap), *p = steps;
     for (int k = 0; k < 65; k++)
-        p += sprintf(p, "%s{\"surface\":\"upper\",\"epsilon\":0.01}",
-                     k ? "," : "");
+        p += snprintf(p, cap - (size_t)(p - steps),
+                      "%s{\"surface\":\"upper\",\"epsilon\":0.01}",
+                      k ? "," : "");
     body = h_fmt("{\"airfoil\":%s,\"recipe\":{\"steps\":[%s]}}", small_af,
                  steps);
     hc_post(D, "/v1/smooth", body, &r);
@@ -406,10 +408,12 @@ scenario_limits(void)
     free(body);
     free(steps);
     int n = 100001;
-    char *pts = malloc((size_t)n * 24 + 64);
+    size_t pcap = (size_t)n * 24 + 64;
+    char *pts = malloc(pcap);
     p = pts;
     for (int k = 0; k < n; k++)
-        p += sprintf(p, "%s[%.6f,0]", k ? "," : "", (double)k / (n - 1));
+        p += snprintf(p, pcap - (size_t)(p - pts), "%s[%.6f,0]", k ? "," : "",
+                      (double)k / (n - 1));
     body = h_fmt("{\"airfoil\":{\"upper\":[%s],\"lower\":[[0,0],[0.25,-0.04],"
                  "[0.5,-0.05],[0.75,-0.03],[1,0]]}}", pts);
     hc_post(D, "/v1/curvature", body, &r);

@@ -592,7 +592,8 @@ slow_study(int n, double first_eps)
     size_t cap = (size_t)n * 16 + 64;
     char *vals = malloc(cap), *q = vals;
     for (int k = 0; k < n; k++)
-        q += sprintf(q, "%s%g", k ? "," : "", first_eps + 0.001 * k);
+        q += snprintf(q, cap - (size_t)(q - vals), "%s%g", k ? "," : "",
+                      first_eps + 0.001 * k);
     /* knot reduction off: ~0.1 s a variant (with it, this noise-free
      * data's jump bounds at rounding level take the interior-point stage
      * and about 1.5 s) */

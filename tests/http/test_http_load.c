@@ -533,7 +533,7 @@ scenario_garbage(struct hdaemon *d)
     }
     memcpy(junk + n - 4, "\r\n\r\n", 4);
     char *longhdr = malloc(200000);
-    int hl = sprintf(longhdr, "GET /livez HTTP/1.1\r\nX-Long: ");
+    int hl = snprintf(longhdr, 200000, "GET /livez HTTP/1.1\r\nX-Long: ");
     memset(longhdr + hl, 'x', 150000);
     memcpy(longhdr + hl + 150000, "\r\n\r\n", 5);
     struct {

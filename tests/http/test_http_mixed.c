@@ -167,7 +167,7 @@ main(int argc, char **argv)
     if (harness_init(argv[0]) != 0)
         return 2;
     const char *env = getenv("CFACS_MIXED_SECONDS");
-    double secs = env ? atof(env) : 4.0;
+    double secs = env ? strtod(env, NULL) : 4.0;
     if (!(secs > 0.0 && secs <= 3600.0))
         secs = 4.0;
     char *af = h_synthetic_airfoil(3000, 1e-5, 7);
